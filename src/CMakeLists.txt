@@ -1,0 +1,23 @@
+# froth: the OpenFOAM-free foam core, its programs and its unit tests.
+# The function object (src/functionObjects/froth) is built separately with wmake.
+cmake_minimum_required(VERSION 3.16)
+project(froth LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# The core is linked statically into libfroth.so, so it must be position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(${PROJECT_SOURCE_DIR}/../tests ${PROJECT_BINARY_DIR}/tests)

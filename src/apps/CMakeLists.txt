@@ -1,0 +1,2 @@
+# Programs installed on the PATH by etc/bashrc: frothBench (benchmark), frothVerify (verification).
+add_subdirectory(frothBench)

@@ -1,0 +1,2 @@
+# Unit and verification tests of the foam core (GoogleTest, run by ctest from ./Alltest).
+add_subdirectory(core)
