@@ -1,0 +1,7 @@
+#include <froth/version.h>
+
+namespace froth {
+
+const char* versionString() { return "0.1.0"; }
+
+} // namespace froth
