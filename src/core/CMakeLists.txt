@@ -1,0 +1,8 @@
+# frothCore: the OpenFOAM-free foam geometry (power diagram, contacts, volumes, films).
+# CGAL stays private: the public headers need Eigen only.
+add_library(frothCore STATIC
+  src/PowerDiagram.cpp
+)
+target_include_directories(frothCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(frothCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_compile_options(frothCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,0 +1,99 @@
+// froth — the power diagram of a bubble foam.
+//
+// Bubbles are balls B_i = B(x_i, r_i).  Their power (weighted Voronoi)
+// diagram uses pow(x, i) = |x - x_i|^2 - r_i^2; its dual is CGAL's
+// Regular_triangulation_3 (EPICK, weight r_i^2).  From it this class derives,
+// as flat arrays ready for a solver:
+//
+//   contacts        Delaunay edges of the alpha complex at alpha = 0: the
+//                   power face of (i, j) meets the lens B_i ∩ B_j (a film);
+//   weak neighbours the other finite Delaunay edges;
+//   hidden bubbles  weighted points without a power cell (no vertex: nested
+//                   in others, or duplicate centres with equal radius);
+//   volumes         vol(B_i ∩ P_i), exact (closed forms, no quadrature);
+//   film areas      area(power face ∩ lens), one per contact;
+//   film polygons   the same regions as polygons, arcs tessellated, on request.
+//
+// The header does not include CGAL: the triangulation lives behind a pimpl so
+// that the OpenFOAM function object compiles quickly.
+//
+// Volumes are the geometric ones.  The paper doubles the measured volume of a
+// bubble touching a solid wall; that is a dynamics-layer rule (it knows the
+// walls) and is not applied here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace froth {
+
+/// A pair of bubble indices, i < j.  Standard layout: a std::vector<BubblePair>
+/// is a flat int32 array (i0, j0, i1, j1, ...).
+struct BubblePair
+{
+    std::int32_t i;
+    std::int32_t j;
+};
+
+/// Film polygons in CSR form: polygon k has the points
+/// xyz[3*offsets[k] .. 3*offsets[k+1]) (closed implicitly).  Polygon k belongs
+/// to contacts()[k].
+struct FilmPolygons
+{
+    std::vector<std::int64_t> offsets;
+    std::vector<double> xyz;
+};
+
+class PowerDiagram
+{
+public:
+    PowerDiagram();
+    ~PowerDiagram();
+    PowerDiagram(PowerDiagram&&) noexcept;
+    PowerDiagram& operator=(PowerDiagram&&) noexcept;
+    PowerDiagram(const PowerDiagram&) = delete;
+    PowerDiagram& operator=(const PowerDiagram&) = delete;
+
+    /// Rebuilds the regular triangulation of the n balls (structure of
+    /// arrays).  Radii must be >= 0 and finite; centres finite.  Clears all
+    /// derived results.
+    void build(std::size_t n, const double* x, const double* y, const double* z, const double* r);
+    void build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
+
+    /// Classifies the Delaunay edges into contacts and weak neighbours.
+    void computeContacts();
+    /// Exact vol(B_i ∩ P_i) for every bubble (0 for hidden ones).
+    void computeVolumes();
+    /// Contacts and volumes in one sweep over the tetrahedra (cheaper than the
+    /// two calls above).
+    void computeContactsAndVolumes();
+    /// Film area of every contact (runs computeContacts() if needed).
+    void computeFilmAreas();
+    /// Film polygons of every contact, arcs tessellated so that the sagitta of
+    /// each chord is <= chordTolerance (absolute length).
+    FilmPolygons filmPolygons(double chordTolerance) const;
+
+    std::size_t numBubbles() const;
+    /// Dimension of the triangulation: -1 (no bubble) .. 3.
+    int dimension() const;
+
+    /// Bubbles without a power cell, ascending.  Duplicates of a kept bubble
+    /// (same centre and radius) are among them.
+    const std::vector<std::int32_t>& hidden() const;
+
+    const std::vector<BubblePair>& contacts() const;
+    const std::vector<BubblePair>& weakNeighbours() const;
+    const std::vector<double>& volumes() const;
+    /// Parallel to contacts().
+    const std::vector<double>& filmAreas() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace froth

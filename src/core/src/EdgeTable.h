@@ -1,0 +1,106 @@
+// froth — the Delaunay edges, gathered from the tetrahedra.
+//
+// CGAL has no edge objects; an edge is seen once from every cell around it.
+// Each vertex (by its scratch index seq) owns the edges to vertices of larger
+// seq, in a small inline table with an overflow map for rare high degrees.
+// Slots carry flags that the cells around an edge OR together.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace froth {
+
+class EdgeTable
+{
+public:
+    static constexpr int width = 12;
+
+    enum Flag : std::uint8_t
+    {
+        inCell = 1,     // some tetrahedron around the edge is in the alpha complex
+        inTriangle = 2, // some triangle around the edge is in the alpha complex
+        attached = 4    // the edge's orthocentre lies outside its power face
+    };
+
+    void reset(std::size_t numVertices)
+    {
+        n_ = numVertices;
+        count_.assign(n_, 0);
+        nbr_.resize(n_ * width);
+        flags_.assign(n_ * width, 0);
+        overflowNbr_.clear();
+        overflowFlags_.clear();
+        overflow_.clear();
+    }
+
+    /// Slot of edge (s, t), created if absent; s != t.
+    std::int64_t slot(std::int32_t s, std::int32_t t)
+    {
+        if (s > t) std::swap(s, t);
+        const std::int32_t* row = &nbr_[std::size_t(s) * width];
+        const int c = count_[s];
+        const int m = c < width ? c : width;
+        for (int k = 0; k < m; ++k)
+            if (row[k] == t) return std::int64_t(s) * width + k;
+        if (c < width)
+        {
+            nbr_[std::size_t(s) * width + c] = t;
+            count_[s] = std::uint8_t(c + 1);
+            return std::int64_t(s) * width + c;
+        }
+        return overflowSlot(s, t);
+    }
+
+    std::uint8_t& flags(std::int64_t slot)
+    {
+        const std::int64_t inl = std::int64_t(n_) * width;
+        return slot < inl ? flags_[slot] : overflowFlags_[slot - inl];
+    }
+
+    /// Calls f(s, t, slot) for every edge.
+    template <class F>
+    void forEach(F&& f) const
+    {
+        for (std::size_t s = 0; s < n_; ++s)
+        {
+            const int c = count_[s] < width ? count_[s] : width;
+            for (int k = 0; k < c; ++k)
+                f(std::int32_t(s), nbr_[s * width + k], std::int64_t(s) * width + k);
+            if (count_[s] >= width)
+            {
+                auto it = overflow_.find(std::int32_t(s));
+                if (it == overflow_.end()) continue;
+                for (std::int32_t o : it->second)
+                    f(std::int32_t(s), overflowNbr_[o], std::int64_t(n_) * width + o);
+            }
+        }
+    }
+
+    std::size_t numSlots() const { return n_ * width + overflowNbr_.size(); }
+
+private:
+    std::int64_t overflowSlot(std::int32_t s, std::int32_t t)
+    {
+        count_[s] = width; // marks "row full, look in the overflow"
+        std::vector<std::int32_t>& list = overflow_[s];
+        for (std::int32_t o : list)
+            if (overflowNbr_[o] == t) return std::int64_t(n_) * width + o;
+        const std::int32_t o = std::int32_t(overflowNbr_.size());
+        overflowNbr_.push_back(t);
+        overflowFlags_.push_back(0);
+        list.push_back(o);
+        return std::int64_t(n_) * width + o;
+    }
+
+    std::size_t n_ = 0;
+    std::vector<std::uint8_t> count_;
+    std::vector<std::int32_t> nbr_;
+    std::vector<std::uint8_t> flags_;
+    std::vector<std::int32_t> overflowNbr_;
+    std::vector<std::uint8_t> overflowFlags_;
+    std::unordered_map<std::int32_t, std::vector<std::int32_t>> overflow_;
+};
+
+} // namespace froth

@@ -1,0 +1,656 @@
+// froth — power diagram, contacts, exact bubble volumes and films.
+//
+// Everything below is derived from one sweep over the finite tetrahedra of
+// the regular triangulation.  For a cell c = (v0, v1, v2, v3) we compute its
+// orthocentre c_c (the power vertex, equal power to its four weighted points)
+// once, and from it, for every flag (vertex i, edge e = ij, facet t ⊃ e) the
+// coordinates (a, b, h) of c_c - x_i in the flag's orthonormal frame
+// (u along e, m in t towards its third vertex, n normal to t towards the
+// fourth vertex of c):
+//
+//   a   position of the power plane of e (closed form (d^2 + w_i - w_j)/2d);
+//   b   signed distance of c_t from the line of e: b < 0 <=> e is "attached"
+//       by the third vertex (its orthocentre c_e leaves the power face);
+//   h   signed distance of c_c from the plane of t: h < 0 <=> t is attached
+//       by the fourth vertex.
+//
+// Alpha complex at alpha = 0 (contacts):
+//   cell in K      <=> pow(c_c) <= 0;
+//   triangle in K  <=> a coface cell is in K, or (unattached from both sides
+//                      and pow(c_t) = pow(c_c) - h^2 <= 0);
+//   edge in K      <=> a coface triangle (or cell) is in K, or (unattached and
+//                      the lens is not empty: a^2 < r_i^2).
+// Volumes: the signed orthoschemes (x_i, c_e, c_t, c_c) tile the power cell,
+// so vol(B_i ∩ P_i) = Σ sign(a) sign(b) sign(h) vol(B_i ∩ orthoscheme), each a
+// closed form (BallGeometry.h).  A cell in K lies inside the ball, and then
+// the piece is just abh/6.
+#include <froth/PowerDiagram.h>
+
+#include <froth/BallGeometry.h>
+
+#include "EdgeTable.h"
+#include "Triangulation.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace froth {
+
+namespace {
+
+using cgal::Cell_handle;
+using cgal::Rt;
+using cgal::Vertex_handle;
+using cgal::Weighted_point;
+
+// Edge e of a cell: vertices (i, j) and the other two (k, l).  Frame 0 of e
+// lies in the facet opposite l (third vertex k), frame 1 in the facet opposite
+// k (third vertex l).
+constexpr int kEdge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                             {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+
+inline double sgn(double x) { return x > 0.0 ? 1.0 : -1.0; }
+
+inline void cross(const double* a, const double* b, double* c)
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// A leg longer than this many ball radii is treated as infinite: the closed
+// form's error is then O(1/kFar) relative, far below round-off of the rest.
+constexpr double kFar = 1e13;
+
+inline double legOrInf(double x, double r) { return std::abs(x) > kFar * r ? inf : std::abs(x); }
+
+// Everything one tetrahedron contributes, computed once.
+struct CellGeometry
+{
+    double P[4][3];
+    double w[4];
+    double r[4];
+    std::int32_t seq[4];
+    double yv[4][3]; // c_c - x_v
+    double pc;       // power of c_c
+    double h[4];     // facet opposite l: signed distance of c_c, positive towards l
+    double a[6][2];  // edge e: plane position from x_i (a[e][0]) and from x_j (a[e][1])
+    double b[6][2];  // edge e, frame f
+};
+
+// Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
+// exact kernel only when the tetrahedron is nearly flat.
+void orthocentre(const CellGeometry& g, double* y)
+{
+    double d[3][3], q[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        for (int c = 0; c < 3; ++c) d[k][c] = g.P[k + 1][c] - g.P[0][c];
+        q[k] = dot(d[k], d[k]) - g.w[k + 1] + g.w[0];
+    }
+    double c23[3], c31[3], c12[3];
+    cross(d[1], d[2], c23);
+    cross(d[2], d[0], c31);
+    cross(d[0], d[1], c12);
+    const double det = dot(d[0], c23);
+    const double scale = std::sqrt(dot(d[0], d[0]) * dot(d[1], d[1]) * dot(d[2], d[2]));
+    if (std::abs(det) > 1e-9 * scale)
+    {
+        const double f = 0.5 / det;
+        for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * c23[c] + q[1] * c31[c] + q[2] * c12[c]);
+        return;
+    }
+    typedef CGAL::Exact_predicates_exact_constructions_kernel E;
+    E::Weighted_point_3 p[4];
+    for (int k = 0; k < 4; ++k)
+        p[k] = E::Weighted_point_3(E::Point_3(g.P[k][0], g.P[k][1], g.P[k][2]), g.w[k]);
+    const E::Point_3 c = E().construct_weighted_circumcenter_3_object()(p[0], p[1], p[2], p[3]);
+    y[0] = CGAL::to_double(c.x() - p[0].x());
+    y[1] = CGAL::to_double(c.y() - p[0].y());
+    y[2] = CGAL::to_double(c.z() - p[0].z());
+}
+
+void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
+{
+    for (int v = 0; v < 4; ++v)
+    {
+        const Vertex_handle vh = c->vertex(v);
+        const Weighted_point& wp = vh->point();
+        g.P[v][0] = wp.x();
+        g.P[v][1] = wp.y();
+        g.P[v][2] = wp.z();
+        g.w[v] = wp.weight();
+        g.seq[v] = vh->info().seq;
+        g.r[v] = radius[g.seq[v]];
+    }
+    double y[3];
+    orthocentre(g, y);
+    for (int v = 0; v < 4; ++v)
+        for (int k = 0; k < 3; ++k) g.yv[v][k] = y[k] - (g.P[v][k] - g.P[0][k]);
+    g.pc = dot(y, y) - g.w[0];
+
+    double n[4][3];
+    for (int l = 0; l < 4; ++l)
+    {
+        const int p = (l + 1) & 3, q = (l + 2) & 3, s = (l + 3) & 3;
+        double e1[3], e2[3], el[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            e1[k] = g.P[q][k] - g.P[p][k];
+            e2[k] = g.P[s][k] - g.P[p][k];
+            el[k] = g.P[l][k] - g.P[p][k];
+        }
+        cross(e1, e2, n[l]);
+        double len = std::sqrt(dot(n[l], n[l]));
+        if (dot(n[l], el) < 0.0) len = -len;
+        for (int k = 0; k < 3; ++k) n[l][k] /= len;
+        g.h[l] = dot(g.yv[p], n[l]);
+    }
+    for (int e = 0; e < 6; ++e)
+    {
+        const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
+        double u[3], dk[3], dl[3];
+        for (int c3 = 0; c3 < 3; ++c3)
+        {
+            u[c3] = g.P[j][c3] - g.P[i][c3];
+            dk[c3] = g.P[k][c3] - g.P[i][c3];
+            dl[c3] = g.P[l][c3] - g.P[i][c3];
+        }
+        const double L2 = dot(u, u), L = std::sqrt(L2);
+        for (int c3 = 0; c3 < 3; ++c3) u[c3] /= L;
+        g.a[e][0] = (L2 + g.w[i] - g.w[j]) / (2.0 * L);
+        g.a[e][1] = L - g.a[e][0];
+        double m[3];
+        cross(n[l], u, m);
+        g.b[e][0] = dot(g.yv[i], m) * sgn(dot(m, dk));
+        cross(n[k], u, m);
+        g.b[e][1] = dot(g.yv[i], m) * sgn(dot(m, dl));
+    }
+}
+
+inline bool cellInK(const CellGeometry& g) { return g.pc <= 0.0; }
+
+inline bool facetCandidate(const CellGeometry& g, int l) { return g.h[l] >= 0.0 && g.pc - g.h[l] * g.h[l] <= 0.0; }
+
+} // namespace
+
+struct PowerDiagram::Impl
+{
+    Rt rt;
+    std::size_t n = 0;
+    std::vector<Vertex_handle> vertexOfSeq;
+    std::vector<double> radius; // by seq
+    std::vector<std::uint8_t> hull; // by seq: unbounded power cell
+    std::vector<std::int32_t> hidden;
+
+    EdgeTable edges;
+    std::vector<std::int32_t> slotContact; // slot -> contact index or -1
+    bool haveContacts = false, haveVolumes = false, haveFilms = false;
+    std::vector<BubblePair> contacts, weak;
+    std::vector<double> volumes, films;
+
+    void clearResults()
+    {
+        haveContacts = haveVolumes = haveFilms = false;
+        contacts.clear();
+        weak.clear();
+        volumes.clear();
+        films.clear();
+        slotContact.clear();
+    }
+
+    template <bool Contacts, bool Volumes, bool Films>
+    void sweep3();
+    template <bool Contacts, bool Volumes, bool Films>
+    void sweepLow();
+    void markTriangles3();
+    void emitContacts();
+    void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);
+
+    template <bool Contacts, bool Volumes, bool Films>
+    void run()
+    {
+        if (Contacts) edges.reset(vertexOfSeq.size());
+        if (rt.dimension() == 3)
+            sweep3<Contacts, Volumes, Films>();
+        else
+            sweepLow<Contacts, Volumes, Films>();
+    }
+};
+
+// One pass over the finite cells (dimension 3).
+template <bool Contacts, bool Volumes, bool Films>
+void PowerDiagram::Impl::sweep3()
+{
+    const std::size_t nv = vertexOfSeq.size();
+    std::vector<double> acc;
+    std::vector<std::int32_t> negA;
+    if (Volumes)
+    {
+        acc.assign(nv, 0.0);
+        negA.assign(nv, 0);
+    }
+    if (Films) films.assign(contacts.size(), 0.0);
+
+    CellGeometry g;
+    for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+    {
+        loadCell(c, radius, g);
+        const bool K = cellInK(g);
+        if (Contacts)
+        {
+            std::uint8_t info = K ? 1 : 0;
+            for (int l = 0; l < 4; ++l)
+                if (facetCandidate(g, l)) info |= std::uint8_t(2u << l);
+            c->info() = info;
+            for (int e = 0; e < 6; ++e)
+            {
+                const std::int64_t s = edges.slot(g.seq[kEdge[e][0]], g.seq[kEdge[e][1]]);
+                std::uint8_t fl = K ? EdgeTable::inCell : 0;
+                if (g.b[e][0] < 0.0 || g.b[e][1] < 0.0) fl |= EdgeTable::attached;
+                edges.flags(s) |= fl;
+            }
+        }
+        bool hullFacet[4] = {false, false, false, false};
+        if (Volumes || Films)
+            for (int l = 0; l < 4; ++l) hullFacet[l] = rt.is_infinite(c->neighbor(l));
+
+        if (Volumes)
+        {
+            for (int e = 0; e < 6; ++e)
+            {
+                const int vi[2] = {kEdge[e][0], kEdge[e][1]};
+                const double hh[2] = {g.h[kEdge[e][3]], g.h[kEdge[e][2]]};
+                for (int side = 0; side < 2; ++side)
+                {
+                    const int v = vi[side];
+                    const std::int32_t s = g.seq[v];
+                    const double a = g.a[e][side];
+                    const double r = g.r[v];
+                    double sum = 0.0;
+                    if (a <= 0.0) ++negA[s];
+                    if (!hull[s])
+                    {
+                        if (K)
+                            sum = a * (g.b[e][0] * hh[0] + g.b[e][1] * hh[1]) / 6.0;
+                        else
+                            for (int f = 0; f < 2; ++f)
+                                sum += sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]) *
+                                       orthoscheme<Part::Full>(std::abs(a), std::abs(g.b[e][f]),
+                                                               legOrInf(hh[f], r), r);
+                    }
+                    else
+                    {
+                        for (int f = 0; f < 2; ++f)
+                        {
+                            sum += sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]) *
+                                   orthoscheme<Part::Plane>(std::abs(a), std::abs(g.b[e][f]),
+                                                            legOrInf(hh[f], r), r);
+                            // The ray of a hull facet: the piece out to infinity.
+                            const int facet = kEdge[e][f == 0 ? 3 : 2];
+                            if (hullFacet[facet])
+                                sum += sgn(a) * sgn(g.b[e][f]) *
+                                       orthoscheme<Part::Plane>(std::abs(a), std::abs(g.b[e][f]), inf, r);
+                        }
+                    }
+                    acc[s] += sum;
+                }
+            }
+        }
+        if (Films)
+        {
+            for (int e = 0; e < 6; ++e)
+            {
+                const std::int32_t si = g.seq[kEdge[e][0]], sj = g.seq[kEdge[e][1]];
+                const std::int64_t slot = edges.slot(si, sj);
+                const std::int32_t ci = slotContact[slot];
+                if (ci < 0) continue;
+                const double a = std::abs(g.a[e][0]);
+                const double r = g.r[kEdge[e][0]];
+                const double hh[2] = {g.h[kEdge[e][3]], g.h[kEdge[e][2]]};
+                double sum = 0.0;
+                for (int f = 0; f < 2; ++f)
+                {
+                    sum += sgn(g.b[e][f]) * sgn(hh[f]) *
+                           orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), legOrInf(hh[f], r), r);
+                    const int facet = kEdge[e][f == 0 ? 3 : 2];
+                    if (hullFacet[facet])
+                        sum += sgn(g.b[e][f]) * orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), inf, r);
+                }
+                films[ci] += sum;
+            }
+        }
+    }
+    if (Contacts)
+    {
+        markTriangles3();
+        emitContacts();
+    }
+    if (Volumes) finishVolumes(acc, negA);
+}
+
+// Triangles of the complex that are not faces of a cell of the complex:
+// unattached from both sides with their orthocentre inside the balls.
+void PowerDiagram::Impl::markTriangles3()
+{
+    for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+    {
+        const std::uint8_t info = c->info();
+        if (info & 1) continue; // its edges are marked already
+        for (int l = 0; l < 4; ++l)
+        {
+            if (!(info & (2u << l))) continue;
+            const Cell_handle nb = c->neighbor(l);
+            if (!rt.is_infinite(nb))
+            {
+                const std::uint8_t ninfo = nb->info();
+                if (ninfo & 1) continue;
+                if (&*nb < &*c) continue; // the neighbour handles it
+                if (!(ninfo & (2u << nb->index(c)))) continue;
+            }
+            const std::int32_t s[3] = {c->vertex((l + 1) & 3)->info().seq, c->vertex((l + 2) & 3)->info().seq,
+                                       c->vertex((l + 3) & 3)->info().seq};
+            edges.flags(edges.slot(s[0], s[1])) |= EdgeTable::inTriangle;
+            edges.flags(edges.slot(s[1], s[2])) |= EdgeTable::inTriangle;
+            edges.flags(edges.slot(s[0], s[2])) |= EdgeTable::inTriangle;
+        }
+    }
+}
+
+void PowerDiagram::Impl::emitContacts()
+{
+    contacts.clear();
+    weak.clear();
+    slotContact.assign(edges.numSlots(), -1);
+    edges.forEach([&](std::int32_t s, std::int32_t t, std::int64_t slot) {
+        const std::uint8_t fl = edges.flags(slot);
+        bool inK = (fl & (EdgeTable::inCell | EdgeTable::inTriangle)) != 0;
+        if (!inK && !(fl & EdgeTable::attached))
+        {
+            // Unattached edge: in the complex iff the lens is not empty.
+            const Weighted_point& p = vertexOfSeq[s]->point();
+            const Weighted_point& q = vertexOfSeq[t]->point();
+            const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
+            const double L2 = dx * dx + dy * dy + dz * dz;
+            const double a = (L2 + p.weight() - q.weight()) / (2.0 * std::sqrt(L2));
+            inK = a * a < p.weight();
+        }
+        const std::int32_t i = vertexOfSeq[s]->info().id, j = vertexOfSeq[t]->info().id;
+        const BubblePair pr{std::min(i, j), std::max(i, j)};
+        if (inK)
+        {
+            slotContact[slot] = std::int32_t(contacts.size());
+            contacts.push_back(pr);
+        }
+        else
+            weak.push_back(pr);
+    });
+    haveContacts = true;
+}
+
+void PowerDiagram::Impl::finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA)
+{
+    volumes.assign(n, 0.0);
+    for (std::size_t s = 0; s < vertexOfSeq.size(); ++s)
+    {
+        const double r = radius[s];
+        double v = acc[s];
+        // Unbounded cells sum the plane parts only; the sphere part is the
+        // whole sphere if x_i lies in its own power cell.
+        if (hull[s] && negA[s] == 0) v += 4.0 / 3.0 * pi * r * r * r;
+        volumes[vertexOfSeq[s]->info().id] = std::max(v, 0.0);
+    }
+    haveVolumes = true;
+}
+
+// Dimensions 0, 1 and 2: every power cell is unbounded (a prism over the 2D
+// diagram, or a slab), so every vertex sums plane parts; pieces are extruded
+// to +-infinity (factor 2 in dimension 2, 4 in dimension 1).
+template <bool Contacts, bool Volumes, bool Films>
+void PowerDiagram::Impl::sweepLow()
+{
+    const std::size_t nv = vertexOfSeq.size();
+    std::vector<double> acc(nv, 0.0);
+    std::vector<std::int32_t> negA(nv, 0);
+    if (Films) films.assign(contacts.size(), 0.0);
+    const int dim = rt.dimension();
+
+    auto pointOf = [&](Vertex_handle v, double* P) {
+        P[0] = v->point().x();
+        P[1] = v->point().y();
+        P[2] = v->point().z();
+    };
+    auto planePos = [&](const double* Pi, double wi, const double* Pj, double wj, double& L) {
+        double d[3] = {Pj[0] - Pi[0], Pj[1] - Pi[1], Pj[2] - Pi[2]};
+        const double L2 = dot(d, d);
+        L = std::sqrt(L2);
+        return (L2 + wi - wj) / (2.0 * L);
+    };
+
+    if (dim == 1)
+    {
+        for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e)
+        {
+            const Vertex_handle vi = e->first->vertex(e->second), vj = e->first->vertex(e->third);
+            double Pi[3], Pj[3], L;
+            pointOf(vi, Pi);
+            pointOf(vj, Pj);
+            const std::int32_t si = vi->info().seq, sj = vj->info().seq;
+            const double ai = planePos(Pi, vi->point().weight(), Pj, vj->point().weight(), L);
+            const double a[2] = {ai, L - ai};
+            const std::int32_t s[2] = {si, sj};
+            if (Contacts)
+            {
+                const std::int64_t slot = edges.slot(si, sj);
+                if (ai * ai < radius[si] * radius[si]) edges.flags(slot) |= EdgeTable::inCell;
+                else edges.flags(slot) |= EdgeTable::attached;
+            }
+            if (Volumes)
+                for (int k = 0; k < 2; ++k)
+                {
+                    if (a[k] <= 0.0) ++negA[s[k]];
+                    acc[s[k]] += 4.0 * sgn(a[k]) * orthoscheme<Part::Plane>(std::abs(a[k]), inf, inf, radius[s[k]]);
+                }
+            if (Films)
+            {
+                const std::int32_t ci = slotContact[edges.slot(si, sj)];
+                if (ci >= 0) films[ci] += 4.0 * orthoscheme<Part::Film>(std::abs(ai), inf, inf, radius[si]);
+            }
+        }
+    }
+    else if (dim == 2)
+    {
+        for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f)
+        {
+            const Cell_handle c = f->first;
+            double P[3][3], w[3];
+            std::int32_t s[3];
+            for (int k = 0; k < 3; ++k)
+            {
+                pointOf(c->vertex(k), P[k]);
+                w[k] = c->vertex(k)->point().weight();
+                s[k] = c->vertex(k)->info().seq;
+            }
+            // Orthocentre in the plane, relative to vertex 0.
+            double d1[3], d2[3];
+            for (int k = 0; k < 3; ++k)
+            {
+                d1[k] = P[1][k] - P[0][k];
+                d2[k] = P[2][k] - P[0][k];
+            }
+            const double g11 = dot(d1, d1), g12 = dot(d1, d2), g22 = dot(d2, d2);
+            const double q1 = 0.5 * (g11 - w[1] + w[0]), q2 = 0.5 * (g22 - w[2] + w[0]);
+            const double G = g11 * g22 - g12 * g12;
+            const double al = (q1 * g22 - q2 * g12) / G, be = (q2 * g11 - q1 * g12) / G;
+            double y[3];
+            for (int k = 0; k < 3; ++k) y[k] = al * d1[k] + be * d2[k];
+            const bool K = dot(y, y) - w[0] <= 0.0;
+
+            for (int k = 0; k < 3; ++k) // edge opposite k
+            {
+                const int i = (k + 1) % 3, j = (k + 2) % 3;
+                double L;
+                const double ai = planePos(P[i], w[i], P[j], w[j], L);
+                double u[3], dk[3], yi[3];
+                for (int c3 = 0; c3 < 3; ++c3)
+                {
+                    u[c3] = (P[j][c3] - P[i][c3]) / L;
+                    dk[c3] = P[k][c3] - P[i][c3];
+                    yi[c3] = y[c3] - (P[i][c3] - P[0][c3]);
+                }
+                const double t = dot(dk, u);
+                double m[3];
+                for (int c3 = 0; c3 < 3; ++c3) m[c3] = dk[c3] - t * u[c3];
+                const double mlen = std::sqrt(dot(m, m));
+                const double b = dot(yi, m) / mlen;
+                const bool hullEdge = rt.is_infinite(c->neighbor(k));
+                if (Contacts)
+                {
+                    std::uint8_t fl = K ? EdgeTable::inCell : 0;
+                    if (b < 0.0) fl |= EdgeTable::attached;
+                    edges.flags(edges.slot(s[i], s[j])) |= fl;
+                }
+                const double a[2] = {ai, L - ai};
+                const int vv[2] = {i, j};
+                if (Volumes)
+                    for (int side = 0; side < 2; ++side)
+                    {
+                        const std::int32_t sv = s[vv[side]];
+                        const double r = radius[sv];
+                        double sum = 2.0 * sgn(a[side]) * sgn(b) *
+                                     orthoscheme<Part::Plane>(std::abs(a[side]), legOrInf(b, r), inf, r);
+                        if (hullEdge)
+                            sum += 2.0 * sgn(a[side]) * orthoscheme<Part::Plane>(std::abs(a[side]), inf, inf, r);
+                        acc[sv] += sum;
+                    }
+                if (Films)
+                {
+                    const std::int32_t ci = slotContact[edges.slot(s[i], s[j])];
+                    if (ci >= 0)
+                    {
+                        const double r = radius[s[i]];
+                        films[ci] += 2.0 * sgn(b) * orthoscheme<Part::Film>(std::abs(ai), legOrInf(b, r), inf, r);
+                        if (hullEdge) films[ci] += 2.0 * orthoscheme<Part::Film>(std::abs(ai), inf, inf, r);
+                    }
+                }
+            }
+        }
+        if (Volumes)
+        {
+            // x_i in its own cell: count each edge once, through the finite edges.
+            for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e)
+            {
+                const Vertex_handle vi = e->first->vertex(e->second), vj = e->first->vertex(e->third);
+                double Pi[3], Pj[3], L;
+                pointOf(vi, Pi);
+                pointOf(vj, Pj);
+                const double ai = planePos(Pi, vi->point().weight(), Pj, vj->point().weight(), L);
+                if (ai <= 0.0) ++negA[vi->info().seq];
+                if (L - ai <= 0.0) ++negA[vj->info().seq];
+            }
+        }
+    }
+    if (Contacts) emitContacts();
+    if (Volumes)
+    {
+        // Dimension 0 (a single vertex): no pieces, the whole ball.
+        finishVolumes(acc, negA);
+    }
+}
+
+PowerDiagram::PowerDiagram() : impl_(new Impl) {}
+PowerDiagram::~PowerDiagram() = default;
+PowerDiagram::PowerDiagram(PowerDiagram&&) noexcept = default;
+PowerDiagram& PowerDiagram::operator=(PowerDiagram&&) noexcept = default;
+
+void PowerDiagram::build(std::size_t n, const double* x, const double* y, const double* z, const double* r)
+{
+    if (n > std::size_t(INT32_MAX)) throw std::invalid_argument("froth::PowerDiagram: too many bubbles");
+    std::vector<std::pair<Weighted_point, cgal::VertexInfo>> pts;
+    pts.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]) || !std::isfinite(r[i]) ||
+            r[i] < 0.0)
+            throw std::invalid_argument("froth::PowerDiagram: bubble " + std::to_string(i) +
+                                        " has a non-finite centre or an invalid radius");
+        pts.emplace_back(Weighted_point(cgal::Point(x[i], y[i], z[i]), r[i] * r[i]),
+                         cgal::VertexInfo{std::int32_t(i), -1});
+    }
+    Impl& m = *impl_;
+    m.clearResults();
+    m.rt.clear();
+    m.n = n;
+    m.rt.insert(pts.begin(), pts.end());
+    std::vector<std::pair<Weighted_point, cgal::VertexInfo>>().swap(pts);
+
+    const std::size_t nv = m.rt.number_of_vertices();
+    m.vertexOfSeq.resize(nv);
+    m.radius.resize(nv);
+    m.hull.assign(nv, m.rt.dimension() < 3 ? 1 : 0);
+    std::vector<std::uint8_t> present(n, 0);
+    std::int32_t s = 0;
+    for (auto v = m.rt.finite_vertices_begin(); v != m.rt.finite_vertices_end(); ++v, ++s)
+    {
+        v->info().seq = s;
+        m.vertexOfSeq[s] = v;
+        m.radius[s] = std::sqrt(v->point().weight());
+        present[v->info().id] = 1;
+    }
+    if (m.rt.dimension() == 3)
+    {
+        std::vector<Vertex_handle> onHull;
+        m.rt.adjacent_vertices(m.rt.infinite_vertex(), std::back_inserter(onHull));
+        for (Vertex_handle v : onHull) m.hull[v->info().seq] = 1;
+    }
+    m.hidden.clear();
+    for (std::size_t i = 0; i < n; ++i)
+        if (!present[i]) m.hidden.push_back(std::int32_t(i));
+}
+
+void PowerDiagram::build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
+{
+    if (centres.size() != radii.size())
+        throw std::invalid_argument("froth::PowerDiagram: centres and radii differ in size");
+    const std::size_t n = centres.size();
+    std::vector<double> x(n), y(n), z(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        x[i] = centres[i].x();
+        y[i] = centres[i].y();
+        z[i] = centres[i].z();
+    }
+    build(n, x.data(), y.data(), z.data(), radii.data());
+}
+
+void PowerDiagram::computeContacts() { impl_->run<true, false, false>(); }
+void PowerDiagram::computeVolumes() { impl_->run<false, true, false>(); }
+void PowerDiagram::computeContactsAndVolumes() { impl_->run<true, true, false>(); }
+void PowerDiagram::computeFilmAreas()
+{
+    if (!impl_->haveContacts) computeContacts();
+    impl_->run<false, false, true>();
+    impl_->haveFilms = true;
+}
+
+std::size_t PowerDiagram::numBubbles() const { return impl_->n; }
+int PowerDiagram::dimension() const { return impl_->rt.dimension(); }
+const std::vector<std::int32_t>& PowerDiagram::hidden() const { return impl_->hidden; }
+const std::vector<BubblePair>& PowerDiagram::contacts() const { return impl_->contacts; }
+const std::vector<BubblePair>& PowerDiagram::weakNeighbours() const { return impl_->weak; }
+const std::vector<double>& PowerDiagram::volumes() const { return impl_->volumes; }
+const std::vector<double>& PowerDiagram::filmAreas() const { return impl_->films; }
+
+FilmPolygons PowerDiagram::filmPolygons(double) const
+{
+    throw std::logic_error("froth::PowerDiagram::filmPolygons: not implemented yet");
+}
+
+} // namespace froth

@@ -1,0 +1,13 @@
+# Unit and verification tests of the foam core.  Heavier variants run when
+# FROTH_HEAVY_TESTS=1 is set in the environment.
+include(GoogleTest)
+
+function(froth_core_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE frothCore GTest::gtest_main ${ARGN})
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+froth_core_test(testBallGeometry)
+froth_core_test(testPowerDiagram)
+froth_core_test(testRandomFoam CGAL::CGAL)
