@@ -1,0 +1,286 @@
+/*---------------------------------------------------------------------------*\
+    froth: bubbles entrained where the VOF interface is broken or strained.
+\*---------------------------------------------------------------------------*/
+
+#include "entrainment.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fvcGrad.H"
+#include "coupledFvPatch.H"
+
+namespace Foam
+{
+namespace bubbleInjectors
+{
+    defineTypeNameAndDebug(entrainment, 0);
+    addToRunTimeSelectionTable(bubbleInjector, entrainment, dictionary);
+}
+}
+
+
+Foam::Tuple2<Foam::scalar, Foam::scalar>
+Foam::bubbleInjectors::entrainment::readRange(const word& keyword) const
+{
+    const Tuple2<scalar, scalar> r(dict_.get<Tuple2<scalar, scalar>>(keyword));
+    if (!(r.first() < r.second()))
+    {
+        badEntry
+        (
+            keyword,
+            "expected (min max) with min < max, got ("
+          + Foam::name(r.first()) + " " + Foam::name(r.second()) + ")"
+        );
+    }
+    return r;
+}
+
+
+Foam::scalar Foam::bubbleInjectors::entrainment::clampPotential
+(
+    const scalar I,
+    const Tuple2<scalar, scalar>& r
+)
+{
+    return (min(I, r.second()) - min(I, r.first()))/(r.second() - r.first());
+}
+
+
+Foam::bubbleInjectors::entrainment::entrainment
+(
+    const word& name,
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const label seed
+)
+:
+    bubbleInjector(name, mesh, dict, seed),
+    trappedAir_(readRange("trappedAir")),
+    waveCrest_(readRange("waveCrest")),
+    kineticEnergy_(readRange("kineticEnergy")),
+    trappedAirRate_(dict.get<scalar>("trappedAirRate")),
+    waveCrestRate_(dict.get<scalar>("waveCrestRate")),
+    alphaRange_
+    (
+        dict.getOrDefault<Tuple2<scalar, scalar>>
+        (
+            "alphaRange",
+            Tuple2<scalar, scalar>(0.05, 0.95)
+        )
+    ),
+    maxPerStep_(dict.getOrDefault<label>("maxPerStep", 100000)),
+    nSteps_(0)
+{
+    if (trappedAirRate_ < 0)
+    {
+        badEntry("trappedAirRate", "must be >= 0");
+    }
+    if (waveCrestRate_ < 0)
+    {
+        badEntry("waveCrestRate", "must be >= 0");
+    }
+    if (!(alphaRange_.first() < alphaRange_.second()))
+    {
+        badEntry("alphaRange", "expected (min max) with min < max");
+    }
+    if (maxPerStep_ < 0)
+    {
+        badEntry("maxPerStep", "must be >= 0");
+    }
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::bubbleInjectors::entrainment::emissionRate
+(
+    const volScalarField& alpha,
+    const volVectorField& U
+) const
+{
+    const label nCells = mesh_.nCells();
+    const volVectorField gradAlpha(fvc::grad(alpha));
+    vectorField n(nCells, Zero);
+    forAll(n, i)
+    {
+        const scalar m = mag(gradAlpha[i]);
+        if (m > VSMALL)
+        {
+            n[i] = -gradAlpha[i]/m;
+        }
+    }
+
+    scalarField vDiff(nCells, 0);
+    scalarField kappa(nCells, 0);
+
+    // Contribution of neighbour j (value Uj, normal nj, centre xj) to i.
+    auto addPair = [&]
+    (
+        const label i,
+        const vector& Ui, const vector& xi,
+        const vector& Uj, const vector& nj, const vector& xj
+    )
+    {
+        const vector uij = Ui - Uj;
+        const vector xij = xi - xj;
+        const scalar mu = mag(uij), mx = mag(xij);
+        if (mu > VSMALL && mx > VSMALL)
+        {
+            vDiff[i] += mu*(1 - ((uij/mu) & (xij/mx)));
+        }
+        if (mx > VSMALL && ((xj - xi) & n[i]) < 0)
+        {
+            kappa[i] += 1 - (n[i] & nj);
+        }
+    };
+
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const vectorField& C = mesh_.C();
+    forAll(nei, facei)
+    {
+        const label o = own[facei], e = nei[facei];
+        addPair(o, U[o], C[o], U[e], n[e], C[e]);
+        addPair(e, U[e], C[e], U[o], n[o], C[o]);
+    }
+    // Neighbours across processor (and cyclic) boundaries.
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        if (!fp.coupled())
+        {
+            continue;
+        }
+        const vectorField Un(U.boundaryField()[patchi].patchNeighbourField());
+        const vectorField gn
+        (
+            gradAlpha.boundaryField()[patchi].patchNeighbourField()
+        );
+        const vectorField Cn(fp.Cn() + fp.delta());
+        const labelUList& fc = fp.faceCells();
+        forAll(fc, k)
+        {
+            const scalar m = mag(gn[k]);
+            const vector nn = (m > VSMALL) ? vector(-gn[k]/m) : vector(Zero);
+            addPair(fc[k], U[fc[k]], C[fc[k]], Un[k], nn, Cn[k]);
+        }
+    }
+
+    tmp<scalarField> trate(new scalarField(nCells, 0));
+    scalarField& rate = trate.ref();
+    forAll(rate, i)
+    {
+        if (alpha[i] < alphaRange_.first() || alpha[i] > alphaRange_.second())
+        {
+            continue;
+        }
+        const scalar magU = mag(U[i]);
+        const bool alongNormal =
+            magU > VSMALL && ((U[i]/magU) & n[i]) >= 0.6;
+        const scalar Ek = 0.5*sqr(magU);
+        rate[i] =
+            clampPotential(Ek, kineticEnergy_)
+           *(
+                trappedAirRate_*clampPotential(vDiff[i], trappedAir_)
+              + (alongNormal ? waveCrestRate_*clampPotential(kappa[i], waveCrest_) : 0)
+            )
+           *mesh_.V()[i];
+    }
+    return trate;
+}
+
+
+void Foam::bubbleInjectors::entrainment::inject
+(
+    const scalar t0In,
+    const scalar t1In,
+    const volScalarField* alpha,
+    const volVectorField* U,
+    DynamicList<newBubble>& bubbles
+)
+{
+    scalar t0 = t0In, t1 = t1In;
+    if (!activeInterval(t0, t1))
+    {
+        return;
+    }
+    if (!alpha || !U)
+    {
+        badEntry("type", "entrainment needs the alpha and U fields");
+    }
+    ++nSteps_;
+
+    const scalarField rate(emissionRate(*alpha, *U));
+    const vectorField& C = mesh_.C();
+    DynamicList<newBubble> local;
+    forAll(rate, i)
+    {
+        if (rate[i] <= 0)
+        {
+            continue;
+        }
+        // Key by the cell centre's bits: the same cell in any decomposition.
+        const int64_t key =
+            int64_t(std::hash<double>()(C[i].x()))
+          ^ (int64_t(std::hash<double>()(C[i].y())) << 1)
+          ^ (int64_t(std::hash<double>()(C[i].z())) << 2);
+        reseed(key, nSteps_);
+        const scalar expected = rate[i]*(t1 - t0);
+        label count = label(std::floor(expected));
+        if (rnd_.sample01<scalar>() < expected - count)
+        {
+            ++count;
+        }
+        const boundBox cellBox(mesh_.points(), mesh_.cellPoints()[i], false);
+        for (label k = 0; k < count; ++k)
+        {
+            newBubble b;
+            b.d = sampleDiameter();
+            b.x = C[i] + 0.5*cmptMultiply
+            (
+                2*rnd_.sample01<vector>() - vector::one,
+                0.5*cellBox.span()
+            );
+            b.U = (*U)[i];
+            local.append(b);
+        }
+    }
+
+    // Gather, order by position (decomposition-independent), cap.
+    List<List<newBubble>> procBubbles(Pstream::nProcs());
+    procBubbles[Pstream::myProcNo()] = local;
+    Pstream::gatherList(procBubbles);
+    Pstream::scatterList(procBubbles);
+    List<newBubble> all;
+    for (const List<newBubble>& pb : procBubbles)
+    {
+        all.append(pb);
+    }
+    std::stable_sort
+    (
+        all.begin(), all.end(),
+        [](const newBubble& a, const newBubble& b)
+        {
+            if (a.x.x() != b.x.x()) return a.x.x() < b.x.x();
+            if (a.x.y() != b.x.y()) return a.x.y() < b.x.y();
+            return a.x.z() < b.x.z();
+        }
+    );
+    const label n = min(all.size(), maxPerStep_);
+    for (label k = 0; k < n; ++k)
+    {
+        bubbles.append(all[k]);
+    }
+}
+
+
+void Foam::bubbleInjectors::entrainment::writeState(dictionary& state) const
+{
+    state.set("nSteps", nSteps_);
+}
+
+
+void Foam::bubbleInjectors::entrainment::readState(const dictionary& state)
+{
+    nSteps_ = state.getOrDefault<label>("nSteps", nSteps_);
+}
+
+
+// ************************************************************************* //
