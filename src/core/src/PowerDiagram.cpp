@@ -211,6 +211,7 @@ struct PowerDiagram::Impl
     template <bool Contacts, bool Volumes, bool Films>
     void sweepLow();
     void markTriangles3();
+    void hullWedges(std::vector<double>* acc);
     void emitContacts();
     void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);
 
@@ -333,7 +334,75 @@ void PowerDiagram::Impl::sweep3()
         markTriangles3();
         emitContacts();
     }
+    if (Volumes || Films) hullWedges(Volumes ? &acc : nullptr);
     if (Volumes) finishVolumes(acc, negA);
+}
+
+// An unbounded power face (dual of a hull edge e) is not covered by the
+// pieces over its edges: from c_e, its recession wedge between the two rays
+// (outward normals of the two hull facets at e) is left.  Its cone meets the
+// ball in a sector-shaped piece of angle psi = exterior dihedral angle.
+void PowerDiagram::Impl::hullWedges(std::vector<double>* acc)
+{
+    std::vector<Cell_handle> outside;
+    rt.incident_cells(rt.infinite_vertex(), std::back_inserter(outside));
+    auto outwardNormal = [&](Cell_handle ci, double* n) {
+        const int li = ci->index(rt.infinite_vertex());
+        const Cell_handle fc = ci->neighbor(li);
+        const Weighted_point& p4 = fc->vertex(fc->index(ci))->point();
+        const Weighted_point& p0 = ci->vertex((li + 1) & 3)->point();
+        const Weighted_point& p1 = ci->vertex((li + 2) & 3)->point();
+        const Weighted_point& p2 = ci->vertex((li + 3) & 3)->point();
+        const double e1[3] = {p1.x() - p0.x(), p1.y() - p0.y(), p1.z() - p0.z()};
+        const double e2[3] = {p2.x() - p0.x(), p2.y() - p0.y(), p2.z() - p0.z()};
+        const double e4[3] = {p4.x() - p0.x(), p4.y() - p0.y(), p4.z() - p0.z()};
+        cross(e1, e2, n);
+        double len = std::sqrt(dot(n, n));
+        if (dot(n, e4) > 0.0) len = -len;
+        for (int k = 0; k < 3; ++k) n[k] /= len;
+    };
+    for (Cell_handle ci : outside)
+    {
+        const int li = ci->index(rt.infinite_vertex());
+        double n1[3];
+        outwardNormal(ci, n1);
+        for (int o = 0; o < 4; ++o)
+        {
+            if (o == li) continue;
+            const Cell_handle nb = ci->neighbor(o); // shares the hull edge opposite o
+            if (&*nb < &*ci) continue;
+            double n2[3], c12[3];
+            outwardNormal(nb, n2);
+            cross(n1, n2, c12);
+            const double psi = std::atan2(std::sqrt(dot(c12, c12)), dot(n1, n2));
+            int v[2], k = 0;
+            for (int q = 0; q < 4; ++q)
+                if (q != li && q != o) v[k++] = q;
+            const Vertex_handle vi = ci->vertex(v[0]), vj = ci->vertex(v[1]);
+            const Weighted_point &pi_ = vi->point(), &pj = vj->point();
+            const double d[3] = {pj.x() - pi_.x(), pj.y() - pi_.y(), pj.z() - pi_.z()};
+            const double L2 = dot(d, d), L = std::sqrt(L2);
+            const double ai = (L2 + pi_.weight() - pj.weight()) / (2.0 * L);
+            const double rho2 = pi_.weight() - ai * ai;
+            if (rho2 <= 0.0) continue; // the ball does not reach the face plane
+            if (acc)
+            {
+                const Vertex_handle vv[2] = {vi, vj};
+                const double a[2] = {ai, L - ai};
+                for (int side = 0; side < 2; ++side)
+                {
+                    const double r = radius[vv[side]->info().seq];
+                    const double aa = std::abs(a[side]);
+                    (*acc)[vv[side]->info().seq] += sgn(a[side]) * psi / 3.0 * (aa * rho2 / 2.0 - r * r * (r - aa));
+                }
+            }
+            if (!films.empty())
+            {
+                const std::int32_t c = slotContact[edges.slot(vi->info().seq, vj->info().seq)];
+                if (c >= 0) films[c] += 0.5 * rho2 * psi;
+            }
+        }
+    }
 }
 
 // Triangles of the complex that are not faces of a cell of the complex:
