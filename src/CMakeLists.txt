@@ -17,6 +17,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(dynamics)
 add_subdirectory(apps)
 
 enable_testing()

@@ -1,0 +1,28 @@
+# frothDynamics: the OpenFOAM-free foam dynamics (method.md §1, §4–§7) on top
+# of the geometry core.
+add_library(frothDynamics STATIC
+  src/AnalyticFields.cpp
+  src/Bubbles.cpp
+  src/Bursting.cpp
+  src/Classification.cpp
+  src/Foam.cpp
+  src/LinearSystem.cpp
+  src/Parameters.cpp
+  src/PowerDiagramGeometry.cpp
+  src/StepBenchmark.cpp
+  src/Topology.cpp
+  src/VolumeCorrection.cpp
+  src/forces/Buoyancy.cpp
+  src/forces/Damping.cpp
+  src/forces/Drag.cpp
+  src/forces/ForceModels.cpp
+  src/forces/Gravity.cpp
+  src/forces/LiquidAdhesion.cpp
+  src/forces/SolidAdhesion.cpp
+  src/forces/SolidAttraction.cpp
+  src/forces/StrongInteraction.cpp
+  src/forces/WeakInteraction.cpp
+)
+target_include_directories(frothDynamics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(frothDynamics PUBLIC frothCore Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_compile_options(frothDynamics PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

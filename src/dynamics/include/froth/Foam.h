@@ -1,0 +1,134 @@
+// froth dynamics — the foam: state, injection, removal, and the step of
+// method.md §5–§7 (geometry, classification, forces, implicit solve, walls,
+// volume correction, bursting and coalescing) with adaptive sub-stepping.
+//
+// Typical driver (the function object):
+//     froth::Foam foam(froth::Parameters::preset("beer"));
+//     auto ids = foam.inject(x, v, r, &cells);
+//     FieldNeeds need = foam.needs();   // which fields to build and sample
+//     StepStats s = foam.advance(&liquid, &solid, deltaT);  // sub-cycles
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "froth/Bubbles.h"
+#include "froth/Forces.h"
+#include "froth/LinearSystem.h"
+#include "froth/Parameters.h"
+#include "froth/Sampling.h"
+#include "froth/Topology.h"
+
+namespace froth {
+
+/// Cumulative bookkeeping: injected == alive + burst + merged + left + killed.
+struct Counters
+{
+    std::uint64_t injected = 0, burst = 0, merged = 0, left = 0, killed = 0;
+    std::uint64_t removed() const { return burst + merged + left + killed; }
+};
+
+/// Seconds per phase (summed over sub-steps).
+struct PhaseTimes
+{
+    double geometry = 0, sampling = 0, classification = 0, forces = 0, assembly = 0, solve = 0,
+           walls = 0, volume = 0, topology = 0, total = 0;
+    void add(const PhaseTimes& o);
+};
+
+struct StepStats
+{
+    Scalar time = 0;          ///< foam time after the call
+    Scalar dt = 0;            ///< time advanced
+    int substeps = 0, retries = 0;
+    Scalar minSubstep = 0, maxSubstep = 0;
+    std::size_t alive = 0, liquid = 0, surface = 0, air = 0;
+    std::size_t contacts = 0, weakNeighbours = 0, hidden = 0;
+    Counters total;           ///< cumulative
+    Counters delta;           ///< during this call
+    Scalar maxVolumeError = 0, meanVolumeError = 0; ///< worst over sub-steps, measured before correction
+    int pcgIterations = 0, pcgMaxIterations = 0;
+    bool pcgConverged = true; ///< every accepted sub-step converged
+    bool preconditionerFailed = false;
+    Scalar maxSpeed = 0, kineticEnergy = 0;
+    PhaseTimes seconds;
+};
+
+class Foam
+{
+public:
+    explicit Foam(const Parameters& p, std::unique_ptr<Geometry> geometry = makePowerDiagramGeometry());
+
+    const Parameters& parameters() const { return p_; }
+    /// Changes parameters between steps (validated).
+    void setParameters(const Parameters& p);
+    /// Which fields advance() will sample (FieldNeeds).
+    FieldNeeds needs() const;
+
+    /// Adds bubbles (radius > 0, finite centre and velocity; checked, nothing
+    /// added on error); V0 = 4/3 pi r^3.  hints may be null.  Returns the ids.
+    std::vector<BubbleId> inject(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
+                                 const std::vector<Scalar>& r, const std::vector<Hint>* hints = nullptr);
+    BubbleId inject(const Vec3& x, const Vec3& v, Scalar r, Hint hint = -1);
+    /// Removes bubbles by id (why: left or killed), counted; unknown ids are
+    /// ignored.  Returns how many were removed.
+    std::size_t remove(const std::vector<BubbleId>& ids, Removal why);
+
+    /// Advances by dt in sub-steps of at most maxStep, adapted (halved on a
+    /// failed solve or too large a displacement, grown again after).
+    StepStats advance(const LiquidField* liquid, const SolidField* solid, Scalar dt);
+    /// Advances the foam time to t (no-op if t <= time()).
+    StepStats advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t);
+
+    const Bubbles& bubbles() const { return b_; }
+    const Counters& counters() const { return counters_; }
+    const Topology& topology() const { return topo_; }
+    /// Surface weights and samples of the last sub-step (diagnostics).
+    const BubbleSamples& samples() const { return s_; }
+    Scalar time() const { return time_; }
+    std::uint64_t stepCount() const { return step_; }
+    /// Index of a bubble id, or -1.
+    std::ptrdiff_t indexOf(BubbleId id) const;
+    /// True if injected == alive + removed.
+    bool balanced() const { return counters_.injected == b_.size() + counters_.removed(); }
+
+    /// Everything a restart needs: bubbles (ids, ages, V0, velocities, ...),
+    /// counters, the step counter that keys the random numbers, next id, time.
+    struct State
+    {
+        Bubbles bubbles;
+        Counters counters;
+        std::uint64_t step = 0;
+        BubbleId nextId = 0;
+        Scalar time = 0;
+    };
+    State state() const;
+    void restore(const State& s);
+
+private:
+    void substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st);
+    void sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats& st);
+    void enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats& st);
+    void topologyChanges(Scalar h, StepStats& st);
+    void removeIndices(const std::vector<std::uint8_t>& keep);
+
+    Parameters p_;
+    std::unique_ptr<Geometry> geometry_;
+    Bubbles b_;
+    Topology topo_;
+    bool topoValid_ = false;
+    Adjacency adj_;
+    BubbleSamples s_;
+    std::vector<std::uint8_t> exposed_;
+    ForceAccumulator forces_;
+    LinearSystem system_;
+    Counters counters_;
+    std::uint64_t step_ = 0;
+    BubbleId nextId_ = 0;
+    Scalar time_ = 0;
+    Scalar hNext_ = 0, lastH_ = 0, lastAccepted_ = 0;
+    std::vector<Vec3> directions_;
+};
+
+} // namespace froth

@@ -1,0 +1,89 @@
+// froth dynamics — the forces of method.md §4, one model per source file
+// (src/forces/).  Each adds its force and, when treated implicitly, its
+// Jacobian blocks; a model is called only when the scene configures it.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "froth/Bubbles.h"
+#include "froth/Parameters.h"
+#include "froth/Topology.h"
+
+namespace froth {
+
+/// Fields sampled at the bubble centres and the per-bubble quantities that
+/// several forces share.  Without a liquid phi = +inf (all air), without a
+/// solid psi = +inf.
+struct BubbleSamples
+{
+    std::vector<Scalar> phi, psi;
+    std::vector<Vec3> gradPhi, gradPsi, u;
+    /// Submerged fraction of the ball (cap below phi = 0), in [0, 1]: fades
+    /// buoyancy, drag and added mass continuously across the surface.
+    std::vector<Scalar> submerged;
+    /// Surface weight in [0, 1]: W(phi/r) times the exposed part of the wet
+    /// sphere samples; > 0 exactly for surface bubbles.  Fades the surface
+    /// forces continuously across class changes.
+    std::vector<Scalar> surfaceWeight;
+    bool hasLiquid = false, hasVelocity = false, hasSolid = false;
+};
+
+/// Force and Jacobian accumulators.  Diagonal blocks per bubble; the
+/// off-diagonal blocks live on the contacts (same order as Topology::contacts):
+/// dfdxEdge[e] = ∂f_i/∂x_j (= ∂f_j/∂x_i), dfdvEdge[e] = ∂f_i/∂v_j as a
+/// multiple of I.
+struct ForceAccumulator
+{
+    std::vector<Vec3> f;
+    std::vector<Mat3> dfdx, dfdv;
+    std::vector<Mat3> dfdxEdge;
+    std::vector<Scalar> dfdvEdge;
+    void reset(std::size_t n, std::size_t contacts);
+};
+
+struct ForceInput
+{
+    const Bubbles& b;
+    const Topology& topo;
+    const BubbleSamples& s;
+    const Parameters& p;
+    const std::vector<Scalar>& volume; ///< gas volume used by body forces (V0)
+};
+
+/// Rest length l_ij (method.md §4.1).
+inline Scalar restLength(Scalar ri, Scalar rj, Scalar wetness)
+{
+    return std::sqrt(ri * ri + rj * rj + (3.0 * wetness - 1.0) * ri * rj);
+}
+
+/// Submerged volume fraction of a ball of radius r whose centre is at signed
+/// distance phi from a plane surface (negative: below).
+Scalar submergedFraction(Scalar phi, Scalar r);
+/// Window that fades surface forces to zero at |phi| = r: (1 - (phi/r)^2)^2.
+Scalar surfaceWindow(Scalar phi, Scalar r);
+
+// §4.1 strong interaction (implicit in x), §4.2 weak interaction (explicit).
+void addStrongInteraction(const ForceInput& in, ForceAccumulator& out);
+void addWeakInteraction(const ForceInput& in, ForceAccumulator& out);
+// §4.3 drag (implicit in v), §4.4 buoyancy, §4.5 liquid adhesion (implicit in x).
+void addDrag(const ForceInput& in, ForceAccumulator& out);
+void addBuoyancy(const ForceInput& in, ForceAccumulator& out);
+void addLiquidAdhesion(const ForceInput& in, ForceAccumulator& out);
+// §4.6 solid adhesion (implicit in x), §4.7 solid attraction (explicit).
+void addSolidAdhesion(const ForceInput& in, ForceAccumulator& out);
+void addSolidAttraction(const ForceInput& in, ForceAccumulator& out);
+// §4.8 gravity, damping (implicit in v).
+void addGravity(const ForceInput& in, ForceAccumulator& out);
+void addDamping(const ForceInput& in, ForceAccumulator& out);
+
+/// Gravitational and inertial mass (method.md §4 "Mass"): the weight is
+/// that of the gas plus, out of the liquid, the film liquid; the inertia adds
+/// C_m rho_l V for the submerged part.
+Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar submerged);
+Scalar inertialMass(const Parameters& p, Scalar V, Scalar submerged);
+
+/// Calls every configured force.
+void computeForces(const ForceInput& in, ForceAccumulator& out);
+
+} // namespace froth

@@ -1,0 +1,52 @@
+// froth dynamics — the Baraff–Witkin system of method.md §5,
+//     (M - h ∂f/∂v - h^2 ∂f/∂x) Δv = h (f_0 + h (∂f/∂x) v_0),
+// on a block sparsity pattern (3×3 blocks on the diagonal and on the
+// contacts) that is built from the contact list and filled in place, and its
+// PCG solve (Eigen) with a choice of preconditioner and a warm start.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "froth/Forces.h"
+
+namespace froth {
+
+typedef Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int> SparseMatrix;
+typedef Eigen::Matrix<Scalar, Eigen::Dynamic, 1> Vector;
+
+struct SolveReport
+{
+    int iterations = 0;
+    Scalar error = 0; ///< relative residual reached
+    bool converged = false;
+    bool preconditionerFailed = false; ///< IC broke down; block-Jacobi used
+};
+
+class LinearSystem
+{
+public:
+    /// Rebuilds the pattern if the contacts changed (same n and same pairs
+    /// keep it), then fills A and b in place.
+    void assemble(const Bubbles& b, const Topology& t, const ForceAccumulator& f,
+                  const std::vector<Scalar>& mass, Scalar h);
+    /// Solves A Δv = b, starting from guess (size 3n) when warm.
+    SolveReport solve(const Parameters& p, const Vector& guess, Vector& dv) const;
+
+    const SparseMatrix& matrix() const { return A_; }
+    const Vector& rhs() const { return b_; }
+    bool patternRebuilt() const { return rebuilt_; }
+
+private:
+    void buildPattern(std::size_t n, const Topology& t);
+    SparseMatrix A_;
+    Vector b_;
+    std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
+    std::vector<int> diagSlot_;                 // slot of block (i,i) in column block i
+    std::vector<int> edgeSlotIJ_, edgeSlotJI_;  // slot of row block j in column block i, and i in j
+    std::vector<int> colStart_, colDeg_;        // first value of column 3i, blocks per column
+    bool rebuilt_ = false;
+};
+
+} // namespace froth

@@ -1,0 +1,97 @@
+// froth dynamics — SI parameters (method.md §4–§7), defaults derived from
+// physical properties (doc/parameters.md), scene presets.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "froth/Types.h"
+
+namespace froth {
+
+/// The physical properties the defaults are derived from.
+struct PhysicalProperties
+{
+    Scalar sigma = 0.072;           ///< surface tension [N/m]
+    Scalar rhoLiquid = 998.0;       ///< [kg/m^3]
+    Scalar rhoGas = 1.2;            ///< [kg/m^3]
+    Scalar muGas = 1.8e-5;          ///< gas dynamic viscosity [Pa s]
+    Vec3 g = Vec3(0, 0, -9.81);     ///< gravity [m/s^2]
+    Scalar bubbleRadius = 1e-3;     ///< reference bubble radius [m]
+    Scalar liquidFraction = 0.05;   ///< liquid volume fraction of the foam
+    Scalar referenceStep = 0.01;    ///< step the paper's laws were tuned at [s]
+};
+
+enum class Preconditioner { jacobi, blockJacobi, incompleteCholesky };
+/// Bursting law (method.md §7).
+enum class BurstLaw { hazard, paper };
+
+struct Parameters
+{
+    // Physical constants used by the forces.
+    Scalar rhoLiquid = 998.0, rhoGas = 1.2;
+    Vec3 g = Vec3(0, 0, -9.81);
+
+    // §4 forces; a force with a zero coefficient is not evaluated.
+    Scalar wetness = 0.4;           ///< lambda, [0, 1]
+    Scalar stiffness = 0.45;        ///< k [N/m]
+    Scalar weakAttraction = 0;      ///< alpha [N]
+    Scalar dragCoefficient = 0.5;   ///< C_D [-]; c_drag = pi/2 C_D rho_l
+    bool buoyancy = true;
+    bool gravity = true;
+    Scalar liquidAdhesion = 0.45;   ///< sigma_lad [N/m]
+    Scalar solidAdhesion = 0;       ///< sigma_sad [N/m]
+    Scalar solidAttraction = 0;     ///< beta [N m]
+    Scalar solidAttractionRange = 5e-3; ///< beta acts where psi < range [m]
+    Scalar viscousDamping = 0;      ///< c_vis [kg/s]
+    Scalar laplacianDamping = 0;    ///< c_lap [kg/s]
+
+    // Mass.
+    Scalar addedMass = 0.5;         ///< C_m for submerged volume
+    Scalar filmMassFraction = 0.05; ///< film liquid per gas volume out of the liquid
+
+    // Walls: no centre crosses psi = 0 (needs a SolidField).
+    bool walls = true;
+
+    // §5 integration.
+    Scalar maxStep = 0.02;          ///< [s]
+    Scalar minStep = 1e-6;          ///< retries stop here [s]
+    Scalar maxDisplacement = 0.5;   ///< per step, in radii
+    Preconditioner preconditioner = Preconditioner::blockJacobi;
+    Scalar pcgTolerance = 1e-8;     ///< relative residual
+    int pcgMaxIterations = 1000;
+    bool warmStart = true;
+
+    // §6 volume correction.
+    Scalar volumeCorrection = 20.0; ///< gamma [1/s]; gamma h is clamped to 1
+    int volumePasses = 1;
+    Scalar solidVolumeFactor = 1.0; ///< paper: 2 (see doc/parameters.md)
+    /// Measure volumes after the move even without correction (statistics).
+    bool measureVolumes = true;
+    /// The next step's contacts come from the last volume pass (radii differ
+    /// by that pass's small correction) instead of a fresh build.
+    bool reuseTopology = true;
+
+    // §7 bursting and coalescing.
+    BurstLaw burstLaw = BurstLaw::hazard;
+    Scalar burstRate = 0;           ///< tau [1/(m s)]; 0: no bursting
+    Scalar burstReferenceStep = 0.01; ///< h at which hazard == paper [s]
+    bool coalesce = true;
+    std::uint64_t seed = 1;
+
+    int sphereSamples = 32;         ///< classification samples per sphere
+
+    /// Defaults from physics (doc/parameters.md).
+    static Parameters fromPhysics(const PhysicalProperties& p = PhysicalProperties());
+    /// "coke", "beer", "soap", "pouringWater".
+    static Parameters preset(const std::string& name);
+    static std::vector<std::string> presetNames();
+
+    /// Throws InvalidInput naming the first bad parameter.
+    void validate() const;
+
+    Scalar dragFactor() const; ///< c_drag = pi/2 C_D rho_l [kg/m^3]
+};
+
+} // namespace froth

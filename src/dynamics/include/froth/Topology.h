@@ -1,0 +1,48 @@
+// froth dynamics — what the dynamics needs from the geometry (method.md §2–§3),
+// and the geometry behind it.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "froth/Bubbles.h"
+
+namespace froth {
+
+/// Contacts (alpha-0 Delaunay edges), weak neighbours (the other Delaunay
+/// edges), per-bubble volumes vol(B_i ∩ P_i) and hidden bubbles.  Pairs hold
+/// indices into the Bubbles arrays, i < j.
+struct Topology
+{
+    std::vector<std::pair<std::int32_t, std::int32_t>> contacts;
+    std::vector<std::pair<std::int32_t, std::int32_t>> weakNeighbours;
+    std::vector<Scalar> volumes;
+    std::vector<std::int32_t> hidden;
+    bool hasVolumes = false;
+    void clear();
+};
+
+/// Computes a Topology for the current bubbles.
+class Geometry
+{
+public:
+    virtual ~Geometry() = default;
+    /// withVolumes: also the exact volumes.
+    virtual void compute(const Bubbles& b, bool withVolumes, Topology& t) = 0;
+};
+
+/// The power diagram of the geometry core (froth/PowerDiagram.h).  Hidden
+/// bubbles get contacts with every ball they overlap (neighbour query), so
+/// they still feel forces.
+std::unique_ptr<Geometry> makePowerDiagramGeometry();
+
+/// Adjacency (CSR) of contacts plus weak neighbours, for classification and
+/// topology changes.
+struct Adjacency
+{
+    std::vector<std::int32_t> offset, index;
+    void build(std::size_t n, const Topology& t, bool withWeak);
+    std::size_t degree(std::size_t i) const { return offset[i + 1] - offset[i]; }
+};
+
+} // namespace froth

@@ -1,0 +1,555 @@
+#include "froth/Foam.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+#include "froth/Bursting.h"
+#include "froth/Classification.h"
+#include "froth/Random.h"
+#include "froth/VolumeCorrection.h"
+
+namespace froth {
+
+namespace {
+constexpr Scalar pi = 3.14159265358979323846;
+constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
+typedef std::chrono::steady_clock Clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+} // namespace
+
+void PhaseTimes::add(const PhaseTimes& o)
+{
+    geometry += o.geometry; sampling += o.sampling; classification += o.classification;
+    forces += o.forces; assembly += o.assembly; solve += o.solve; walls += o.walls;
+    volume += o.volume; topology += o.topology; total += o.total;
+}
+
+Foam::Foam(const Parameters& p, std::unique_ptr<Geometry> geometry) : p_(p), geometry_(std::move(geometry))
+{
+    p_.validate();
+    if (!geometry_) throw InvalidInput("Foam: geometry must not be null");
+    directions_ = sphereDirections(p_.sphereSamples);
+    hNext_ = p_.maxStep;
+}
+
+void Foam::setParameters(const Parameters& p)
+{
+    p.validate();
+    p_ = p;
+    directions_ = sphereDirections(p_.sphereSamples);
+    hNext_ = std::min(hNext_, p_.maxStep);
+}
+
+FieldNeeds Foam::needs() const
+{
+    FieldNeeds n;
+    n.liquid = true; // phi decides the class and the submerged fraction
+    n.liquidVelocity = p_.dragCoefficient > 0;
+    n.sphereSamples = p_.weakAttraction > 0 || p_.liquidAdhesion > 0 || p_.solidAttraction > 0 || p_.burstRate > 0;
+    n.solid = p_.walls || p_.solidAdhesion > 0 || p_.solidAttraction > 0;
+    return n;
+}
+
+std::vector<BubbleId> Foam::inject(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
+                                   const std::vector<Scalar>& r, const std::vector<Hint>* hints)
+{
+    const std::size_t n = x.size();
+    if (v.size() != n || r.size() != n || (hints && hints->size() != n))
+        throw InvalidInput("inject: positions, velocities, radii (and hints) must have the same length");
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        std::ostringstream s;
+        s << "inject: bubble " << k << ": ";
+        if (!x[k].allFinite()) throw InvalidInput(s.str() + "position is not finite");
+        if (!v[k].allFinite()) throw InvalidInput(s.str() + "velocity is not finite");
+        if (!(r[k] > 0) || !std::isfinite(r[k]))
+        {
+            s << "radius = " << r[k] << " must be positive and finite";
+            throw InvalidInput(s.str());
+        }
+    }
+    std::vector<BubbleId> ids(n);
+    b_.reserve(b_.size() + n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        ids[k] = nextId_++;
+        b_.push(ids[k], x[k], v[k], r[k], 4.0 / 3.0 * pi * r[k] * r[k] * r[k], hints ? (*hints)[k] : -1);
+    }
+    counters_.injected += n;
+    topoValid_ = false;
+    return ids;
+}
+
+BubbleId Foam::inject(const Vec3& x, const Vec3& v, Scalar r, Hint hint)
+{
+    std::vector<Hint> h{hint};
+    return inject(std::vector<Vec3>{x}, std::vector<Vec3>{v}, std::vector<Scalar>{r}, &h)[0];
+}
+
+std::ptrdiff_t Foam::indexOf(BubbleId id) const
+{
+    // Ids increase with the index (appended in order, removals keep order).
+    auto it = std::lower_bound(b_.id.begin(), b_.id.end(), id);
+    return it != b_.id.end() && *it == id ? it - b_.id.begin() : -1;
+}
+
+std::size_t Foam::remove(const std::vector<BubbleId>& ids, Removal why)
+{
+    if (why != Removal::left && why != Removal::killed)
+        throw InvalidInput("remove: reason must be 'left' or 'killed' (burst and merged are the foam's own)");
+    std::vector<std::uint8_t> keep(b_.size(), 1);
+    std::size_t n = 0;
+    for (BubbleId id : ids)
+    {
+        const auto i = indexOf(id);
+        if (i >= 0 && keep[i]) { keep[i] = 0; ++n; }
+    }
+    if (!n) return 0;
+    (why == Removal::left ? counters_.left : counters_.killed) += n;
+    removeIndices(keep);
+    return n;
+}
+
+void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
+{
+    // Remap the topology instead of rebuilding it (removal does not move anyone).
+    if (topoValid_)
+    {
+        std::vector<std::int32_t> to(b_.size(), -1);
+        std::int32_t k = 0;
+        for (std::size_t i = 0; i < b_.size(); ++i)
+            if (keep[i]) to[i] = k++;
+        auto remap = [&](auto& pairs) {
+            std::size_t m = 0;
+            for (const auto& [i, j] : pairs)
+                if (to[i] >= 0 && to[j] >= 0) pairs[m++] = {to[i], to[j]};
+            pairs.resize(m);
+        };
+        remap(topo_.contacts);
+        remap(topo_.weakNeighbours);
+        if (topo_.hasVolumes)
+        {
+            std::size_t m = 0;
+            for (std::size_t i = 0; i < b_.size(); ++i)
+                if (keep[i]) topo_.volumes[m++] = topo_.volumes[i];
+            topo_.volumes.resize(m);
+        }
+        std::size_t m = 0;
+        for (auto h : topo_.hidden)
+            if (to[h] >= 0) topo_.hidden[m++] = to[h];
+        topo_.hidden.resize(m);
+    }
+    b_.compact(keep);
+}
+
+Foam::State Foam::state() const
+{
+    return State{b_, counters_, step_, nextId_, time_};
+}
+
+void Foam::restore(const State& s)
+{
+    s.bubbles.check("restore");
+    for (std::size_t i = 1; i < s.bubbles.size(); ++i)
+        if (!(s.bubbles.id[i - 1] < s.bubbles.id[i])) throw InvalidInput("restore: bubble ids must be unique and ascending");
+    if (!s.bubbles.empty() && s.bubbles.id.back() >= s.nextId) throw InvalidInput("restore: nextId must exceed every bubble id");
+    if (s.counters.injected != s.bubbles.size() + s.counters.removed())
+        throw InvalidInput("restore: counters do not balance (injected != alive + removed)");
+    if (!std::isfinite(s.time)) throw InvalidInput("restore: time must be finite");
+    b_ = s.bubbles;
+    counters_ = s.counters;
+    step_ = s.step;
+    nextId_ = s.nextId;
+    time_ = s.time;
+    topoValid_ = false;
+}
+
+StepStats Foam::advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t)
+{
+    if (!std::isfinite(t)) throw InvalidInput("advanceTo: time must be finite");
+    if (t <= time_) { StepStats s; s.time = time_; s.total = counters_; s.alive = b_.size(); return s; }
+    return advance(liquid, solid, t - time_);
+}
+
+StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scalar dt)
+{
+    if (!(dt > 0) || !std::isfinite(dt))
+    {
+        std::ostringstream s;
+        s << "advance: dt = " << dt << " must be positive and finite";
+        throw InvalidInput(s.str());
+    }
+    const auto t0 = Clock::now();
+    StepStats st;
+    const Counters before = counters_;
+    st.minSubstep = inf;
+    Scalar left = dt;
+    while (left > 1e-12 * dt)
+    {
+        Scalar h = std::min({left, p_.maxStep, hNext_});
+        // Avoid a sliver at the end of the interval.
+        if (left - h < 1e-3 * h) h = left;
+        substep(liquid, solid, h, st);
+        left -= lastH_;
+    }
+    st.dt = dt;
+    st.time = time_;
+    st.total = counters_;
+    st.delta.injected = counters_.injected - before.injected;
+    st.delta.burst = counters_.burst - before.burst;
+    st.delta.merged = counters_.merged - before.merged;
+    st.delta.left = counters_.left - before.left;
+    st.delta.killed = counters_.killed - before.killed;
+    st.alive = b_.size();
+    st.liquid = st.surface = st.air = 0;
+    for (auto c : b_.cls) (c == BubbleClass::liquid ? st.liquid : c == BubbleClass::surface ? st.surface : st.air)++;
+    st.maxSpeed = 0;
+    st.kineticEnergy = 0;
+    for (std::size_t i = 0; i < b_.size(); ++i)
+    {
+        const Scalar s = i < s_.submerged.size() ? s_.submerged[i] : 0;
+        st.maxSpeed = std::max(st.maxSpeed, b_.v[i].norm());
+        st.kineticEnergy += 0.5 * inertialMass(p_, b_.V0[i], s) * b_.v[i].squaredNorm();
+    }
+    st.contacts = topo_.contacts.size();
+    st.weakNeighbours = topo_.weakNeighbours.size();
+    st.hidden = topo_.hidden.size();
+    if (st.substeps == 0) st.minSubstep = 0;
+    st.seconds.total = since(t0);
+    return st;
+}
+
+void Foam::sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats&)
+{
+    const std::size_t n = b_.size();
+    s_.hasLiquid = liquid != nullptr;
+    s_.hasVelocity = liquid && p_.dragCoefficient > 0;
+    s_.hasSolid = solid != nullptr && needs().solid;
+    s_.phi.assign(n, inf);
+    s_.gradPhi.assign(n, Vec3::Zero());
+    s_.u.assign(s_.hasVelocity ? n : 0, Vec3::Zero());
+    if (liquid && n)
+        liquid->sample(n, b_.x.data(), b_.hint.data(), s_.phi.data(), s_.gradPhi.data(),
+                       s_.hasVelocity ? s_.u.data() : nullptr);
+    s_.psi.assign(n, inf);
+    s_.gradPsi.assign(n, Vec3::Zero());
+    if (s_.hasSolid && n)
+    {
+        solid->sample(n, b_.x.data(), b_.hint.data(), s_.psi.data(), s_.gradPsi.data());
+        // A centre inside a solid (injected there, or moved by the caller):
+        // project it out along grad psi, a few rounds for corners.
+        if (p_.walls)
+            for (int round = 0; round < 8; ++round)
+            {
+                std::vector<std::int32_t> bad;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (!(s_.psi[i] >= 0)) bad.push_back(i);
+                if (bad.empty()) break;
+                std::vector<Vec3> x(bad.size());
+                std::vector<Hint> hh(bad.size());
+                std::vector<Scalar> ps(bad.size());
+                std::vector<Vec3> gp(bad.size());
+                for (std::size_t k = 0; k < bad.size(); ++k)
+                {
+                    const auto i = bad[k];
+                    const Vec3 g = s_.gradPsi[i].norm() > 0 ? s_.gradPsi[i].normalized() : Vec3::UnitZ().eval();
+                    b_.x[i] -= (s_.psi[i] - 1e-6 * b_.r[i]) * g;
+                    const Scalar vn = b_.v[i].dot(g);
+                    if (vn < 0) b_.v[i] -= vn * g;
+                    x[k] = b_.x[i];
+                    hh[k] = b_.hint[i];
+                }
+                solid->sample(bad.size(), x.data(), hh.data(), ps.data(), gp.data());
+                for (std::size_t k = 0; k < bad.size(); ++k)
+                {
+                    s_.psi[bad[k]] = ps[k];
+                    s_.gradPsi[bad[k]] = gp[k];
+                    b_.hint[bad[k]] = hh[k];
+                }
+                topoValid_ = false;
+            }
+        for (std::size_t i = 0; i < n; ++i)
+            if (s_.psi[i] < b_.r[i]) b_.touchedSolid[i] = 1;
+    }
+    s_.submerged.resize(n);
+    for (std::size_t i = 0; i < n; ++i) s_.submerged[i] = submergedFraction(s_.phi[i], b_.r[i]);
+}
+
+void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats&)
+{
+    // Conservative advancement (sphere tracing): from x0 move towards x1 by
+    // psi, the radius of a solid-free ball, so that no centre crosses a
+    // solid however fast it moves.  At a hit the rest of the displacement
+    // slides along the wall and is projected back if it ends inside.
+    const std::size_t n = b_.size();
+    std::vector<std::int32_t> act;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!((b_.x[i] - x0[i]).norm() < s_.psi[i])) act.push_back(i);
+    if (act.empty()) return;
+    std::vector<Vec3> p(act.size()), target(act.size()), normal(act.size(), Vec3::Zero());
+    std::vector<std::uint8_t> hit(act.size(), 0), done(act.size(), 0);
+    for (std::size_t k = 0; k < act.size(); ++k) { p[k] = x0[act[k]]; target[k] = b_.x[act[k]]; }
+    std::vector<std::int32_t> live(act.size());
+    for (std::size_t k = 0; k < act.size(); ++k) live[k] = k;
+    std::vector<Vec3> q;
+    std::vector<Hint> hh;
+    std::vector<Scalar> ps;
+    std::vector<Vec3> gp;
+    auto query = [&](const std::vector<std::int32_t>& L, const std::vector<Vec3>& pts) {
+        q.resize(L.size()); hh.resize(L.size()); ps.resize(L.size()); gp.resize(L.size());
+        for (std::size_t m = 0; m < L.size(); ++m) { q[m] = pts[L[m]]; hh[m] = b_.hint[act[L[m]]]; }
+        solid.sample(L.size(), q.data(), hh.data(), ps.data(), gp.data());
+    };
+    for (int round = 0; round < 64 && !live.empty(); ++round)
+    {
+        query(live, p);
+        std::vector<std::int32_t> next;
+        for (std::size_t m = 0; m < live.size(); ++m)
+        {
+            const auto k = live[m];
+            const Scalar r = b_.r[act[k]];
+            const Vec3 d = target[k] - p[k];
+            const Scalar len = d.norm();
+            if (ps[m] >= len) { p[k] = target[k]; continue; }
+            if (ps[m] <= 1e-3 * r) { hit[k] = 1; normal[k] = gp[m].normalized(); continue; }
+            p[k] += d * (ps[m] / len);
+            next.push_back(k);
+        }
+        live.swap(next);
+    }
+    // Slide the rest of the displacement along the wall, then project.
+    std::vector<std::int32_t> slid;
+    std::vector<Vec3> start(p);
+    for (std::size_t k = 0; k < act.size(); ++k)
+        if (hit[k] && normal[k].allFinite())
+        {
+            Vec3 d = target[k] - p[k];
+            const Scalar dn = d.dot(normal[k]);
+            if (dn < 0) d -= dn * normal[k];
+            p[k] += d;
+            slid.push_back(k);
+        }
+    for (int round = 0; round < 4 && !slid.empty(); ++round)
+    {
+        query(slid, p);
+        std::vector<std::int32_t> next;
+        for (std::size_t m = 0; m < slid.size(); ++m)
+        {
+            const auto k = slid[m];
+            const Scalar delta = 1e-6 * b_.r[act[k]];
+            if (ps[m] >= delta) continue;
+            p[k] -= (ps[m] - delta) * gp[m].normalized();
+            next.push_back(k);
+        }
+        slid.swap(next);
+    }
+    if (!slid.empty())
+    {
+        // Still not out after the projections: verify, else stay at the hit point.
+        query(slid, p);
+        for (std::size_t m = 0; m < slid.size(); ++m)
+            if (!(ps[m] >= 0)) p[slid[m]] = start[slid[m]];
+    }
+    for (std::size_t k = 0; k < act.size(); ++k)
+    {
+        const auto i = act[k];
+        b_.x[i] = p[k];
+        if (hit[k] && normal[k].allFinite())
+        {
+            const Scalar vn = b_.v[i].dot(normal[k]);
+            if (vn < 0) b_.v[i] -= vn * normal[k];
+        }
+    }
+}
+
+void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st)
+{
+    PhaseTimes& T = st.seconds;
+    const std::size_t n = b_.size();
+    lastH_ = h;
+    if (n == 0)
+    {
+        time_ += h;
+        ++step_;
+        ++st.substeps;
+        st.minSubstep = std::min(st.minSubstep, h);
+        st.maxSubstep = std::max(st.maxSubstep, h);
+        return;
+    }
+    auto t0 = Clock::now();
+    sampleCentres(liquid, solid, st);
+    T.sampling += since(t0);
+
+    t0 = Clock::now();
+    if (!topoValid_) geometry_->compute(b_, false, topo_);
+    topoValid_ = true;
+    T.geometry += since(t0);
+
+    t0 = Clock::now();
+    const FieldNeeds need = needs();
+    adj_.build(n, topo_, true);
+    if (liquid && need.sphereSamples)
+        classify(b_, adj_, liquid, directions_, s_, b_.cls, exposed_);
+    else
+    {
+        // Centre rule only (no surface force configured: no sphere samples).
+        exposed_.assign(n, 2);
+        s_.surfaceWeight.assign(n, 0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Scalar ph = s_.phi[i];
+            b_.cls[i] = ph < -b_.r[i] ? BubbleClass::liquid : ph <= b_.r[i] ? BubbleClass::surface : BubbleClass::air;
+            if (b_.cls[i] == BubbleClass::surface) s_.surfaceWeight[i] = surfaceWindow(ph, b_.r[i]);
+        }
+    }
+    T.classification += since(t0);
+
+    t0 = Clock::now();
+    const ForceInput in{b_, topo_, s_, p_, b_.V0};
+    computeForces(in, forces_);
+    std::vector<Scalar> mass(n);
+    for (std::size_t i = 0; i < n; ++i) mass[i] = inertialMass(p_, b_.V0[i], s_.submerged[i]);
+    std::vector<std::int32_t> degree(n, 0);
+    for (const auto& [i, j] : topo_.contacts) { ++degree[i]; ++degree[j]; }
+    T.forces += since(t0);
+
+    // Solve; halve h while the solve fails or a bubble in contact would move
+    // more than maxDisplacement radii (the contacts would be stale).
+    Vector guess(3 * n), dv;
+    for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
+    SolveReport rep;
+    for (;;)
+    {
+        t0 = Clock::now();
+        system_.assemble(b_, topo_, forces_, mass, h);
+        T.assembly += since(t0);
+        t0 = Clock::now();
+        rep = system_.solve(p_, guess * (h / std::max(h, lastAccepted_)), dv);
+        T.solve += since(t0);
+        st.pcgIterations += rep.iterations;
+        st.pcgMaxIterations = std::max(st.pcgMaxIterations, rep.iterations);
+        st.preconditionerFailed |= rep.preconditionerFailed;
+        bool ok = rep.converged;
+        if (ok && std::isfinite(p_.maxDisplacement))
+            for (std::size_t i = 0; i < n && ok; ++i)
+                if (degree[i] > 0 && h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > p_.maxDisplacement * b_.r[i]) ok = false;
+        if (ok || h * 0.5 < p_.minStep) break;
+        h *= 0.5;
+        ++st.retries;
+    }
+    st.pcgConverged &= rep.converged;
+    lastH_ = h;
+    lastAccepted_ = h;
+
+    // Velocities and positions (backward Euler).
+    std::vector<Vec3> x0;
+    if (s_.hasSolid && p_.walls) x0 = b_.x;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Vec3 d = dv.segment<3>(3 * i);
+        if (!d.allFinite()) d.setZero(); // a failed solve at minStep: keep v
+        b_.dv[i] = d;
+        b_.v[i] += d;
+        b_.x[i] += h * b_.v[i];
+    }
+    if (s_.hasSolid && p_.walls)
+    {
+        t0 = Clock::now();
+        enforceWalls(*solid, x0, st);
+        T.walls += since(t0);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (b_.cls[i] != BubbleClass::liquid) b_.age[i] += h;
+    topoValid_ = false;
+
+    // Volume correction: passes on the moved foam.
+    t0 = Clock::now();
+    const int passes = p_.volumeCorrection > 0 ? p_.volumePasses : 0;
+    std::vector<Scalar> factor(n, 1.0);
+    if (p_.solidVolumeFactor != 1 && s_.hasSolid)
+        for (std::size_t i = 0; i < n; ++i)
+            if (s_.psi[i] < b_.r[i]) factor[i] = p_.solidVolumeFactor;
+    const int measured = std::max(passes, p_.measureVolumes ? 1 : 0);
+    for (int k = 0; k < measured; ++k)
+    {
+        auto tg = Clock::now();
+        geometry_->compute(b_, true, topo_);
+        T.geometry += since(tg);
+        topoValid_ = p_.reuseTopology;
+        if (k == 0)
+        {
+            const VolumeError e = volumeError(b_, topo_, factor);
+            st.maxVolumeError = std::max(st.maxVolumeError, e.max);
+            st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
+        }
+        if (k < passes) correctVolumes(b_, topo_, factor, p_.volumeCorrection * h);
+    }
+    T.volume += since(t0);
+
+    t0 = Clock::now();
+    topologyChanges(h, st);
+    T.topology += since(t0);
+
+    time_ += h;
+    ++step_;
+    ++st.substeps;
+    st.minSubstep = std::min(st.minSubstep, h);
+    st.maxSubstep = std::max(st.maxSubstep, h);
+    hNext_ = st.retries ? h : std::min(p_.maxStep, 2 * h);
+}
+
+void Foam::topologyChanges(Scalar h, StepStats&)
+{
+    if (!(p_.burstRate > 0)) return;
+    const std::size_t n = b_.size();
+    // Draws keyed by (seed, id, step): independent of order and restarts.
+    std::vector<std::int32_t> chosen;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (b_.cls[i] == BubbleClass::liquid) continue;
+        const Scalar P = burstProbability(p_, b_.r[i], b_.age[i] - h, h);
+        if (uniform01(p_.seed, b_.id[i], step_) < P) chosen.push_back(i);
+    }
+    if (chosen.empty()) return;
+    // The adjacency of the latest geometry (indices unchanged so far).
+    if (topoValid_) adj_.build(n, topo_, true);
+    std::vector<std::uint8_t> keep(n, 1);
+    std::vector<std::int32_t> into(n, -1); // merge destination of a removed bubble
+    auto find = [&](std::int32_t j) { while (into[j] >= 0) j = into[j]; return j; };
+    for (const auto i : chosen)
+    {
+        std::int32_t target = -1;
+        if (p_.coalesce && !exposedToAir(b_, adj_, s_, directions_, exposed_, i))
+        {
+            // Inside the foam: coalesce with the closest neighbour.
+            Scalar best = inf;
+            for (auto k = adj_.offset[i]; k < adj_.offset[i + 1]; ++k)
+            {
+                const auto j = find(adj_.index[k]);
+                if (j == i || !keep[j]) continue;
+                const Scalar d = (b_.x[j] - b_.x[i]).squaredNorm();
+                if (d < best) { best = d; target = j; }
+            }
+        }
+        keep[i] = 0;
+        if (target < 0) { ++counters_.burst; continue; }
+        const std::int32_t j = target;
+        const Scalar Vi = b_.V0[i], Vj = b_.V0[j], V = Vi + Vj;
+        b_.x[j] = (Vj * b_.x[j] + Vi * b_.x[i]) / V;
+        b_.v[j] = (Vj * b_.v[j] + Vi * b_.v[i]) / V;
+        b_.dv[j] = (Vj * b_.dv[j] + Vi * b_.dv[i]) / V;
+        b_.r[j] *= std::cbrt(V / Vj);
+        b_.V0[j] = V;
+        b_.touchedSolid[j] |= b_.touchedSolid[i];
+        into[i] = j;
+        ++counters_.merged;
+    }
+    if (std::any_of(into.begin(), into.end(), [](std::int32_t k) { return k >= 0; }))
+        topoValid_ = false; // a survivor grew and moved: rebuild
+    removeIndices(keep);
+}
+
+} // namespace froth

@@ -1,0 +1,194 @@
+#include "froth/LinearSystem.h"
+
+#include <algorithm>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/LU>
+
+namespace froth {
+
+namespace {
+
+/// Block-Jacobi: the inverse of each 3×3 diagonal block (the exact inverse
+/// for an isolated bubble; couples the three components that drag and
+/// adhesion Jacobians mix).  Eigen preconditioner interface.
+class BlockJacobiPreconditioner
+{
+public:
+    typedef int StorageIndex;
+    enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
+
+    BlockJacobiPreconditioner() = default;
+    template <typename M> explicit BlockJacobiPreconditioner(const M& m) { compute(m); }
+    Eigen::Index rows() const { return Eigen::Index(inv_.size()) * 3; }
+    Eigen::Index cols() const { return rows(); }
+    template <typename M> BlockJacobiPreconditioner& analyzePattern(const M&) { return *this; }
+    template <typename M> BlockJacobiPreconditioner& factorize(const M& m)
+    {
+        const Eigen::Index nb = m.cols() / 3;
+        inv_.assign(nb, Mat3::Identity());
+        for (Eigen::Index i = 0; i < nb; ++i)
+        {
+            Mat3 D = Mat3::Zero();
+            for (int a = 0; a < 3; ++a)
+                for (typename M::InnerIterator it(m, 3 * i + a); it; ++it)
+                    if (it.index() >= 3 * i && it.index() < 3 * i + 3) D(it.index() - 3 * i, a) = it.value();
+            bool ok = false;
+            Mat3 Di;
+            D.computeInverseWithCheck(Di, ok);
+            if (ok && Di.allFinite()) inv_[i] = Di;
+            else
+                for (int a = 0; a < 3; ++a) inv_[i](a, a) = D(a, a) != 0 ? 1 / D(a, a) : 1;
+        }
+        return *this;
+    }
+    template <typename M> BlockJacobiPreconditioner& compute(const M& m) { return factorize(m); }
+    template <typename R> Vector solve(const Eigen::MatrixBase<R>& b) const
+    {
+        Vector x(b.rows());
+        for (std::size_t i = 0; i < inv_.size(); ++i) x.segment<3>(3 * i) = inv_[i] * b.derived().template segment<3>(3 * i);
+        return x;
+    }
+    Eigen::ComputationInfo info() { return Eigen::Success; }
+
+private:
+    std::vector<Mat3, Eigen::aligned_allocator<Mat3>> inv_;
+};
+
+template <class CG>
+SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Parameters& p, const Vector& guess, Vector& dv)
+{
+    SolveReport rep;
+    cg.setTolerance(p.pcgTolerance);
+    cg.setMaxIterations(p.pcgMaxIterations);
+    cg.compute(A);
+    if (p.warmStart && guess.size() == b.size()) dv = cg.solveWithGuess(b, guess);
+    else dv = cg.solve(b);
+    rep.iterations = int(cg.iterations());
+    rep.error = cg.error();
+    rep.converged = cg.info() == Eigen::Success && dv.allFinite();
+    return rep;
+}
+
+} // namespace
+
+void LinearSystem::buildPattern(std::size_t n, const Topology& t)
+{
+    struct Entry { std::int32_t j; std::int32_t e; bool first; };
+    std::vector<std::vector<Entry>> nb(n);
+    for (std::size_t e = 0; e < t.contacts.size(); ++e)
+    {
+        const auto [i, j] = t.contacts[e];
+        nb[i].push_back({j, std::int32_t(e), true});
+        nb[j].push_back({i, std::int32_t(e), false});
+    }
+    diagSlot_.assign(n, 0);
+    edgeSlotIJ_.assign(t.contacts.size(), 0);
+    edgeSlotJI_.assign(t.contacts.size(), 0);
+    colStart_.assign(n + 1, 0);
+    colDeg_.assign(n, 0);
+    std::vector<std::vector<std::int32_t>> rows(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        auto& L = nb[i];
+        L.push_back({std::int32_t(i), -1, true});
+        std::sort(L.begin(), L.end(), [](const Entry& a, const Entry& b) { return a.j < b.j; });
+        int slot = -1;
+        std::int32_t last = -1;
+        for (const Entry& x : L)
+        {
+            if (x.j != last) { ++slot; last = x.j; rows[i].push_back(x.j); }
+            if (x.e < 0) diagSlot_[i] = slot;
+            else if (x.first) edgeSlotIJ_[x.e] = slot; // row block j in column block i
+            else edgeSlotJI_[x.e] = slot;              // row block i in column block j
+        }
+        colDeg_[i] = slot + 1;
+        colStart_[i + 1] = colStart_[i] + 9 * colDeg_[i];
+    }
+    const Eigen::Index N = 3 * Eigen::Index(n);
+    A_.resize(N, N);
+    A_.resizeNonZeros(colStart_[n]);
+    int* outer = A_.outerIndexPtr();
+    int* inner = A_.innerIndexPtr();
+    for (std::size_t i = 0; i < n; ++i)
+        for (int a = 0; a < 3; ++a)
+        {
+            const int c0 = colStart_[i] + a * 3 * colDeg_[i];
+            outer[3 * i + a] = c0;
+            for (int s = 0; s < colDeg_[i]; ++s)
+                for (int bb = 0; bb < 3; ++bb) inner[c0 + 3 * s + bb] = 3 * rows[i][s] + bb;
+        }
+    outer[N] = colStart_[n];
+    patternContacts_ = t.contacts;
+}
+
+void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAccumulator& f,
+                            const std::vector<Scalar>& mass, Scalar h)
+{
+    const std::size_t n = bub.size();
+    rebuilt_ = !(A_.rows() == Eigen::Index(3 * n) && patternContacts_ == t.contacts);
+    if (rebuilt_) buildPattern(n, t);
+    double* val = A_.valuePtr();
+    std::fill(val, val + colStart_[n], 0.0);
+    auto put = [&](std::size_t col, int slot, const Mat3& B) {
+        // B(b, a) is the entry (3 row + b, 3 col + a).
+        for (int a = 0; a < 3; ++a)
+        {
+            double* c = val + colStart_[col] + a * 3 * colDeg_[col] + 3 * slot;
+            for (int bb = 0; bb < 3; ++bb) c[bb] += B(bb, a);
+        }
+    };
+    b_.resize(3 * n);
+    const Scalar h2 = h * h;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Mat3 D = mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i];
+        put(i, diagSlot_[i], D);
+        b_.segment<3>(3 * i) = h * (f.f[i] + h * (f.dfdx[i] * bub.v[i]));
+    }
+    for (std::size_t e = 0; e < t.contacts.size(); ++e)
+    {
+        const auto [i, j] = t.contacts[e];
+        const Mat3 O = -h * f.dfdvEdge[e] * Mat3::Identity() - h2 * f.dfdxEdge[e];
+        put(j, edgeSlotJI_[e], O);             // row block i, column block j
+        put(i, edgeSlotIJ_[e], O.transpose()); // row block j, column block i
+        b_.segment<3>(3 * i) += h2 * (f.dfdxEdge[e] * bub.v[j]);
+        b_.segment<3>(3 * j) += h2 * (f.dfdxEdge[e].transpose() * bub.v[i]);
+    }
+}
+
+SolveReport LinearSystem::solve(const Parameters& p, const Vector& guess, Vector& dv) const
+{
+    switch (p.preconditioner)
+    {
+    case Preconditioner::jacobi:
+    {
+        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Scalar>> cg;
+        return runCG(cg, A_, b_, p, guess, dv);
+    }
+    case Preconditioner::incompleteCholesky:
+    {
+        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
+                                 Eigen::IncompleteCholesky<Scalar, Eigen::Lower, Eigen::AMDOrdering<int>>> cg;
+        cg.compute(A_);
+        if (cg.preconditioner().info() == Eigen::Success)
+        {
+            SolveReport r = runCG(cg, A_, b_, p, guess, dv);
+            if (r.converged) return r;
+        }
+        Parameters q = p;
+        q.preconditioner = Preconditioner::blockJacobi;
+        SolveReport r = solve(q, guess, dv);
+        r.preconditionerFailed = true;
+        return r;
+    }
+    case Preconditioner::blockJacobi:
+    default:
+    {
+        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, BlockJacobiPreconditioner> cg;
+        return runCG(cg, A_, b_, p, guess, dv);
+    }
+    }
+}
+
+} // namespace froth

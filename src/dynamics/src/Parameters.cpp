@@ -1,0 +1,164 @@
+// Defaults from physical properties; the derivation is doc/parameters.md.
+#include "froth/Parameters.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace froth {
+
+namespace {
+constexpr Scalar pi = 3.14159265358979323846;
+
+void positive(const char* name, Scalar v)
+{
+    if (!(v > 0) || !std::isfinite(v))
+    {
+        std::ostringstream s;
+        s << "parameter " << name << " = " << v << ": must be positive and finite";
+        throw InvalidInput(s.str());
+    }
+}
+void nonNegative(const char* name, Scalar v)
+{
+    if (!(v >= 0) || !std::isfinite(v))
+    {
+        std::ostringstream s;
+        s << "parameter " << name << " = " << v << ": must be >= 0 and finite";
+        throw InvalidInput(s.str());
+    }
+}
+} // namespace
+
+Scalar Parameters::dragFactor() const { return 0.5 * pi * dragCoefficient * rhoLiquid; }
+
+Parameters Parameters::fromPhysics(const PhysicalProperties& q)
+{
+    positive("sigma", q.sigma);
+    positive("rhoLiquid", q.rhoLiquid);
+    nonNegative("rhoGas", q.rhoGas);
+    nonNegative("muGas", q.muGas);
+    positive("bubbleRadius", q.bubbleRadius);
+    nonNegative("liquidFraction", q.liquidFraction);
+    positive("referenceStep", q.referenceStep);
+    if (!q.g.allFinite()) throw InvalidInput("parameter g: must be finite");
+
+    Parameters p;
+    const Scalar r = q.bubbleRadius, V = 4.0 / 3.0 * pi * r * r * r, g = q.g.norm();
+    p.rhoLiquid = q.rhoLiquid;
+    p.rhoGas = q.rhoGas;
+    p.g = q.g;
+    // A film of area pi r delta under the Laplace pressure 2 sigma / r.
+    p.stiffness = 2 * pi * q.sigma;
+    // Meniscus restoring force of the same scale for a floating bubble.
+    p.liquidAdhesion = 2 * pi * q.sigma;
+    p.solidAdhesion = 0; // hydrophilic walls are a scene choice (presets)
+    // Capillary (flotation) attraction between floating spheres, small-Bond
+    // limit: F ~ 2 pi sigma r Bo^2 (r / d).
+    const Scalar Bo = q.rhoLiquid * g * r * r / q.sigma;
+    p.weakAttraction = 2 * pi * q.sigma * r * Bo * Bo;
+    p.solidAttraction = p.weakAttraction * r;
+    p.solidAttractionRange = 5 * r;
+    p.dragCoefficient = 0.5;
+    p.addedMass = 0.5;
+    p.filmMassFraction = q.liquidFraction;
+    p.viscousDamping = 6 * pi * q.muGas * r;
+    const Scalar m = (q.rhoGas + p.addedMass * q.rhoLiquid) * V;
+    p.laplacianDamping = 2 * 0.5 * std::sqrt(p.stiffness * m);
+    p.maxStep = 2 * q.referenceStep;
+    p.volumeCorrection = 0.5 / q.referenceStep;
+    p.burstRate = 0.1;
+    p.burstReferenceStep = q.referenceStep;
+    return p;
+}
+
+std::vector<std::string> Parameters::presetNames() { return {"coke", "beer", "soap", "pouringWater"}; }
+
+Parameters Parameters::preset(const std::string& name)
+{
+    PhysicalProperties q;
+    Parameters p;
+    if (name == "coke")
+    {
+        // Sugared carbonated water, 0.4-1.25 mm bubbles that cluster on the
+        // surface and pop within seconds.
+        q.sigma = 0.07; q.rhoLiquid = 1040; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
+        p = fromPhysics(q);
+        p.wetness = 0.4;
+        p.weakAttraction *= 10; // visible clustering at animation time scales
+        p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
+    }
+    else if (name == "beer")
+    {
+        // Proteins stabilise a wet, long-lived foam head of small bubbles.
+        q.sigma = 0.045; q.rhoLiquid = 1010; q.bubbleRadius = 0.3e-3; q.liquidFraction = 0.15;
+        p = fromPhysics(q);
+        p.wetness = 0.7;
+        p.burstRate = 0.02;     // median lifetime ~50 s
+    }
+    else if (name == "soap")
+    {
+        // Dish-soap foam: large, dry bubbles that pile up and stick to walls.
+        q.sigma = 0.03; q.rhoLiquid = 1000; q.bubbleRadius = 3e-3; q.liquidFraction = 0.01;
+        p = fromPhysics(q);
+        p.wetness = 0.1;
+        p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
+        p.solidAttraction = p.weakAttraction * q.bubbleRadius;
+        p.burstRate = 0.01;     // median lifetime ~20 s
+    }
+    else if (name == "pouringWater")
+    {
+        // Clean water: bubbles rise, reach the surface and burst at once.
+        q.sigma = 0.072; q.rhoLiquid = 998; q.bubbleRadius = 1.5e-3; q.liquidFraction = 0.05;
+        p = fromPhysics(q);
+        p.wetness = 0.8;
+        p.burstRate = 50;       // median lifetime ~0.4 s
+    }
+    else
+    {
+        std::string names;
+        for (const auto& n : presetNames()) names += " " + n;
+        throw InvalidInput("preset '" + name + "': unknown (known:" + names + ")");
+    }
+    p.validate();
+    return p;
+}
+
+void Parameters::validate() const
+{
+    positive("rhoLiquid", rhoLiquid);
+    nonNegative("rhoGas", rhoGas);
+    if (!g.allFinite()) throw InvalidInput("parameter g: must be finite");
+    if (!(wetness >= 0 && wetness <= 1))
+    {
+        std::ostringstream s;
+        s << "parameter wetness = " << wetness << ": must lie in [0, 1]";
+        throw InvalidInput(s.str());
+    }
+    nonNegative("stiffness", stiffness);
+    nonNegative("weakAttraction", weakAttraction);
+    nonNegative("dragCoefficient", dragCoefficient);
+    nonNegative("liquidAdhesion", liquidAdhesion);
+    nonNegative("solidAdhesion", solidAdhesion);
+    nonNegative("solidAttraction", solidAttraction);
+    positive("solidAttractionRange", solidAttractionRange);
+    nonNegative("viscousDamping", viscousDamping);
+    nonNegative("laplacianDamping", laplacianDamping);
+    nonNegative("addedMass", addedMass);
+    nonNegative("filmMassFraction", filmMassFraction);
+    if (!(rhoGas > 0 || addedMass > 0 || filmMassFraction > 0))
+        throw InvalidInput("parameters rhoGas, addedMass, filmMassFraction: all zero gives massless bubbles");
+    positive("maxStep", maxStep);
+    positive("minStep", minStep);
+    if (minStep > maxStep) throw InvalidInput("parameter minStep: must not exceed maxStep");
+    if (!(maxDisplacement > 0)) throw InvalidInput("parameter maxDisplacement: must be positive (inf allowed)");
+    positive("pcgTolerance", pcgTolerance);
+    if (pcgMaxIterations < 1) throw InvalidInput("parameter pcgMaxIterations: must be >= 1");
+    nonNegative("volumeCorrection", volumeCorrection);
+    if (volumePasses < 0 || volumePasses > 100) throw InvalidInput("parameter volumePasses: must lie in [0, 100]");
+    positive("solidVolumeFactor", solidVolumeFactor);
+    nonNegative("burstRate", burstRate);
+    positive("burstReferenceStep", burstReferenceStep);
+    if (sphereSamples < 4 || sphereSamples > 4096) throw InvalidInput("parameter sphereSamples: must lie in [4, 4096]");
+}
+
+} // namespace froth

@@ -1,0 +1,47 @@
+// The one adapter between the geometry core (froth/PowerDiagram.h) and the
+// dynamics' Topology.
+#include "froth/Topology.h"
+#include "froth/PowerDiagram.h"
+
+#include <cstring>
+
+namespace froth {
+
+void addHiddenContacts(const Bubbles& b, Topology& t);
+
+namespace {
+
+class PowerDiagramGeometry : public Geometry
+{
+public:
+    void compute(const Bubbles& b, bool withVolumes, Topology& t) override
+    {
+        t.clear();
+        pd_.build(b.x, b.r);
+        if (withVolumes) pd_.computeContactsAndVolumes();
+        else pd_.computeContacts();
+        static_assert(sizeof(BubblePair) == sizeof(std::pair<std::int32_t, std::int32_t>), "pair layout");
+        const auto& c = pd_.contacts();
+        t.contacts.resize(c.size());
+        for (std::size_t e = 0; e < c.size(); ++e) t.contacts[e] = {c[e].i, c[e].j};
+        const auto& w = pd_.weakNeighbours();
+        t.weakNeighbours.resize(w.size());
+        for (std::size_t e = 0; e < w.size(); ++e) t.weakNeighbours[e] = {w[e].i, w[e].j};
+        t.hidden = pd_.hidden();
+        if (withVolumes)
+        {
+            t.volumes = pd_.volumes();
+            t.hasVolumes = true;
+        }
+        addHiddenContacts(b, t);
+    }
+
+private:
+    PowerDiagram pd_;
+};
+
+} // namespace
+
+std::unique_ptr<Geometry> makePowerDiagramGeometry() { return std::make_unique<PowerDiagramGeometry>(); }
+
+} // namespace froth

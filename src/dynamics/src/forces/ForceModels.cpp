@@ -1,0 +1,57 @@
+// Shared pieces of the force models and the dispatcher.
+#include "froth/Forces.h"
+
+#include <algorithm>
+
+namespace froth {
+
+void ForceAccumulator::reset(std::size_t n, std::size_t contacts)
+{
+    f.assign(n, Vec3::Zero());
+    dfdx.assign(n, Mat3::Zero());
+    dfdv.assign(n, Mat3::Zero());
+    dfdxEdge.assign(contacts, Mat3::Zero());
+    dfdvEdge.assign(contacts, 0.0);
+}
+
+Scalar submergedFraction(Scalar phi, Scalar r)
+{
+    if (!(phi < r)) return 0;   // also phi = +inf (no liquid) and NaN
+    if (phi <= -r) return 1;
+    const Scalar h = r - phi;   // depth of the cap below the surface
+    return h * h * (3 * r - h) / (4 * r * r * r);
+}
+
+Scalar surfaceWindow(Scalar phi, Scalar r)
+{
+    const Scalar s = phi / r;
+    if (!(std::abs(s) < 1)) return 0;
+    return (1 - s * s) * (1 - s * s);
+}
+
+Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar s)
+{
+    return V * (p.rhoGas + p.filmMassFraction * p.rhoLiquid * (1 - s));
+}
+
+Scalar inertialMass(const Parameters& p, Scalar V, Scalar s)
+{
+    return V * (p.rhoGas + p.rhoLiquid * (p.addedMass * s + p.filmMassFraction * (1 - s)));
+}
+
+void computeForces(const ForceInput& in, ForceAccumulator& out)
+{
+    const Parameters& p = in.p;
+    out.reset(in.b.size(), in.topo.contacts.size());
+    if (p.stiffness > 0) addStrongInteraction(in, out);
+    if (p.weakAttraction > 0 && in.s.hasLiquid) addWeakInteraction(in, out);
+    if (p.dragCoefficient > 0 && in.s.hasLiquid) addDrag(in, out);
+    if (p.buoyancy && in.s.hasLiquid) addBuoyancy(in, out);
+    if (p.liquidAdhesion > 0 && in.s.hasLiquid) addLiquidAdhesion(in, out);
+    if (p.solidAdhesion > 0 && in.s.hasSolid) addSolidAdhesion(in, out);
+    if (p.solidAttraction > 0 && in.s.hasSolid && in.s.hasLiquid) addSolidAttraction(in, out);
+    if (p.gravity) addGravity(in, out);
+    if (p.viscousDamping > 0 || p.laplacianDamping > 0) addDamping(in, out);
+}
+
+} // namespace froth
