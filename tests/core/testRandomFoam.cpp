@@ -1,3 +1,299 @@
-#include <froth/BallGeometry.h>
+// PowerDiagram on random dense polydisperse foams (froth/RandomFoam.h,
+// radius spread 10x) against independent references:
+//   contacts  == CGAL Fixed_alpha_shape_3 at alpha 0 (edges not EXTERIOR);
+//   volumes   ~= Monte Carlo: points assigned to the ball of least power
+//                among the balls containing them (a grid lookup; no
+//                triangulation involved);
+//   Σ volumes ~= Monte Carlo union of balls;
+//   film area == -2 d ∂V_i/∂w_j (moving j's weight moves only that face of i).
+// FROTH_HEAVY_TESTS=1 runs larger sets with more samples.
+#include <froth/PowerDiagram.h>
+#include <froth/RandomFoam.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fixed_alpha_shape_3.h>
+#include <CGAL/Fixed_alpha_shape_cell_base_3.h>
+#include <CGAL/Fixed_alpha_shape_vertex_base_3.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
 #include <gtest/gtest.h>
-TEST(BallGeometry, placeholder) { EXPECT_NEAR(froth::capVolume(1.0, 0.0), 2.0 / 3.0 * froth::pi, 1e-15); }
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+using namespace froth;
+
+namespace {
+
+bool heavy()
+{
+    const char* e = std::getenv("FROTH_HEAVY_TESTS");
+    return e && std::string(e) == "1";
+}
+
+std::set<std::pair<int, int>> alphaShapeContacts(const RandomFoam& f)
+{
+    typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+    typedef CGAL::Regular_triangulation_vertex_base_3<K> Rvb;
+    typedef CGAL::Fixed_alpha_shape_vertex_base_3<K, Rvb> Avb;
+    typedef CGAL::Triangulation_vertex_base_with_info_3<int, K, Avb> Vb;
+    typedef CGAL::Regular_triangulation_cell_base_3<K> Rcb;
+    typedef CGAL::Fixed_alpha_shape_cell_base_3<K, Rcb> Cb;
+    typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
+    typedef CGAL::Regular_triangulation_3<K, Tds> Rt;
+    typedef CGAL::Fixed_alpha_shape_3<Rt> Fas;
+
+    std::vector<std::pair<K::Weighted_point_3, int>> pts;
+    for (std::size_t i = 0; i < f.r.size(); ++i)
+        pts.emplace_back(K::Weighted_point_3(K::Point_3(f.x[i], f.y[i], f.z[i]), f.r[i] * f.r[i]), int(i));
+    Rt rt(pts.begin(), pts.end());
+    EXPECT_EQ(rt.dimension(), 3); // classify(Edge) is undefined below dimension 3
+    Fas as(rt, 0.0);
+    std::set<std::pair<int, int>> s;
+    for (auto e = as.finite_edges_begin(); e != as.finite_edges_end(); ++e)
+    {
+        // SINGULAR, REGULAR and INTERIOR edges all belong to the alpha complex.
+        if (as.classify(*e) == Fas::EXTERIOR) continue;
+        const int i = e->first->vertex(e->second)->info(), j = e->first->vertex(e->third)->info();
+        s.insert({std::min(i, j), std::max(i, j)});
+    }
+    return s;
+}
+
+struct MonteCarlo
+{
+    std::vector<double> count; // samples owned by each bubble
+    double unionCount = 0;
+    double samples = 0;
+    double boxVolume = 0;
+};
+
+// Samples uniform in the bounding box of the balls; each sample belongs to the
+// ball of least power among the balls that contain it.
+MonteCarlo monteCarlo(const RandomFoam& f, double samples, std::uint64_t seed)
+{
+    const std::size_t n = f.r.size();
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, rmax = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double c[3] = {f.x[i], f.y[i], f.z[i]};
+        for (int k = 0; k < 3; ++k)
+        {
+            lo[k] = std::min(lo[k], c[k] - f.r[i]);
+            hi[k] = std::max(hi[k], c[k] + f.r[i]);
+        }
+        rmax = std::max(rmax, f.r[i]);
+    }
+    int m[3];
+    double h[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        m[k] = std::max(1, int((hi[k] - lo[k]) / rmax));
+        h[k] = (hi[k] - lo[k]) / m[k];
+    }
+    std::vector<std::vector<int>> grid(std::size_t(m[0]) * m[1] * m[2]);
+    auto clampCell = [&](double v, int k) { return std::min(m[k] - 1, std::max(0, int((v - lo[k]) / h[k]))); };
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double c[3] = {f.x[i], f.y[i], f.z[i]};
+        int a[3], b[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            a[k] = clampCell(c[k] - f.r[i], k);
+            b[k] = clampCell(c[k] + f.r[i], k);
+        }
+        for (int x = a[0]; x <= b[0]; ++x)
+            for (int y = a[1]; y <= b[1]; ++y)
+                for (int z = a[2]; z <= b[2]; ++z) grid[(std::size_t(x) * m[1] + y) * m[2] + z].push_back(int(i));
+    }
+    MonteCarlo mc;
+    mc.count.assign(n, 0.0);
+    mc.samples = samples;
+    mc.boxVolume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    for (double s = 0; s < samples; ++s)
+    {
+        const double p[3] = {lo[0] + (hi[0] - lo[0]) * uni(rng), lo[1] + (hi[1] - lo[1]) * uni(rng),
+                             lo[2] + (hi[2] - lo[2]) * uni(rng)};
+        const auto& cell = grid[(std::size_t(clampCell(p[0], 0)) * m[1] + clampCell(p[1], 1)) * m[2] +
+                                clampCell(p[2], 2)];
+        int best = -1;
+        double bestPow = 0.0;
+        for (int i : cell)
+        {
+            const double dx = p[0] - f.x[i], dy = p[1] - f.y[i], dz = p[2] - f.z[i];
+            const double pw = dx * dx + dy * dy + dz * dz - f.r[i] * f.r[i];
+            if (pw < bestPow)
+            {
+                bestPow = pw;
+                best = i;
+            }
+        }
+        if (best >= 0)
+        {
+            mc.count[best] += 1;
+            mc.unionCount += 1;
+        }
+    }
+    return mc;
+}
+
+RandomFoam foam(std::size_t n, std::uint64_t seed)
+{
+    RandomFoam f = makeRandomFoam(n, seed);
+    return f;
+}
+
+} // namespace
+
+TEST(RandomFoam, ContactsEqualAlphaShape)
+{
+    for (std::uint64_t seed : {1u, 2u, 3u})
+    {
+        const std::size_t n = heavy() ? 20000 : 2000;
+        const RandomFoam f = foam(n, seed);
+        PowerDiagram pd;
+        pd.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
+        pd.computeContacts();
+        std::set<std::pair<int, int>> mine;
+        for (const BubblePair& c : pd.contacts())
+        {
+            ASSERT_LT(c.i, c.j);
+            mine.insert({c.i, c.j});
+        }
+        EXPECT_EQ(mine.size(), pd.contacts().size()) << "duplicate contacts";
+        const std::set<std::pair<int, int>> ref = alphaShapeContacts(f);
+        std::vector<std::pair<int, int>> onlyMine, onlyRef;
+        std::set_difference(mine.begin(), mine.end(), ref.begin(), ref.end(), std::back_inserter(onlyMine));
+        std::set_difference(ref.begin(), ref.end(), mine.begin(), mine.end(), std::back_inserter(onlyRef));
+        EXPECT_TRUE(onlyMine.empty()) << onlyMine.size() << " contacts not in the alpha complex, e.g. "
+                                      << (onlyMine.empty() ? -1 : onlyMine[0].first);
+        EXPECT_TRUE(onlyRef.empty()) << onlyRef.size() << " alpha-complex edges missed, e.g. "
+                                     << (onlyRef.empty() ? -1 : onlyRef[0].first);
+        // The foam is dense: most bubbles have 6-12 contacts.
+        std::vector<int> deg(n, 0);
+        for (const auto& c : mine)
+        {
+            ++deg[c.first];
+            ++deg[c.second];
+        }
+        const double mean = 2.0 * double(mine.size()) / double(n);
+        int in612 = 0;
+        for (int d : deg) in612 += (d >= 6 && d <= 12);
+        std::printf("seed %d: %zu contacts, mean %.2f per bubble, %.1f%% with 6-12, %zu hidden\n", int(seed),
+                    mine.size(), mean, 100.0 * in612 / n, pd.hidden().size());
+        EXPECT_GT(mean, 6.0); // lowered by the box faces at this size, see RandomFoam.h
+        EXPECT_LT(mean, 12.0);
+        // Contacts and weak neighbours partition the Delaunay edges.
+        std::set<std::pair<int, int>> weak;
+        for (const BubblePair& w : pd.weakNeighbours()) weak.insert({w.i, w.j});
+        for (const auto& c : mine) EXPECT_EQ(weak.count(c), 0u);
+    }
+}
+
+TEST(RandomFoam, VolumesAgainstMonteCarlo)
+{
+    const std::size_t n = heavy() ? 10000 : 1000;
+    const double samples = heavy() ? 1e8 : 1e7;
+    const RandomFoam f = foam(n, 7);
+    EXPECT_GE(*std::max_element(f.r.begin(), f.r.end()) / *std::min_element(f.r.begin(), f.r.end()), 10.0);
+    PowerDiagram pd;
+    pd.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
+    pd.computeContactsAndVolumes();
+    const std::vector<double> v = pd.volumes();
+    ASSERT_EQ(v.size(), n);
+
+    // The separate calls give the same numbers as the fused sweep.
+    pd.computeVolumes();
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(pd.volumes()[i], v[i]);
+
+    const MonteCarlo mc = monteCarlo(f, samples, 11);
+    // Per bubble: the count is binomial(samples, p_i), p_i = V_i / box; a
+    // deviation beyond 4 standard errors has probability 6e-5 per bubble.
+    double sumZ2 = 0.0;
+    int used = 0, beyond4 = 0;
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        EXPECT_TRUE(std::isfinite(v[i]));
+        EXPECT_GE(v[i], 0.0);
+        EXPECT_LE(v[i], 4.0 / 3.0 * M_PI * f.r[i] * f.r[i] * f.r[i] * (1 + 1e-12));
+        total += v[i];
+        const double p = v[i] / mc.boxVolume;
+        if (p == 0.0)
+        {
+            EXPECT_EQ(mc.count[i], 0.0) << "bubble " << i << " has volume 0 but owns samples";
+            continue;
+        }
+        const double se = std::sqrt(samples * p * (1 - p));
+        const double z = (mc.count[i] - samples * p) / se;
+        sumZ2 += z * z;
+        ++used;
+        if (std::abs(z) > 4.0)
+        {
+            ++beyond4;
+            ADD_FAILURE() << "bubble " << i << " r " << f.r[i] << " volume " << v[i] << " MC "
+                          << mc.count[i] / samples * mc.boxVolume << " z " << z;
+        }
+    }
+    EXPECT_EQ(beyond4, 0);
+    // Exact volumes make z ~ N(0,1): mean z^2 is 1 with standard deviation
+    // sqrt(2/used) ~ 0.045 for 1000 bubbles; +-0.15 is > 3 sigma.  A relative
+    // bias as small as ~1% on the larger bubbles would show here.
+    std::printf("%d bubbles compared, mean z^2 %.3f\n", used, sumZ2 / used);
+    EXPECT_NEAR(sumZ2 / used, 1.0, 0.15);
+    // Σ V_i is the union of balls.
+    const double pu = total / mc.boxVolume;
+    const double zu = (mc.unionCount - samples * pu) / std::sqrt(samples * pu * (1 - pu));
+    EXPECT_LT(std::abs(zu), 4.0) << "union " << total << " MC " << mc.unionCount / samples * mc.boxVolume;
+    for (std::int32_t h : pd.hidden()) EXPECT_EQ(v[h], 0.0);
+}
+
+TEST(RandomFoam, FilmAreaIsTheVolumeDerivative)
+{
+    const std::size_t n = 500;
+    RandomFoam f = foam(n, 5);
+    PowerDiagram pd;
+    pd.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
+    pd.computeContactsAndVolumes();
+    pd.computeFilmAreas();
+    const std::vector<BubblePair> contacts = pd.contacts();
+    const std::vector<double> films = pd.filmAreas();
+    ASSERT_EQ(films.size(), contacts.size());
+    for (double a : films) EXPECT_GE(a, 0.0);
+    std::mt19937 rng(3);
+    int checked = 0;
+    for (int t = 0; t < 30; ++t)
+    {
+        const std::size_t k = rng() % contacts.size();
+        const int i = contacts[k].i, j = contacts[k].j;
+        const double d = std::sqrt((f.x[i] - f.x[j]) * (f.x[i] - f.x[j]) + (f.y[i] - f.y[j]) * (f.y[i] - f.y[j]) +
+                                   (f.z[i] - f.z[j]) * (f.z[i] - f.z[j]));
+        const double w = f.r[j] * f.r[j], dw = 1e-5 * w;
+        double vi[2];
+        for (int s = 0; s < 2; ++s)
+        {
+            RandomFoam g = f;
+            g.r[j] = std::sqrt(w + (s == 0 ? -dw : dw));
+            PowerDiagram q;
+            q.build(n, g.x.data(), g.y.data(), g.z.data(), g.r.data());
+            q.computeVolumes();
+            vi[s] = q.volumes()[i];
+        }
+        // dV_i/dw_j = A_ij * da_ij/dw_j = -A_ij / (2d).  Central difference:
+        // error O(dw^2) plus round-off 1e-16 V / dw; 1e-6 relative (or 1e-9
+        // absolute for tiny films) is far above both.
+        const double fd = -2.0 * d * (vi[1] - vi[0]) / (2.0 * dw);
+        EXPECT_NEAR(films[k], fd, 1e-6 * films[k] + 1e-9) << "contact " << i << " " << j;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 30);
+}

@@ -1,15 +1,19 @@
 // froth — the random polydisperse foam used by the tests and by frothBench.
 //
-// Radii are log-uniform over [rMin, spread * rMin].  Centres come from random
-// sequential addition, largest bubbles first, with hard cores of radius
-// core * r_i that may not overlap (up to maxTries attempts per bubble, then
-// the bubble is placed anyway so that generation always ends), in a cube whose
-// side makes the hard cores fill `coreFill` of it.  Besides the cores, each
-// centre must lie on its own side of the power plane of every pair, so no
-// bubble is swallowed by a bigger one.  The balls then overlap their near
-// neighbours: with the defaults (spread 10, core 0.6, coreFill 0.3) a dense
-// foam of about 6.8 contacts per bubble (small bubbles fewer, large ones
-// more) and ~0.3 % hidden bubbles (those placed after maxTries failures).
+// Radii: log-normal about the geometric middle of [rMin, spread * rMin] with
+// standard deviation sigma (in ln r), truncated to that range (sigma = 0:
+// log-uniform).  Centres come from random sequential addition, largest
+// bubbles first, with hard cores of radius core * r_i that may not overlap
+// (up to maxTries attempts per bubble, then the bubble is placed anyway so
+// that generation always ends), in a cube whose side makes the hard cores
+// fill `coreFill` of it.  Besides the cores, each centre must lie on its own
+// side of the power plane of every pair, so no bubble is swallowed by a
+// bigger one.  The balls then overlap their near neighbours.
+//
+// Defaults (spread 12, sigma 0.45, core 0.58, coreFill 0.3), 20K bubbles:
+// radii spread 11.9x, 8.9 contacts per bubble, 54 % of the bubbles with 6-12
+// (small ones fewer, large ones more), 0.3 % hidden (placed after maxTries
+// failures).  Fewer contacts near the box faces, so small sets average less.
 // Bubbles are returned in random order.
 #pragma once
 
@@ -28,9 +32,9 @@ struct RandomFoam
     double side = 0.0;
 };
 
-inline RandomFoam makeRandomFoam(std::size_t n, std::uint64_t seed, double spread = 10.0,
-                                 double core = 0.6, double coreFill = 0.3, double rMin = 1.0,
-                                 int maxTries = 60)
+inline RandomFoam makeRandomFoam(std::size_t n, std::uint64_t seed, double spread = 12.0,
+                                 double core = 0.58, double coreFill = 0.3, double rMin = 1.0,
+                                 int maxTries = 60, double sigma = 0.45)
 {
     RandomFoam f;
     f.x.resize(n);
@@ -42,9 +46,19 @@ inline RandomFoam makeRandomFoam(std::size_t n, std::uint64_t seed, double sprea
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::vector<double> radii(n);
     double coreVolume = 0.0;
+    std::normal_distribution<double> gauss(0.5 * std::log(spread), sigma);
     for (std::size_t i = 0; i < n; ++i)
     {
-        radii[i] = rMin * std::exp(uni(rng) * std::log(spread));
+        if (sigma > 0.0)
+        {
+            double l;
+            do
+                l = gauss(rng);
+            while (l < 0.0 || l > std::log(spread));
+            radii[i] = rMin * std::exp(l);
+        }
+        else
+            radii[i] = rMin * std::exp(uni(rng) * std::log(spread));
         const double c = core * radii[i];
         coreVolume += 4.0 / 3.0 * 3.14159265358979323846 * c * c * c;
     }
