@@ -1,0 +1,287 @@
+// Force models of method.md §4 against their formulas, Jacobians against
+// finite differences, continuity across class changes.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "froth/AnalyticFields.h"
+#include "froth/Classification.h"
+#include "froth/Forces.h"
+
+using namespace froth;
+
+namespace {
+
+struct Scene
+{
+    Bubbles b;
+    Topology t;
+    BubbleSamples s;
+    Parameters p;
+    ForceAccumulator out;
+
+    Scene() { p.stiffness = 0; p.liquidAdhesion = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false; }
+    void add(const Vec3& x, Scalar r, const Vec3& v = Vec3::Zero())
+    {
+        b.push(b.size(), x, v, r, 4.0 / 3.0 * M_PI * r * r * r, -1);
+    }
+    void fields(Scalar level = 1e9) // flat surface at z = level, still liquid
+    {
+        const std::size_t n = b.size();
+        s.hasLiquid = true;
+        s.phi.resize(n); s.gradPhi.assign(n, Vec3::UnitZ()); s.u.assign(n, Vec3::Zero());
+        s.psi.assign(n, INFINITY); s.gradPsi.assign(n, Vec3::Zero());
+        s.submerged.resize(n); s.surfaceWeight.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            s.phi[i] = b.x[i].z() - level;
+            s.submerged[i] = submergedFraction(s.phi[i], b.r[i]);
+            s.surfaceWeight[i] = surfaceWindow(s.phi[i], b.r[i]);
+        }
+    }
+    void run()
+    {
+        ForceInput in{b, t, s, p, b.V0};
+        computeForces(in, out);
+    }
+};
+
+} // namespace
+
+TEST(Forces, RestLengthLimits)
+{
+    // lambda = 0: the 120-degree double bubble, l^2 = ri^2 + rj^2 - ri rj.
+    EXPECT_NEAR(restLength(1, 1, 0), 1.0, 1e-15);
+    EXPECT_NEAR(restLength(1, 2, 0), std::sqrt(3.0), 1e-15);
+    // lambda = 1: spheres that just touch.
+    EXPECT_NEAR(restLength(1, 2, 1), 3.0, 1e-15);
+}
+
+TEST(Forces, StrongInteractionFormulaAndJacobian)
+{
+    Scene sc;
+    sc.p.stiffness = 4;
+    sc.p.wetness = 0.4;
+    sc.add(Vec3(0, 0, 0), 1e-3);
+    sc.add(Vec3(1.5e-3, 0.3e-3, -0.2e-3), 0.8e-3);
+    sc.t.contacts = {{0, 1}};
+    sc.fields();
+    sc.run();
+    const Vec3 d = sc.b.x[0] - sc.b.x[1];
+    const Scalar l = restLength(1e-3, 0.8e-3, 0.4);
+    const Vec3 f0 = -4 * (d.norm() - l) * d.normalized();
+    EXPECT_LT((sc.out.f[0] - f0).norm(), 1e-12 * f0.norm());
+    EXPECT_LT((sc.out.f[1] + f0).norm(), 1e-12 * f0.norm());
+    // Stretched spring (|d| > l): the full Jacobian, check by central differences.
+    ASSERT_GT(d.norm(), l);
+    Mat3 J;
+    for (int a = 0; a < 3; ++a)
+    {
+        Scene p = sc, m = sc;
+        const Scalar e = 1e-9;
+        p.b.x[0][a] += e; m.b.x[0][a] -= e;
+        p.run(); m.run();
+        J.col(a) = (p.out.f[0] - m.out.f[0]) / (2 * e);
+    }
+    EXPECT_LT((J - sc.out.dfdx[0]).norm(), 1e-5 * J.norm());
+    EXPECT_LT((sc.out.dfdxEdge[0] + sc.out.dfdx[0]).norm(), 1e-12 * J.norm());
+}
+
+TEST(Forces, CompressedSpringJacobianIsNegativeSemidefinite)
+{
+    Scene sc;
+    sc.p.stiffness = 8;
+    sc.add(Vec3(0, 0, 0), 1e-3);
+    sc.add(Vec3(0.5e-3, 0.2e-3, 0), 1e-3);
+    sc.t.contacts = {{0, 1}};
+    sc.fields();
+    sc.run();
+    Eigen::SelfAdjointEigenSolver<Mat3> es(sc.out.dfdx[0]);
+    EXPECT_LE(es.eigenvalues().maxCoeff(), 1e-12);
+}
+
+TEST(Forces, CoincidentCentresGetAFiniteDeterministicForce)
+{
+    Scene sc;
+    sc.p.stiffness = 4;
+    sc.add(Vec3(0, 0, 0), 1e-3);
+    sc.add(Vec3(0, 0, 0), 1e-3);
+    sc.t.contacts = {{0, 1}};
+    sc.fields();
+    sc.run();
+    EXPECT_TRUE(sc.out.f[0].allFinite());
+    EXPECT_GT(sc.out.f[0].norm(), 0);
+    EXPECT_TRUE(sc.out.dfdx[0].allFinite());
+}
+
+TEST(Forces, DragFormulaAndJacobian)
+{
+    Scene sc;
+    sc.p.dragCoefficient = 0.5;
+    sc.add(Vec3(0, 0, 0), 1e-3, Vec3(0.1, -0.05, 0.2));
+    sc.fields();
+    sc.s.hasVelocity = true;
+    sc.s.u[0] = Vec3(0.02, 0.01, 0);
+    sc.run();
+    const Vec3 w = sc.s.u[0] - sc.b.v[0];
+    const Scalar c = M_PI / 2 * 0.5 * sc.p.rhoLiquid * 1e-6;
+    EXPECT_LT((sc.out.f[0] - c * w.norm() * w).norm(), 1e-12 * sc.out.f[0].norm());
+    Mat3 J;
+    for (int a = 0; a < 3; ++a)
+    {
+        Scene p = sc, m = sc;
+        const Scalar e = 1e-7;
+        p.b.v[0][a] += e; m.b.v[0][a] -= e;
+        p.run(); m.run();
+        J.col(a) = (p.out.f[0] - m.out.f[0]) / (2 * e);
+    }
+    EXPECT_LT((J - sc.out.dfdv[0]).norm(), 1e-6 * J.norm());
+}
+
+TEST(Forces, BuoyancyAndDragAreContinuousAcrossTheSurface)
+{
+    // Sweep a bubble through the surface: the submerged fraction and so
+    // buoyancy and drag change by O(step) between neighbouring positions.
+    const Scalar r = 1e-3;
+    Scalar last = submergedFraction(-2 * r, r);
+    EXPECT_EQ(last, 1.0);
+    for (Scalar phi = -2 * r; phi <= 2 * r; phi += 1e-3 * r)
+    {
+        const Scalar s = submergedFraction(phi, r);
+        EXPECT_LE(std::abs(s - last), 2e-3);
+        last = s;
+    }
+    EXPECT_EQ(last, 0.0);
+    EXPECT_NEAR(submergedFraction(0, r), 0.5, 1e-15);
+    // Surface window vanishes where the class changes (|phi| = r).
+    EXPECT_NEAR(surfaceWindow(r * (1 - 1e-9), r), 0, 1e-15);
+    EXPECT_NEAR(surfaceWindow(0, r), 1, 1e-15);
+}
+
+TEST(Forces, BuoyancyLiftsAndGravityPulls)
+{
+    Scene sc;
+    sc.p.buoyancy = true;
+    sc.p.gravity = true;
+    sc.add(Vec3(0, 0, -0.1), 1e-3);
+    sc.fields(0);
+    sc.run();
+    const Scalar V = sc.b.V0[0];
+    EXPECT_NEAR(sc.out.f[0].z(), (sc.p.rhoLiquid - sc.p.rhoGas) * V * 9.81, 1e-12);
+}
+
+TEST(Forces, LiquidAdhesionPullsTowardsTheSurface)
+{
+    Scene sc;
+    sc.p.liquidAdhesion = 0.45;
+    sc.add(Vec3(0, 0, 0.3e-3), 1e-3);
+    sc.fields(0);
+    sc.run();
+    const Scalar w = surfaceWindow(0.3e-3, 1e-3);
+    EXPECT_NEAR(sc.out.f[0].z(), -0.45 * w * 0.3e-3, 1e-15);
+    EXPECT_NEAR(sc.out.dfdx[0](2, 2), -0.45 * w, 1e-12);
+}
+
+TEST(Forces, WeakInteractionAttractsSurfaceNeighbours)
+{
+    Scene sc;
+    sc.p.weakAttraction = 1e-5;
+    sc.add(Vec3(0, 0, 0), 1e-3);
+    sc.add(Vec3(4e-3, 0, 0), 0.5e-3);
+    sc.t.weakNeighbours = {{0, 1}};
+    sc.fields(0);
+    sc.run();
+    EXPECT_NEAR(sc.out.f[0].x(), 1e-5 * 0.5e-3 / 4e-3, 1e-15);
+    EXPECT_NEAR(sc.out.f[1].x(), -1e-5 * 1e-3 / 4e-3, 1e-15);
+    // Not surface bubbles: nothing.
+    Scene deep = sc;
+    deep.fields(1.0);
+    deep.run();
+    EXPECT_EQ(deep.out.f[0].norm(), 0.0);
+}
+
+TEST(Forces, SolidForces)
+{
+    Scene sc;
+    sc.p.solidAdhesion = 0.3;
+    sc.p.solidAttraction = 1e-8;
+    sc.p.solidAttractionRange = 5e-3;
+    sc.add(Vec3(0, 0, 0), 1e-3);
+    sc.add(Vec3(1, 0, 0), 1e-3);
+    sc.fields(0);
+    sc.s.hasSolid = true;
+    sc.s.psi = {2e-3, 2e-3};
+    sc.s.gradPsi = {Vec3::UnitX(), Vec3::UnitX()};
+    sc.b.touchedSolid = {1, 0};
+    sc.run();
+    const Scalar att = 1e-8 / std::sqrt(4e-6 + 1e-6) * (1 - 0.4) * (1 - 0.4);
+    EXPECT_NEAR(sc.out.f[0].x(), -0.3 * 2e-3 - att, 1e-15);
+    EXPECT_NEAR(sc.out.f[1].x(), -att, 1e-15);   // never touched: attraction only
+    EXPECT_NEAR(sc.out.dfdx[0](0, 0), -0.3, 1e-15);
+}
+
+TEST(Forces, LaplacianDampingOfTheContactGraph)
+{
+    Scene sc;
+    sc.p.laplacianDamping = 2;
+    sc.add(Vec3(0, 0, 0), 1e-3, Vec3(1, 0, 0));
+    sc.add(Vec3(1e-3, 0, 0), 1e-3, Vec3(1, 0, 0));
+    sc.add(Vec3(2e-3, 0, 0), 1e-3, Vec3(1, 0, 0));
+    sc.t.contacts = {{0, 1}, {1, 2}};
+    sc.fields();
+    sc.run();
+    // (L v)_1 = v_1 - v_0/sqrt(2) - v_2/sqrt(2).
+    EXPECT_NEAR(sc.out.f[1].x(), -2 * (1 - 2 / std::sqrt(2.0)), 1e-14);
+    EXPECT_NEAR(sc.out.f[0].x(), -2 * (1 - 1 / std::sqrt(2.0)), 1e-14);
+    EXPECT_NEAR(sc.out.dfdvEdge[0], 2 / std::sqrt(2.0), 1e-14);
+}
+
+TEST(Forces, UnconfiguredForcesAreNotEvaluated)
+{
+    Scene sc;
+    sc.add(Vec3(0, 0, -0.1), 1e-3, Vec3(1, 2, 3));
+    sc.fields(0);
+    sc.run();
+    EXPECT_EQ(sc.out.f[0].norm(), 0.0);
+    EXPECT_EQ(sc.out.dfdv[0].norm(), 0.0);
+}
+
+TEST(Classification, SurfaceLiquidAirAndCovering)
+{
+    Bubbles b;
+    const Scalar r = 1e-3;
+    b.push(0, Vec3(0, 0, -3e-3), Vec3::Zero(), r, 1, -1);     // liquid
+    b.push(1, Vec3(5e-3, 0, 0.2e-3), Vec3::Zero(), r, 1, -1); // surface
+    b.push(2, Vec3(0, 0, 5e-3), Vec3::Zero(), r, 1, -1);      // air
+    Topology t;
+    Adjacency adj;
+    adj.build(3, t, true);
+    FlatLiquid liq = FlatLiquid::still(0);
+    BubbleSamples s;
+    s.phi.resize(3); s.gradPhi.resize(3);
+    std::vector<Hint> h(3, -1);
+    liq.sample(3, b.x.data(), h.data(), s.phi.data(), s.gradPhi.data(), nullptr);
+    std::vector<BubbleClass> cls;
+    std::vector<std::uint8_t> exposed;
+    const auto dirs = sphereDirections(64);
+    classify(b, adj, &liq, dirs, s, cls, exposed);
+    EXPECT_EQ(cls[0], BubbleClass::liquid);
+    EXPECT_EQ(cls[1], BubbleClass::surface);
+    EXPECT_EQ(cls[2], BubbleClass::air);
+    EXPECT_EQ(liq.sphereQueries, 64u); // only the candidate was sampled
+    EXPECT_NEAR(s.surfaceWeight[1], surfaceWindow(0.2e-3, r), 1e-12);
+
+    // Bubble e of the paper's Figure 3: within r of the surface, but its wet
+    // part is covered by two bubbles below it: an air bubble.
+    Bubbles c;
+    c.push(0, Vec3(0, 0, 0.9e-3), Vec3::Zero(), r, 1, -1);
+    c.push(1, Vec3(0, 0, -0.2e-3), Vec3::Zero(), 1.2e-3, 1, -1);
+    Topology tc;
+    tc.contacts = {{0, 1}};
+    adj.build(2, tc, true);
+    s.phi.resize(2); s.gradPhi.resize(2);
+    liq.sample(2, c.x.data(), h.data(), s.phi.data(), s.gradPhi.data(), nullptr);
+    classify(c, adj, &liq, dirs, s, cls, exposed);
+    EXPECT_EQ(cls[0], BubbleClass::air);
+    EXPECT_EQ(cls[1], BubbleClass::surface);
+}
