@@ -1,15 +1,174 @@
+// frothBench — timings of the foam core.
+//
+//   frothBench --phase geometry --bubbles N [--repeat R] [--seed S]
+//
+// Foam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
+// over a 12x range, random sequential addition with overlapping hard cores:
+// dense, ~9 contacts per bubble).  Per repetition it times
+//   triangulation_s      PowerDiagram::build (CGAL regular triangulation, info = index)
+//   contacts_s           computeContacts()
+//   volumes_s            computeVolumes()
+//   contacts_volumes_s   computeContactsAndVolumes() (one sweep; what a solver calls)
+//   films_s              computeFilmAreas()
+//   floor_s              a bare CGAL Regular_triangulation_3 (EPICK, default
+//                        bases, range insert) of the same weighted points
+// and prints one JSON object per repetition, then a summary object of
+// medians:  geometry_s = triangulation + contacts_volumes (films excluded),
+// ratio = geometry_s / floor_s, bytes_per_bubble = peak RSS increase (VmHWM)
+// of the first repetition's PowerDiagram work / N (measured before any floor
+// build).
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Regular_triangulation_3<K> BareRt;
+
+double now()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Peak resident set size in bytes (VmHWM), 0 if unavailable.
+double peakRss()
+{
+    std::ifstream f("/proc/self/status");
+    std::string line;
+    while (std::getline(f, line))
+        if (line.compare(0, 6, "VmHWM:") == 0) return 1024.0 * std::atof(line.c_str() + 6);
+    return 0.0;
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+[[noreturn]] void usage(const std::string& error)
+{
+    std::fprintf(stderr,
+                 "frothBench: %s\n"
+                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S]\n",
+                 error.c_str());
+    std::exit(2);
+}
+
+long parseInt(const std::string& name, const char* text, long lo, long hi)
+{
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 10);
+    if (!*text || *end || v < lo || v > hi)
+        usage("invalid value '" + std::string(text) + "' for " + name + " (an integer in [" + std::to_string(lo) +
+              ", " + std::to_string(hi) + "])");
+    return v;
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
-    std::size_t n = argc > 1 ? std::atol(argv[1]) : 1000;
-    froth::RandomFoam f = froth::makeRandomFoam(n, 1, 10.0, argc > 2 ? std::atof(argv[2]) : 0.8, argc > 3 ? std::atof(argv[3]) : 0.35);
-    froth::PowerDiagram pd;
-    pd.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
-    pd.computeContactsAndVolumes();
-    pd.computeFilmAreas();
-    double v = 0; for (double x : pd.volumes()) v += x;
-    std::printf("dim %d hidden %zu contacts %zu weak %zu vol %g box %g\n", pd.dimension(), pd.hidden().size(), pd.contacts().size(), pd.weakNeighbours().size(), v, f.side*f.side*f.side);
+    std::string phase;
+    long bubbles = -1, repeat = 3, seed = 1;
+    for (int k = 1; k < argc; ++k)
+    {
+        const std::string a = argv[k];
+        if (a == "--help" || a == "-h") usage("help");
+        if (k + 1 >= argc) usage("missing value for " + a);
+        const char* v = argv[++k];
+        if (a == "--phase")
+            phase = v;
+        else if (a == "--bubbles")
+            bubbles = parseInt(a, v, 1, 100000000);
+        else if (a == "--repeat")
+            repeat = parseInt(a, v, 1, 1000);
+        else if (a == "--seed")
+            seed = parseInt(a, v, 0, 2147483647);
+        else
+            usage("unknown argument '" + a + "'");
+    }
+    if (phase.empty()) usage("--phase is required");
+    if (phase != "geometry")
+        usage("phase '" + phase + "' is not implemented yet (available: geometry)");
+    if (bubbles < 0) usage("--bubbles is required");
+
+    const std::size_t n = std::size_t(bubbles);
+    const froth::RandomFoam foam = froth::makeRandomFoam(n, std::uint64_t(seed));
+    std::vector<K::Weighted_point_3> points;
+    points.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        points.emplace_back(K::Point_3(foam.x[i], foam.y[i], foam.z[i]), foam.r[i] * foam.r[i]);
+
+    const double rssBase = peakRss();
+    double bytesPerBubble = 0.0;
+    std::vector<double> tTri, tCon, tVol, tConVol, tFilm, tFloor, tGeom;
+    double contactsPerBubble = 0.0;
+    std::size_t hidden = 0, weak = 0;
+    for (long rep = 0; rep < repeat; ++rep)
+    {
+        double t0, t1;
+        {
+            froth::PowerDiagram pd;
+            t0 = now();
+            pd.build(n, foam.x.data(), foam.y.data(), foam.z.data(), foam.r.data());
+            t1 = now();
+            tTri.push_back(t1 - t0);
+            t0 = now();
+            pd.computeContactsAndVolumes();
+            t1 = now();
+            tConVol.push_back(t1 - t0);
+            t0 = now();
+            pd.computeContacts();
+            t1 = now();
+            tCon.push_back(t1 - t0);
+            t0 = now();
+            pd.computeVolumes();
+            t1 = now();
+            tVol.push_back(t1 - t0);
+            t0 = now();
+            pd.computeFilmAreas();
+            t1 = now();
+            tFilm.push_back(t1 - t0);
+            tGeom.push_back(tTri.back() + tConVol.back());
+            contactsPerBubble = 2.0 * double(pd.contacts().size()) / double(n);
+            hidden = pd.hidden().size();
+            weak = pd.weakNeighbours().size();
+            if (rep == 0) bytesPerBubble = (peakRss() - rssBase) / double(n);
+        }
+        {
+            t0 = now();
+            BareRt rt(points.begin(), points.end());
+            t1 = now();
+            tFloor.push_back(t1 - t0);
+            if (rt.number_of_vertices() + hidden != n)
+                std::fprintf(stderr, "frothBench: floor and PowerDiagram disagree on the vertex count\n");
+        }
+        std::printf("{\"rep\": %ld, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, \"volumes_s\": %.4f, "
+                    "\"contacts_volumes_s\": %.4f, \"films_s\": %.4f, \"geometry_s\": %.4f, \"floor_s\": %.4f}\n",
+                    rep, tTri.back(), tCon.back(), tVol.back(), tConVol.back(), tFilm.back(), tGeom.back(),
+                    tFloor.back());
+        std::fflush(stdout);
+    }
+    const double floorS = median(tFloor), geomS = median(tGeom);
+    std::printf("{\"phase\": \"geometry\", \"bubbles\": %zu, \"repeat\": %ld, \"seed\": %ld, \"floor_s\": %.4f, "
+                "\"geometry_s\": %.4f, \"ratio\": %.3f, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, "
+                "\"volumes_s\": %.4f, \"contacts_volumes_s\": %.4f, \"films_s\": %.4f, "
+                "\"bytes_per_bubble\": %.0f, \"contacts_per_bubble\": %.3f, \"weak_neighbours\": %zu, "
+                "\"hidden\": %zu}\n",
+                n, repeat, seed, floorS, geomS, geomS / floorS, median(tTri), median(tCon), median(tVol),
+                median(tConVol), median(tFilm), bytesPerBubble, contactsPerBubble, weak, hidden);
+    return 0;
 }
