@@ -1,0 +1,195 @@
+// frothVerify — the foam dynamics against the reference solutions of
+// method.md §9.  One JSON object per line per case (case, metric, value,
+// target, pass, and details); exits non-zero if any case fails.
+//
+//   frothVerify [--case NAME] [--full]
+#include <froth/AnalyticFields.h>
+#include <froth/Bursting.h>
+#include <froth/Foam.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace froth;
+
+namespace {
+
+constexpr Scalar pi = 3.14159265358979323846;
+bool allPass = true;
+bool full = false;
+
+void report(const char* name, const char* metric, double value, const char* target, bool pass,
+            const std::string& extra = "")
+{
+    std::printf("{\"case\": \"%s\", \"metric\": \"%s\", \"value\": %.6g, \"target\": \"%s\", \"pass\": %s%s%s}\n",
+                name, metric, value, target, pass ? "true" : "false", extra.empty() ? "" : ", ", extra.c_str());
+    std::fflush(stdout);
+    allPass &= pass;
+}
+
+std::string kv(const char* k, double v)
+{
+    char b[128];
+    std::snprintf(b, sizeof b, "\"%s\": %.6g", k, v);
+    return b;
+}
+
+/// Parameters with every force off; each case switches on what it needs.
+Parameters bare()
+{
+    Parameters p;
+    p.stiffness = 0; p.weakAttraction = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false;
+    p.liquidAdhesion = 0; p.solidAdhesion = 0; p.solidAttraction = 0; p.viscousDamping = 0;
+    p.laplacianDamping = 0; p.volumeCorrection = 0; p.burstRate = 0; p.measureVolumes = false;
+    return p;
+}
+
+// --- terminal_velocity ------------------------------------------------------
+// One bubble in still liquid under buoyancy, gravity, quadratic drag and
+// viscous damping: steady state c r^2 v^2 + c_vis v = (rho_l - rho_g) V g.
+// With quadratic drag alone v(t) = v_t tanh(t / tau), tau = m / (c r^2 v_t);
+// backward Euler's error at a fixed time is O(h).
+void terminalVelocity()
+{
+    const Scalar r = 1e-3, V = 4.0 / 3.0 * pi * r * r * r;
+    Parameters p = bare();
+    p.dragCoefficient = 0.5; p.buoyancy = true; p.gravity = true;
+    p.viscousDamping = 6 * pi * 1.8e-5 * r;
+    p.maxDisplacement = INFINITY;
+    const Scalar c = p.dragFactor() * r * r, F = (p.rhoLiquid - p.rhoGas) * V * 9.81;
+    const Scalar vt = (-p.viscousDamping + std::sqrt(p.viscousDamping * p.viscousDamping + 4 * c * F)) / (2 * c);
+    const FlatLiquid liquid = FlatLiquid::still(10.0);
+    {
+        p.maxStep = 0.01;
+        Foam foam(p);
+        foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
+        foam.advance(&liquid, nullptr, 1.0); // ~100 tau
+        const Scalar v = foam.bubbles().v[0].z();
+        const Scalar rel = std::abs(v - vt) / vt;
+        // Tolerance: the steady state is a fixed point of the scheme, so only
+        // PCG round-off remains; 1e-6 as the issue sets.
+        report("terminal_velocity", "steady_relative_error", rel, "<= 1e-6", rel <= 1e-6,
+               kv("v", v) + ", " + kv("v_t", vt));
+    }
+    // Transient, quadratic drag only.
+    p.viscousDamping = 0;
+    const Scalar vq = std::sqrt(F / c);
+    const Scalar m = inertialMass(p, V, 1.0), tau = m / (c * vq), T = 2 * tau;
+    std::vector<double> lh, le;
+    std::string pts;
+    for (int N : {10, 20, 40, 80, 160})
+    {
+        const Scalar h = T / N;
+        p.maxStep = h;
+        Foam foam(p);
+        foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
+        for (int k = 0; k < N; ++k) foam.advance(&liquid, nullptr, h);
+        const Scalar e = std::abs(foam.bubbles().v[0].z() - vq * std::tanh(T / tau));
+        lh.push_back(std::log(h));
+        le.push_back(std::log(e));
+        pts += (pts.empty() ? "" : ", ") + std::string("[") + std::to_string(h) + ", " + std::to_string(e) + "]";
+    }
+    // Least-squares slope of log e against log h.
+    const double n = lh.size();
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < lh.size(); ++k) { sx += lh[k]; sy += le[k]; sxx += lh[k] * lh[k]; sxy += lh[k] * le[k]; }
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    report("terminal_velocity", "transient_order", slope, "1 +- 0.1", std::abs(slope - 1) <= 0.1,
+           kv("tau", tau) + ", \"h_error\": [" + pts + "]");
+}
+
+// --- two_bubble_plateau -----------------------------------------------------
+// Two bubbles with springs and damping only converge to |d| = l_12.
+void twoBubblePlateau()
+{
+    Parameters p = bare();
+    p.stiffness = 4; p.wetness = 0.4;
+    const Scalar r1 = 1e-3, r2 = 0.6e-3;
+    const Scalar m = inertialMass(p, 4.0 / 3.0 * pi * r2 * r2 * r2, 0);
+    p.laplacianDamping = 2 * std::sqrt(p.stiffness * m); // about critical
+    p.viscousDamping = 0.1 * p.laplacianDamping;
+    p.maxStep = 0.005;
+    Foam foam(p);
+    foam.inject(Vec3(0, 0, 0), Vec3(0.01, 0, 0), r1);
+    foam.inject(Vec3(1.5e-3, 0.1e-3, 0), Vec3(-0.02, 0.01, 0), r2);
+    for (int k = 0; k < 400; ++k) foam.advance(nullptr, nullptr, 0.005);
+    const Scalar d = (foam.bubbles().x[0] - foam.bubbles().x[1]).norm();
+    const Scalar l = restLength(r1, r2, p.wetness);
+    const Scalar rel = std::abs(d - l) / l;
+    // The rest length is the exact fixed point; 1e-8 leaves room for PCG
+    // tolerance (1e-8 relative on each step's Δv) and round-off.
+    report("two_bubble_plateau", "separation_relative_error", rel, "<= 1e-8", rel <= 1e-8,
+           kv("d", d) + ", " + kv("l12", l));
+}
+
+// --- surface_equilibrium ----------------------------------------------------
+// A floating bubble settles where buoyancy of the submerged cap, weight and
+// liquid adhesion balance:  rho_l V s(phi) g - m_g(s) g - sigma_lad W(phi/r) phi = 0.
+void surfaceEquilibrium()
+{
+    const Scalar r = 1e-3, V = 4.0 / 3.0 * pi * r * r * r, g = 9.81;
+    Parameters p = Parameters::fromPhysics();
+    p.stiffness = 0; p.weakAttraction = 0; p.solidAdhesion = 0; p.solidAttraction = 0;
+    p.volumeCorrection = 0; p.burstRate = 0; p.measureVolumes = false;
+    p.viscousDamping = 1e-3; // about critical for the meniscus spring (doc)
+    auto F = [&](Scalar phi) {
+        const Scalar s = submergedFraction(phi, r);
+        return p.rhoLiquid * V * s * g - gravitationalMass(p, V, s) * g - p.liquidAdhesion * surfaceWindow(phi, r) * phi;
+    };
+    Scalar a = -r * (1 - 1e-12), b = r * (1 - 1e-12);
+    for (int k = 0; k < 200; ++k)
+    {
+        const Scalar c = 0.5 * (a + b);
+        (F(c) > 0 ? a : b) = c;
+    }
+    const Scalar root = 0.5 * (a + b);
+    const FlatLiquid liquid = FlatLiquid::still(0.0);
+    Foam foam(p);
+    foam.inject(Vec3(0, 0, -0.5 * r), Vec3::Zero(), r);
+    for (int k = 0; k < 300; ++k) foam.advance(&liquid, nullptr, 0.01);
+    const Scalar phi = foam.bubbles().x[0].z();
+    const Scalar err = std::abs(phi - root) / r;
+    report("surface_equilibrium", "offset_from_root_in_r", err, "<= 1e-6", err <= 1e-6,
+           kv("phi", phi) + ", " + kv("root", root) + ", \"class\": \"" + toString(foam.bubbles().cls[0]) + "\"");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::string only;
+    for (int k = 1; k < argc; ++k)
+    {
+        if (!std::strcmp(argv[k], "--full")) full = true;
+        else if (!std::strcmp(argv[k], "--case") && k + 1 < argc) only = argv[++k];
+        else
+        {
+            std::fprintf(stderr, "usage: frothVerify [--case NAME] [--full]\n");
+            return 2;
+        }
+    }
+    const std::vector<std::pair<std::string, std::function<void()>>> cases = {
+        {"terminal_velocity", terminalVelocity},
+        {"two_bubble_plateau", twoBubblePlateau},
+        {"surface_equilibrium", surfaceEquilibrium},
+    };
+    try
+    {
+        for (const auto& [name, fn] : cases)
+            if (only.empty() || only == name) fn();
+    }
+    catch (const std::exception& e)
+    {
+        std::printf("{\"case\": \"error\", \"metric\": \"exception\", \"value\": 0, \"target\": \"none\", \"pass\": false, \"what\": \"%s\"}\n", e.what());
+        return 1;
+    }
+    return allPass ? 0 : 1;
+}
