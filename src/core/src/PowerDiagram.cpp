@@ -179,6 +179,123 @@ inline bool cellInK(const CellGeometry& g) { return g.pc <= 0.0; }
 
 inline bool facetCandidate(const CellGeometry& g, int l) { return g.h[l] >= 0.0 && g.pc - g.h[l] * g.h[l] <= 0.0; }
 
+// Legs so long that the closed forms would lose precision: such (nearly flat)
+// cells take the general path, which treats them as infinite.
+inline bool farLegs(const CellGeometry& g)
+{
+    const double rmax = std::max(std::max(g.r[0], g.r[1]), std::max(g.r[2], g.r[3]));
+    const double lim = kFar * rmax;
+    for (int l = 0; l < 4; ++l)
+        if (std::abs(g.h[l]) > lim) return true;
+    for (int e = 0; e < 6; ++e)
+        if (std::abs(g.b[e][0]) > lim || std::abs(g.b[e][1]) > lim) return true;
+    return false;
+}
+
+// A sum of angles kept as a product of complex numbers, so that one atan2
+// serves many terms.  Valid while the true sum stays in (-pi, pi].
+struct AngleSum
+{
+    double x = 1.0, y = 0.0;
+    void add(double cx, double cy) // adds atan2(cy, cx)
+    {
+        const double nx = x * cx - y * cy, ny = x * cy + y * cx;
+        // Rescale now and then: only the direction matters.
+        const double m = std::abs(nx) + std::abs(ny);
+        if (m > 1e100 || m < 1e-100)
+        {
+            x = nx / m;
+            y = ny / m;
+        }
+        else
+        {
+            x = nx;
+            y = ny;
+        }
+    }
+    double angle() const { return (y == 0.0 && x > 0.0) ? 0.0 : std::atan2(y, x); }
+};
+
+// Plane parts of the 24 flags of a bounded cell, summed per vertex:
+//   plane(flag) = (|a| A(T∩D) - r^3 Ω(T∩D)) / 3,  signed by sign(a b h).
+// Shared pieces are computed once: the disk angle psi of a frame belongs to
+// the edge (same disk for both end points); solid angles are summed as
+// complex products (each orthoscheme's half solid angle is <= pi/4, so three
+// of them can share one atan2).
+void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
+{
+    double R3[4];
+    for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
+    double sum[4] = {0.0, 0.0, 0.0, 0.0};
+    AngleSum omega[4][2]; // per vertex, per frame index: Σ sign * Ω/2
+
+    for (int e = 0; e < 6; ++e)
+    {
+        const int vi[2] = {kEdge[e][0], kEdge[e][1]};
+        const double hh[2] = {g.h[kEdge[e][3]], g.h[kEdge[e][2]]};
+        if (K)
+        {
+            // All pieces inside the ball: abh/6 each, and the full Ω(T).
+            for (int side = 0; side < 2; ++side)
+            {
+                const int v = vi[side];
+                const double a = g.a[e][side], aa = std::abs(a);
+                sum[v] += a * (g.b[e][0] * hh[0] + g.b[e][1] * hh[1]) / 6.0;
+                for (int f = 0; f < 2; ++f)
+                {
+                    const double bb = std::abs(g.b[e][f]), h = std::abs(hh[f]);
+                    const double R2sq = a * a + bb * bb, R2 = std::sqrt(R2sq);
+                    const double sgnf = sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]);
+                    omega[v][f].add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);
+                }
+            }
+            continue;
+        }
+        const double ai = g.a[e][0];
+        const double rho2 = g.r[vi[0]] * g.r[vi[0]] - ai * ai;
+        if (rho2 <= 0.0) continue; // lens empty: the ball never reaches this face
+        AngleSum psi;              // Σ sign * disk angle inside the face, both frames
+        double lin = 0.0;          // Σ sign * straight-edged film pieces
+        for (int f = 0; f < 2; ++f)
+        {
+            const double bb = std::abs(g.b[e][f]), h = std::abs(hh[f]);
+            if (bb == 0.0 || h == 0.0) continue;
+            const double sf = sgn(g.b[e][f]) * sgn(hh[f]);
+            if (rho2 <= bb * bb)
+            {
+                psi.add(bb, sf * h); // sector of angle atan2(h, b)
+                continue;
+            }
+            // The circle crosses the far leg at distance s (c_c is outside
+            // the ball: s < h up to round-off).
+            const double sq = std::min(std::sqrt(rho2 - bb * bb), h);
+            psi.add(bb * bb + sq * h, sf * bb * (h - sq));
+            lin += sf * 0.5 * bb * sq;
+            for (int side = 0; side < 2; ++side)
+            {
+                const int v = vi[side];
+                const double a = g.a[e][side], aa = std::abs(a), r = g.r[v];
+                const double R2sq = a * a + bb * bb, R2 = std::sqrt(R2sq);
+                omega[v][f].add(R2 * r + aa * r + aa * R2 + R2sq, sgn(a) * sf * bb * sq);
+            }
+        }
+        const double Psi = psi.angle();
+        const double A = 0.5 * rho2 * Psi + lin; // this cell's share of the film
+        for (int side = 0; side < 2; ++side)
+        {
+            const int v = vi[side];
+            const double a = g.a[e][side], aa = std::abs(a), r = g.r[v];
+            sum[v] += sgn(a) * (aa * A - r * r * (r - aa) * Psi) / 3.0;
+        }
+    }
+    for (int v = 0; v < 4; ++v)
+    {
+        const double r = g.r[v];
+        const double om = 2.0 * (omega[v][0].angle() + omega[v][1].angle());
+        acc[g.seq[v]] += sum[v] - r * r * r * om / 3.0;
+    }
+}
+
 } // namespace
 
 struct PowerDiagram::Impl
@@ -187,7 +304,6 @@ struct PowerDiagram::Impl
     std::size_t n = 0;
     std::vector<Vertex_handle> vertexOfSeq;
     std::vector<double> radius; // by seq
-    std::vector<std::uint8_t> hull; // by seq: unbounded power cell
     std::vector<std::int32_t> hidden;
 
     EdgeTable edges;
@@ -267,43 +383,37 @@ void PowerDiagram::Impl::sweep3()
         {
             for (int e = 0; e < 6; ++e)
             {
-                const int vi[2] = {kEdge[e][0], kEdge[e][1]};
-                const double hh[2] = {g.h[kEdge[e][3]], g.h[kEdge[e][2]]};
-                for (int side = 0; side < 2; ++side)
+                if (g.a[e][0] <= 0.0) ++negA[g.seq[kEdge[e][0]]];
+                if (g.a[e][1] <= 0.0) ++negA[g.seq[kEdge[e][1]]];
+            }
+            const bool slow = hullFacet[0] || hullFacet[1] || hullFacet[2] || hullFacet[3] || farLegs(g);
+            if (!slow)
+                cellVolumesFast(g, K, acc);
+            else
+                for (int e = 0; e < 6; ++e)
                 {
-                    const int v = vi[side];
-                    const std::int32_t s = g.seq[v];
-                    const double a = g.a[e][side];
-                    const double r = g.r[v];
-                    double sum = 0.0;
-                    if (a <= 0.0) ++negA[s];
-                    if (!hull[s])
+                    const int vi[2] = {kEdge[e][0], kEdge[e][1]};
+                    const double hh[2] = {g.h[kEdge[e][3]], g.h[kEdge[e][2]]};
+                    for (int side = 0; side < 2; ++side)
                     {
-                        if (K)
-                            sum = a * (g.b[e][0] * hh[0] + g.b[e][1] * hh[1]) / 6.0;
-                        else
-                            for (int f = 0; f < 2; ++f)
-                                sum += sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]) *
-                                       orthoscheme<Part::Full>(std::abs(a), std::abs(g.b[e][f]),
-                                                               legOrInf(hh[f], r), r);
-                    }
-                    else
-                    {
+                        const int v = vi[side];
+                        const double a = g.a[e][side];
+                        const double r = g.r[v];
+                        double sum = 0.0;
                         for (int f = 0; f < 2; ++f)
                         {
                             sum += sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]) *
-                                   orthoscheme<Part::Plane>(std::abs(a), std::abs(g.b[e][f]),
+                                   orthoscheme<Part::Plane>(std::abs(a), legOrInf(g.b[e][f], r),
                                                             legOrInf(hh[f], r), r);
                             // The ray of a hull facet: the piece out to infinity.
                             const int facet = kEdge[e][f == 0 ? 3 : 2];
                             if (hullFacet[facet])
                                 sum += sgn(a) * sgn(g.b[e][f]) *
-                                       orthoscheme<Part::Plane>(std::abs(a), std::abs(g.b[e][f]), inf, r);
+                                       orthoscheme<Part::Plane>(std::abs(a), legOrInf(g.b[e][f], r), inf, r);
                         }
+                        acc[g.seq[v]] += sum;
                     }
-                    acc[s] += sum;
                 }
-            }
         }
         if (Films)
         {
@@ -471,9 +581,12 @@ void PowerDiagram::Impl::finishVolumes(const std::vector<double>& acc, const std
     {
         const double r = radius[s];
         double v = acc[s];
-        // Unbounded cells sum the plane parts only; the sphere part is the
-        // whole sphere if x_i lies in its own power cell.
-        if (hull[s] && negA[s] == 0) v += 4.0 / 3.0 * pi * r * r * r;
+        // The plane parts leave out r^3 Ω/3 for every piece; over a vertex
+        // those solid angles add up to the whole sphere if x_i lies in its
+        // own power cell (all planes on the far side), else to nothing --
+        // bounded cell or not (the recession cone of an unbounded cell is
+        // covered by the pieces out to infinity and the hull wedges).
+        if (negA[s] == 0) v += 4.0 / 3.0 * pi * r * r * r;
         volumes[vertexOfSeq[s]->info().id] = std::max(v, 0.0);
     }
     haveVolumes = true;
@@ -663,7 +776,6 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
     const std::size_t nv = m.rt.number_of_vertices();
     m.vertexOfSeq.resize(nv);
     m.radius.resize(nv);
-    m.hull.assign(nv, m.rt.dimension() < 3 ? 1 : 0);
     std::vector<std::uint8_t> present(n, 0);
     std::int32_t s = 0;
     for (auto v = m.rt.finite_vertices_begin(); v != m.rt.finite_vertices_end(); ++v, ++s)
@@ -672,12 +784,6 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
         m.vertexOfSeq[s] = v;
         m.radius[s] = std::sqrt(v->point().weight());
         present[v->info().id] = 1;
-    }
-    if (m.rt.dimension() == 3)
-    {
-        std::vector<Vertex_handle> onHull;
-        m.rt.adjacent_vertices(m.rt.infinite_vertex(), std::back_inserter(onHull));
-        for (Vertex_handle v : onHull) m.hull[v->info().seq] = 1;
     }
     m.hidden.clear();
     for (std::size_t i = 0; i < n; ++i)
