@@ -27,9 +27,7 @@ public:
     void reset(std::size_t numVertices)
     {
         n_ = numVertices;
-        count_.assign(n_, 0);
-        nbr_.resize(n_ * width);
-        flags_.assign(n_ * width, 0);
+        rows_.assign(n_, Row());
         overflowNbr_.clear();
         overflowFlags_.clear();
         overflow_.clear();
@@ -39,15 +37,14 @@ public:
     std::int64_t slot(std::int32_t s, std::int32_t t)
     {
         if (s > t) std::swap(s, t);
-        const std::int32_t* row = &nbr_[std::size_t(s) * width];
-        const int c = count_[s];
-        const int m = c < width ? c : width;
-        for (int k = 0; k < m; ++k)
-            if (row[k] == t) return std::int64_t(s) * width + k;
+        Row& row = rows_[s];
+        const int c = row.count;
+        for (int k = 0; k < c; ++k)
+            if (row.nbr[k] == t) return std::int64_t(s) * width + k;
         if (c < width)
         {
-            nbr_[std::size_t(s) * width + c] = t;
-            count_[s] = std::uint8_t(c + 1);
+            row.nbr[c] = t;
+            row.count = std::uint8_t(c + 1);
             return std::int64_t(s) * width + c;
         }
         return overflowSlot(s, t);
@@ -56,7 +53,7 @@ public:
     std::uint8_t& flags(std::int64_t slot)
     {
         const std::int64_t inl = std::int64_t(n_) * width;
-        return slot < inl ? flags_[slot] : overflowFlags_[slot - inl];
+        return slot < inl ? rows_[slot / width].flags[slot % width] : overflowFlags_[slot - inl];
     }
 
     /// Calls f(s, t, slot) for every edge.
@@ -65,10 +62,9 @@ public:
     {
         for (std::size_t s = 0; s < n_; ++s)
         {
-            const int c = count_[s] < width ? count_[s] : width;
-            for (int k = 0; k < c; ++k)
-                f(std::int32_t(s), nbr_[s * width + k], std::int64_t(s) * width + k);
-            if (count_[s] >= width)
+            const Row& row = rows_[s];
+            for (int k = 0; k < row.count; ++k) f(std::int32_t(s), row.nbr[k], std::int64_t(s) * width + k);
+            if (row.count >= width)
             {
                 auto it = overflow_.find(std::int32_t(s));
                 if (it == overflow_.end()) continue;
@@ -83,7 +79,6 @@ public:
 private:
     std::int64_t overflowSlot(std::int32_t s, std::int32_t t)
     {
-        count_[s] = width; // marks "row full, look in the overflow"
         std::vector<std::int32_t>& list = overflow_[s];
         for (std::int32_t o : list)
             if (overflowNbr_[o] == t) return std::int64_t(n_) * width + o;
@@ -94,10 +89,17 @@ private:
         return std::int64_t(n_) * width + o;
     }
 
+    // One cache line per vertex: count, flags, neighbours.
+    struct alignas(64) Row
+    {
+        std::uint8_t count = 0; // == width: row full, the rest is in the overflow
+        std::uint8_t flags[width] = {};
+        std::int32_t nbr[width];
+    };
+    static_assert(sizeof(Row) == 64, "EdgeTable::Row should fill one cache line");
+
     std::size_t n_ = 0;
-    std::vector<std::uint8_t> count_;
-    std::vector<std::int32_t> nbr_;
-    std::vector<std::uint8_t> flags_;
+    std::vector<Row> rows_;
     std::vector<std::int32_t> overflowNbr_;
     std::vector<std::uint8_t> overflowFlags_;
     std::unordered_map<std::int32_t, std::vector<std::int32_t>> overflow_;

@@ -309,6 +309,7 @@ struct PowerDiagram::Impl
     EdgeTable edges;
     std::vector<std::int32_t> slotContact; // slot -> contact index or -1
     bool haveContacts = false, haveVolumes = false, haveFilms = false;
+    std::uint32_t sweeps = 0; // contact sweeps so far (parity marks visited cells)
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;
 
@@ -326,7 +327,6 @@ struct PowerDiagram::Impl
     void sweep3();
     template <bool Contacts, bool Volumes, bool Films>
     void sweepLow();
-    void markTriangles3();
     void hullWedges(std::vector<double>* acc);
     void emitContacts();
     void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);
@@ -356,28 +356,50 @@ void PowerDiagram::Impl::sweep3()
     }
     if (Films) films.assign(contacts.size(), 0.0);
 
+    // Cells seen in this sweep carry its parity (see CellInfo).
+    if (Contacts) ++sweeps;
+    const std::uint32_t parity = sweeps & 1u;
     CellGeometry g;
     for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
     {
         loadCell(c, radius, g);
         const bool K = cellInK(g);
+        const std::uint32_t old = c->info();
+        bool hullFacet[4];
+        for (int l = 0; l < 4; ++l) hullFacet[l] = (old >> (cgal::hullShift + l)) & 1u;
         if (Contacts)
         {
-            std::uint8_t info = K ? 1 : 0;
+            std::uint32_t info = (old & cgal::hullMask) | (parity << cgal::parityShift) | (K ? 1u : 0u);
             for (int l = 0; l < 4; ++l)
-                if (facetCandidate(g, l)) info |= std::uint8_t(2u << l);
+                if (facetCandidate(g, l)) info |= 2u << l;
             c->info() = info;
             for (int e = 0; e < 6; ++e)
             {
-                const std::int64_t s = edges.slot(g.seq[kEdge[e][0]], g.seq[kEdge[e][1]]);
                 std::uint8_t fl = K ? EdgeTable::inCell : 0;
                 if (g.b[e][0] < 0.0 || g.b[e][1] < 0.0) fl |= EdgeTable::attached;
-                edges.flags(s) |= fl;
+                edges.flags(edges.slot(g.seq[kEdge[e][0]], g.seq[kEdge[e][1]])) |= fl;
             }
+            // Triangles of the complex that are no face of a cell of the
+            // complex: unattached from both sides, orthocentre inside the
+            // balls.  Decided by whichever of the two cells comes second.
+            if (!K)
+                for (int l = 0; l < 4; ++l)
+                {
+                    if (!(info & (2u << l))) continue;
+                    if (!hullFacet[l])
+                    {
+                        const Cell_handle nb = c->neighbor(l);
+                        const std::uint32_t ninfo = nb->info();
+                        if (((ninfo >> cgal::parityShift) & 1u) != parity) continue; // not seen yet
+                        if (ninfo & 1u) continue; // its edges are marked already
+                        if (!(ninfo & (2u << nb->index(c)))) continue;
+                    }
+                    const std::int32_t s0 = g.seq[(l + 1) & 3], s1 = g.seq[(l + 2) & 3], s2 = g.seq[(l + 3) & 3];
+                    edges.flags(edges.slot(s0, s1)) |= EdgeTable::inTriangle;
+                    edges.flags(edges.slot(s1, s2)) |= EdgeTable::inTriangle;
+                    edges.flags(edges.slot(s0, s2)) |= EdgeTable::inTriangle;
+                }
         }
-        bool hullFacet[4] = {false, false, false, false};
-        if (Volumes || Films)
-            for (int l = 0; l < 4; ++l) hullFacet[l] = rt.is_infinite(c->neighbor(l));
 
         if (Volumes)
         {
@@ -439,11 +461,7 @@ void PowerDiagram::Impl::sweep3()
             }
         }
     }
-    if (Contacts)
-    {
-        markTriangles3();
-        emitContacts();
-    }
+    if (Contacts) emitContacts();
     if (Volumes || Films) hullWedges(Volumes ? &acc : nullptr);
     if (Volumes) finishVolumes(acc, negA);
 }
@@ -511,34 +529,6 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc)
                 const std::int32_t c = slotContact[edges.slot(vi->info().seq, vj->info().seq)];
                 if (c >= 0) films[c] += 0.5 * rho2 * psi;
             }
-        }
-    }
-}
-
-// Triangles of the complex that are not faces of a cell of the complex:
-// unattached from both sides with their orthocentre inside the balls.
-void PowerDiagram::Impl::markTriangles3()
-{
-    for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
-    {
-        const std::uint8_t info = c->info();
-        if (info & 1) continue; // its edges are marked already
-        for (int l = 0; l < 4; ++l)
-        {
-            if (!(info & (2u << l))) continue;
-            const Cell_handle nb = c->neighbor(l);
-            if (!rt.is_infinite(nb))
-            {
-                const std::uint8_t ninfo = nb->info();
-                if (ninfo & 1) continue;
-                if (&*nb < &*c) continue; // the neighbour handles it
-                if (!(ninfo & (2u << nb->index(c)))) continue;
-            }
-            const std::int32_t s[3] = {c->vertex((l + 1) & 3)->info().seq, c->vertex((l + 2) & 3)->info().seq,
-                                       c->vertex((l + 3) & 3)->info().seq};
-            edges.flags(edges.slot(s[0], s[1])) |= EdgeTable::inTriangle;
-            edges.flags(edges.slot(s[1], s[2])) |= EdgeTable::inTriangle;
-            edges.flags(edges.slot(s[0], s[2])) |= EdgeTable::inTriangle;
         }
     }
 }
@@ -784,6 +774,19 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
         m.vertexOfSeq[s] = v;
         m.radius[s] = std::sqrt(v->point().weight());
         present[v->info().id] = 1;
+    }
+    // Hull facets, marked once so that sweeps need not look at neighbours.
+    m.sweeps = 0;
+    for (auto c = m.rt.all_cells_begin(); c != m.rt.all_cells_end(); ++c) c->info() = 0;
+    if (m.rt.dimension() == 3)
+    {
+        std::vector<Cell_handle> outside;
+        m.rt.incident_cells(m.rt.infinite_vertex(), std::back_inserter(outside));
+        for (Cell_handle ci : outside)
+        {
+            const Cell_handle fc = ci->neighbor(ci->index(m.rt.infinite_vertex()));
+            fc->info() |= 1u << (cgal::hullShift + fc->index(ci));
+        }
     }
     m.hidden.clear();
     for (std::size_t i = 0; i < n; ++i)

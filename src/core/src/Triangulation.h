@@ -24,11 +24,16 @@ struct VertexInfo
     std::int32_t seq; // position in the vertex container (cache-friendly scratch index)
 };
 
-// Bit 0: the cell is in the alpha complex (its orthocentre lies inside the
-// balls).  Bit 1 + f: facet f (opposite vertex f) is a candidate of the
-// complex seen from this cell (not attached by vertex f and its own
-// orthocentre inside the balls).
-typedef std::uint8_t CellInfo;
+// Per-cell flags.  Bit 0: the cell is in the alpha complex (its orthocentre
+// lies inside the balls).  Bit 1 + f: facet f (opposite vertex f) is a
+// candidate of the complex seen from this cell (not attached by vertex f, its
+// own orthocentre inside the balls).  Bit hullShift + f: facet f is on the
+// convex hull.  Bit parityShift: parity of the last contact sweep that
+// visited the cell.
+typedef std::uint32_t CellInfo;
+constexpr int hullShift = 5;
+constexpr std::uint32_t hullMask = 0xFu << hullShift;
+constexpr int parityShift = 9;
 
 typedef CGAL::Regular_triangulation_vertex_base_3<K> Vb0;
 typedef CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, K, Vb0> Vb;
