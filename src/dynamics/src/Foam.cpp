@@ -20,6 +20,15 @@ typedef std::chrono::steady_clock Clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 } // namespace
 
+void WallNormals::add(const Vec3& nn)
+{
+    // Orthonormal set (Gram-Schmidt); a normal in the span adds nothing.
+    Vec3 u = nn;
+    for (int k = 0; k < count; ++k) u -= u.dot(n[k]) * n[k];
+    const Scalar l = u.norm();
+    if (count < 3 && l > 0.1) n[count++] = u / l;
+}
+
 void PhaseTimes::add(const PhaseTimes& o)
 {
     geometry += o.geometry; sampling += o.sampling; classification += o.classification;
@@ -142,6 +151,14 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
             if (to[h] >= 0) topo_.hidden[m++] = to[h];
         topo_.hidden.resize(m);
     }
+    if (wallNormals_.size() == keep.size())
+    {
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < keep.size(); ++i)
+            if (keep[i]) wallNormals_[m++] = wallNormals_[i];
+        wallNormals_.resize(m);
+    }
+    else wallNormals_.clear();
     b_.compact(keep);
 }
 
@@ -285,9 +302,11 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
     // solid however fast it moves.  At a hit the rest of the displacement
     // slides along the wall and is projected back if it ends inside.
     const std::size_t n = b_.size();
+    wallNormals_.resize(n);
     std::vector<std::int32_t> act;
     for (std::size_t i = 0; i < n; ++i)
         if (!((b_.x[i] - x0[i]).norm() < s_.psi[i])) act.push_back(i);
+        else wallNormals_[i].clear();
     if (act.empty()) return;
     std::vector<Vec3> p(act.size()), target(act.size()), normal(act.size(), Vec3::Zero());
     std::vector<std::uint8_t> hit(act.size(), 0), done(act.size(), 0);
@@ -314,7 +333,13 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
             const Vec3 d = target[k] - p[k];
             const Scalar len = d.norm();
             if (ps[m] >= len) { p[k] = target[k]; continue; }
-            if (ps[m] <= 1e-3 * r) { hit[k] = 1; normal[k] = gp[m].normalized(); continue; }
+            if (ps[m] <= 1e-3 * r)
+            {
+                hit[k] = 1;
+                normal[k] = gp[m].normalized();
+                if (normal[k].allFinite()) wallNormals_[act[k]].add(normal[k]);
+                continue;
+            }
             p[k] += d * (ps[m] / len);
             next.push_back(k);
         }
@@ -341,7 +366,10 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
             const auto k = slid[m];
             const Scalar delta = 1e-6 * b_.r[act[k]];
             if (ps[m] >= delta) continue;
-            p[k] -= (ps[m] - delta) * gp[m].normalized();
+            const Vec3 g = gp[m].normalized();
+            if (!g.allFinite()) continue;
+            p[k] -= (ps[m] - delta) * g;
+            wallNormals_[act[k]].add(g);
             next.push_back(k);
         }
         slid.swap(next);
@@ -357,10 +385,12 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
     {
         const auto i = act[k];
         b_.x[i] = p[k];
-        if (hit[k] && normal[k].allFinite())
+        // Inelastic walls: no velocity into any wall met.
+        const WallNormals& w = wallNormals_[i];
+        for (int m = 0; m < w.count; ++m)
         {
-            const Scalar vn = b_.v[i].dot(normal[k]);
-            if (vn < 0) b_.v[i] -= vn * normal[k];
+            const Scalar vn = b_.v[i].dot(w.n[m]);
+            if (vn < 0) b_.v[i] -= vn * w.n[m];
         }
     }
 }
@@ -412,19 +442,57 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     computeForces(in, forces_);
     std::vector<Scalar> mass(n);
     for (std::size_t i = 0; i < n; ++i) mass[i] = inertialMass(p_, b_.V0[i], s_.submerged[i]);
-    std::vector<std::int32_t> degree(n, 0);
-    for (const auto& [i, j] : topo_.contacts) { ++degree[i]; ++degree[j]; }
+    // How far a bubble may move in one step: maxDisplacement radii, or half
+    // the gap to its nearest Delaunay neighbour if that is larger (a free
+    // bubble rising through the liquid is not held back).
+    std::vector<Scalar> reach(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Scalar gap = inf;
+        for (auto k = adj_.offset[i]; k < adj_.offset[i + 1]; ++k)
+        {
+            const auto j = adj_.index[k];
+            gap = std::min(gap, (b_.x[i] - b_.x[j]).norm() - b_.r[i] - b_.r[j]);
+        }
+        reach[i] = std::max(p_.maxDisplacement * b_.r[i], 0.5 * gap);
+    }
     T.forces += since(t0);
 
     // Solve; halve h while the solve fails or a bubble in contact would move
     // more than maxDisplacement radii (the contacts would be stale).
     Vector guess(3 * n), dv;
     for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
+    // Bubbles whose centre rests on a wall and that are pushed into it: the
+    // wall becomes a constraint of the solve (else the implicit coupling
+    // would push their neighbours against a wall it does not know about).
+    // Normals: the sampled grad psi and those the last wall pass met (a
+    // corner has several).
+    std::vector<Mat3> wallP;
+    if (s_.hasSolid && p_.walls)
+    {
+        wallP.assign(n, Mat3::Zero());
+        wallNormals_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!(s_.psi[i] <= 2e-3 * b_.r[i]))
+            {
+                wallNormals_[i].clear();
+                continue;
+            }
+            if (s_.gradPsi[i].squaredNorm() > 0) wallNormals_[i].add(s_.gradPsi[i].normalized());
+            for (int k = 0; k < wallNormals_[i].count; ++k)
+            {
+                const Vec3& nn = wallNormals_[i].n[k];
+                if (forces_.f[i].dot(nn) < 0 || b_.v[i].dot(nn) < 0) wallP[i] += nn * nn.transpose();
+            }
+        }
+    }
     SolveReport rep;
     for (;;)
     {
         t0 = Clock::now();
         system_.assemble(b_, topo_, forces_, mass, h);
+        if (!wallP.empty()) system_.constrain(b_, wallP, mass);
         T.assembly += since(t0);
         t0 = Clock::now();
         rep = system_.solve(p_, guess * (h / std::max(h, lastAccepted_)), dv);
@@ -435,7 +503,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         bool ok = rep.converged;
         if (ok && std::isfinite(p_.maxDisplacement))
             for (std::size_t i = 0; i < n && ok; ++i)
-                if (degree[i] > 0 && h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > p_.maxDisplacement * b_.r[i]) ok = false;
+                if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) ok = false;
         if (ok || h * 0.5 < p_.minStep) break;
         h *= 0.5;
         ++st.retries;

@@ -126,6 +126,7 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
                             const std::vector<Scalar>& mass, Scalar h)
 {
     const std::size_t n = bub.size();
+    z_.resize(0);
     rebuilt_ = !(A_.rows() == Eigen::Index(3 * n) && patternContacts_ == t.contacts);
     if (rebuilt_) buildPattern(n, t);
     double* val = A_.valuePtr();
@@ -157,7 +158,48 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
     }
 }
 
+void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const std::vector<Scalar>& mass)
+{
+    const std::size_t n = b.size();
+    z_.resize(0);
+    std::vector<Mat3> S(n, Mat3::Identity());
+    bool any = false;
+    Vector z = Vector::Zero(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        if (P[i].squaredNorm() > 0)
+        {
+            S[i] -= P[i];
+            z.segment<3>(3 * i) = -(P[i] * b.v[i]);
+            any = true;
+        }
+    if (!any) return;
+    const Vector w = b_ - A_ * z;
+    double* val = A_.valuePtr();
+    const int* inner = A_.innerIndexPtr();
+    for (std::size_t i = 0; i < n; ++i)
+        for (int s = 0; s < colDeg_[i]; ++s)
+        {
+            const int j = inner[colStart_[i] + 3 * s] / 3;
+            Mat3 B;
+            for (int a = 0; a < 3; ++a)
+                for (int bb = 0; bb < 3; ++bb) B(bb, a) = val[colStart_[i] + a * 3 * colDeg_[i] + 3 * s + bb];
+            B = S[j] * B * S[i];
+            if (j == int(i)) B += mass[i] * (Mat3::Identity() - S[i]);
+            for (int a = 0; a < 3; ++a)
+                for (int bb = 0; bb < 3; ++bb) val[colStart_[i] + a * 3 * colDeg_[i] + 3 * s + bb] = B(bb, a);
+        }
+    for (std::size_t i = 0; i < n; ++i) b_.segment<3>(3 * i) = S[i] * w.segment<3>(3 * i);
+    z_ = z;
+}
+
 SolveReport LinearSystem::solve(const Parameters& p, const Vector& guess, Vector& dv) const
+{
+    SolveReport r = solveFiltered(p, guess, dv);
+    if (z_.size() == dv.size()) dv += z_;
+    return r;
+}
+
+SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const
 {
     switch (p.preconditioner)
     {
@@ -178,7 +220,7 @@ SolveReport LinearSystem::solve(const Parameters& p, const Vector& guess, Vector
         }
         Parameters q = p;
         q.preconditioner = Preconditioner::blockJacobi;
-        SolveReport r = solve(q, guess, dv);
+        SolveReport r = solveFiltered(q, guess, dv);
         r.preconditionerFailed = true;
         return r;
     }

@@ -55,6 +55,15 @@ struct StepStats
     PhaseTimes seconds;
 };
 
+/// Orthonormal normals of the walls a bubble rests against (<= 3: a corner).
+struct WallNormals
+{
+    Vec3 n[3];
+    int count = 0;
+    void add(const Vec3& normal);
+    void clear() { count = 0; }
+};
+
 class Foam
 {
 public:
@@ -129,6 +138,7 @@ private:
     Scalar time_ = 0;
     Scalar hNext_ = 0, lastH_ = 0, lastAccepted_ = 0;
     std::vector<Vec3> directions_;
+    std::vector<WallNormals> wallNormals_;
 };
 
 } // namespace froth

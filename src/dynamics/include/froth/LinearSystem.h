@@ -31,6 +31,12 @@ public:
     /// keep it), then fills A and b in place.
     void assemble(const Bubbles& b, const Topology& t, const ForceAccumulator& f,
                   const std::vector<Scalar>& mass, Scalar h);
+    /// Wall contacts as constraints (Baraff & Witkin's filter): P[i] is the
+    /// orthogonal projector on the directions in which bubble i may not move
+    /// (its walls' normals; zero: free).  The system becomes
+    /// (S A S + m (I - S)) y = S (b - A z), Δv = y + z, S = I - P, z = -P v:
+    /// the velocity into the walls stops.  Still SPD.
+    void constrain(const Bubbles& b, const std::vector<Mat3>& P, const std::vector<Scalar>& mass);
     /// Solves A Δv = b, starting from guess (size 3n) when warm.
     SolveReport solve(const Parameters& p, const Vector& guess, Vector& dv) const;
 
@@ -39,6 +45,7 @@ public:
     bool patternRebuilt() const { return rebuilt_; }
 
 private:
+    SolveReport solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const;
     void buildPattern(std::size_t n, const Topology& t);
     SparseMatrix A_;
     Vector b_;
@@ -47,6 +54,7 @@ private:
     std::vector<int> edgeSlotIJ_, edgeSlotJI_;  // slot of row block j in column block i, and i in j
     std::vector<int> colStart_, colDeg_;        // first value of column 3i, blocks per column
     bool rebuilt_ = false;
+    Vector z_; // the constrained part of Δv (empty: none)
 };
 
 } // namespace froth
