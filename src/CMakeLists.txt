@@ -16,6 +16,11 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 
+# The function object (wmake) includes the core's headers, which use Eigen:
+# tell Allwmake where Eigen's headers are.
+get_target_property(FROTH_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+file(WRITE ${PROJECT_BINARY_DIR}/eigen-include-dir "${FROTH_EIGEN_INCLUDE}")
+
 add_subdirectory(core)
 add_subdirectory(dynamics)
 add_subdirectory(apps)

@@ -4,10 +4,24 @@
 
 #include "froth.H"
 #include "frothCompat.H"
+#include "frothCloud.H"
+#include "frothForce.H"
+#include "bubbleInjector.H"
+#include "meshSampler.H"
+#include "meshFields.H"
 #include "volFields.H"
+#include "wallPolyPatch.H"
+#include "uniformDimensionedFields.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <froth/Foam.h>
 #include <froth/version.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -21,17 +35,88 @@ namespace functionObjects
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    using ::froth::Vec3;
+
+    inline Foam::vector toVector(const Vec3& v)
+    {
+        return Foam::vector(v.x(), v.y(), v.z());
+    }
+
+    inline Vec3 toVec3(const Foam::vector& v)
+    {
+        return Vec3(v.x(), v.y(), v.z());
+    }
+
+    // Run a core call; turn its InvalidInput into a FatalIOError on dict.
+    template<class Call>
+    auto guarded(const Foam::dictionary& dict, const char* what, Call&& call)
+        -> decltype(call())
+    {
+        try
+        {
+            return call();
+        }
+        catch (const std::exception& e)
+        {
+            FatalIOErrorInFunction(dict)
+                << "froth: " << what << ": " << e.what() << Foam::nl
+                << Foam::exit(Foam::FatalIOError);
+            throw;  // not reached
+        }
+    }
+
+    // Statistics of several advances in one fluid step: sums and maxima of
+    // the per-advance numbers, the state numbers of the last.
+    void accumulate(::froth::StepStats& acc, const ::froth::StepStats& s, bool first)
+    {
+        if (first)
+        {
+            acc = s;
+            return;
+        }
+        ::froth::StepStats sum = s;
+        sum.dt += acc.dt;
+        sum.substeps += acc.substeps;
+        sum.retries += acc.retries;
+        sum.pcgIterations += acc.pcgIterations;
+        sum.pcgMaxIterations = std::max(sum.pcgMaxIterations, acc.pcgMaxIterations);
+        sum.pcgConverged = sum.pcgConverged && acc.pcgConverged;
+        sum.maxVolumeError = std::max(sum.maxVolumeError, acc.maxVolumeError);
+        sum.maxSpeed = std::max(sum.maxSpeed, acc.maxSpeed);
+        sum.seconds.add(acc.seconds);
+        acc = sum;
+    }
+
+    const char* preconditionerName(::froth::Preconditioner p)
+    {
+        switch (p)
+        {
+            case ::froth::Preconditioner::jacobi: return "jacobi";
+            case ::froth::Preconditioner::blockJacobi: return "blockJacobi";
+            case ::froth::Preconditioner::incompleteCholesky:
+                return "incompleteCholesky";
+        }
+        return "?";
+    }
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class FieldType>
-const FieldType& Foam::functionObjects::froth::lookupField
+const FieldType* Foam::functionObjects::froth::lookupField
 (
     const word& fieldName,
-    const word& keyword
+    const word& keyword,
+    const bool required
 ) const
 {
     const FieldType* fieldPtr = mesh_.findObject<FieldType>(fieldName);
-    if (!fieldPtr)
+    if (!fieldPtr && required)
     {
         FatalErrorInFunction
             << "froth '" << name() << "': keyword '" << keyword
@@ -42,7 +127,627 @@ const FieldType& Foam::functionObjects::froth::lookupField
             << mesh_.sortedNames<FieldType>() << nl
             << exit(FatalError);
     }
-    return *fieldPtr;
+    return fieldPtr;
+}
+
+
+void Foam::functionObjects::froth::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& known,
+    const word& context
+) const
+{
+    for (const entry& e : dict)
+    {
+        if (!known.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "froth '" << name() << "'" << context << ": unknown keyword '"
+                << e.keyword() << "'" << nl << "    known keywords: " << known
+                << nl << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::functionObjects::froth::readParameters(const dictionary& dict)
+{
+    // Physical properties: transportProperties of interFoam where it has
+    // them, then the dictionary's physicalProperties.
+    ::froth::PhysicalProperties q;
+    if (const auto* tp = mesh_.findObject<IOdictionary>("transportProperties"))
+    {
+        wordList phases;
+        if (tp->readIfPresent("phases", phases) && phases.size() == 2)
+        {
+            const dictionary* liquid = tp->findDict(phases[0]);
+            const dictionary* gas = tp->findDict(phases[1]);
+            dimensionedScalar rho("rho", dimDensity, 0);
+            if (liquid && liquid->found("rho"))
+            {
+                q.rhoLiquid = dimensionedScalar("rho", dimDensity, *liquid).value();
+            }
+            if (gas && gas->found("rho"))
+            {
+                q.rhoGas = dimensionedScalar("rho", dimDensity, *gas).value();
+            }
+        }
+        if (tp->found("sigma") && !tp->isDict("sigma"))
+        {
+            q.sigma = dimensionedScalar("sigma", dimMass/sqr(dimTime), *tp).value();
+        }
+    }
+    if (const auto* g = mesh_.findObject<uniformDimensionedVectorField>("g"))
+    {
+        q.g = toVec3(g->value());
+    }
+    if (dict.found("physicalProperties"))
+    {
+        const dictionary& pd = dict.subDict("physicalProperties");
+        checkKeywords
+        (
+            pd,
+            {"sigma", "rhoLiquid", "rhoGas", "muGas", "bubbleRadius",
+             "liquidFraction", "referenceStep"},
+            " physicalProperties"
+        );
+        q.sigma = pd.getOrDefault<scalar>("sigma", q.sigma);
+        q.rhoLiquid = pd.getOrDefault<scalar>("rhoLiquid", q.rhoLiquid);
+        q.rhoGas = pd.getOrDefault<scalar>("rhoGas", q.rhoGas);
+        q.muGas = pd.getOrDefault<scalar>("muGas", q.muGas);
+        q.bubbleRadius = pd.getOrDefault<scalar>("bubbleRadius", q.bubbleRadius);
+        q.liquidFraction = pd.getOrDefault<scalar>("liquidFraction", q.liquidFraction);
+        q.referenceStep = pd.getOrDefault<scalar>("referenceStep", q.referenceStep);
+    }
+
+    // Defaults: a preset, or the physical defaults.
+    const word presetName(dict.getOrDefault<word>("preset", word::null));
+    if (presetName.size())
+    {
+        defaults_ = guarded
+        (
+            dict, "keyword 'preset'",
+            [&]{ return ::froth::Parameters::preset(presetName); }
+        );
+        // The case's fluid, whatever the preset's scene was.
+        defaults_.rhoLiquid = q.rhoLiquid;
+        defaults_.rhoGas = q.rhoGas;
+        defaults_.g = q.g;
+    }
+    else
+    {
+        defaults_ = guarded
+        (
+            dict, "keyword 'physicalProperties'",
+            [&]{ return ::froth::Parameters::fromPhysics(q); }
+        );
+    }
+    params_ = defaults_;
+
+    // Forces: only those listed are evaluated.
+    if (dict.found("forces"))
+    {
+        const dictionary& fd = dict.subDict("forces");
+        frothForce::disableAll(params_);
+        for (const entry& e : fd)
+        {
+            const dictionary empty;
+            const dictionary& md = e.isDict() ? e.dict() : empty;
+            frothForce::New(e.keyword(), md)->configure(defaults_, params_);
+        }
+    }
+
+    params_.maxStep = dict.getOrDefault<scalar>("maxDeltaT", params_.maxStep);
+    params_.minStep = dict.getOrDefault<scalar>("minDeltaT", params_.minStep);
+    params_.maxDisplacement =
+        dict.getOrDefault<scalar>("maxDisplacement", params_.maxDisplacement);
+    params_.walls = dict.getOrDefault<bool>("walls", params_.walls);
+    params_.seed = dict.getOrDefault<label>("seed", label(params_.seed));
+
+    if (dict.found("solver"))
+    {
+        const dictionary& sd = dict.subDict("solver");
+        checkKeywords
+        (
+            sd, {"preconditioner", "tolerance", "maxIterations", "warmStart"},
+            " solver"
+        );
+        const Enum<::froth::Preconditioner> names
+        ({
+            {::froth::Preconditioner::jacobi, "jacobi"},
+            {::froth::Preconditioner::blockJacobi, "blockJacobi"},
+            {::froth::Preconditioner::incompleteCholesky, "incompleteCholesky"}
+        });
+        params_.preconditioner =
+            names.getOrDefault("preconditioner", sd, params_.preconditioner);
+        params_.pcgTolerance =
+            sd.getOrDefault<scalar>("tolerance", params_.pcgTolerance);
+        params_.pcgMaxIterations =
+            sd.getOrDefault<label>("maxIterations", params_.pcgMaxIterations);
+        params_.warmStart = sd.getOrDefault<bool>("warmStart", params_.warmStart);
+    }
+    if (dict.found("mass"))
+    {
+        const dictionary& md = dict.subDict("mass");
+        checkKeywords(md, {"addedMass", "filmMassFraction"}, " mass");
+        params_.addedMass = md.getOrDefault<scalar>("addedMass", params_.addedMass);
+        params_.filmMassFraction =
+            md.getOrDefault<scalar>("filmMassFraction", params_.filmMassFraction);
+    }
+    if (dict.found("volumeCorrection"))
+    {
+        const dictionary& vd = dict.subDict("volumeCorrection");
+        checkKeywords(vd, {"gamma", "passes", "solidFactor"}, " volumeCorrection");
+        params_.volumeCorrection =
+            vd.getOrDefault<scalar>("gamma", params_.volumeCorrection);
+        params_.volumePasses = vd.getOrDefault<label>("passes", params_.volumePasses);
+        params_.solidVolumeFactor =
+            vd.getOrDefault<scalar>("solidFactor", params_.solidVolumeFactor);
+    }
+    if (dict.found("bursting"))
+    {
+        const dictionary& bd = dict.subDict("bursting");
+        checkKeywords(bd, {"law", "rate", "referenceStep", "coalesce"}, " bursting");
+        const Enum<::froth::BurstLaw> laws
+        ({
+            {::froth::BurstLaw::hazard, "hazard"},
+            {::froth::BurstLaw::paper, "paper"}
+        });
+        params_.burstLaw = laws.getOrDefault("law", bd, params_.burstLaw);
+        params_.burstRate = bd.getOrDefault<scalar>("rate", params_.burstRate);
+        params_.burstReferenceStep =
+            bd.getOrDefault<scalar>("referenceStep", params_.burstReferenceStep);
+        params_.coalesce = bd.getOrDefault<bool>("coalesce", params_.coalesce);
+    }
+    if (dict.found("classification"))
+    {
+        const dictionary& cd = dict.subDict("classification");
+        checkKeywords(cd, {"samples"}, " classification");
+        params_.sphereSamples = cd.getOrDefault<label>("samples", params_.sphereSamples);
+    }
+
+    guarded(dict, "parameters", [&]{ params_.validate(); return 0; });
+}
+
+
+void Foam::functionObjects::froth::readInjection(const dictionary& dict)
+{
+    injectors_.clear();
+    maxInjectedDiameter_ = 0;
+    if (dict.found("injectors"))
+    {
+        const dictionary& id = dict.subDict("injectors");
+        label k = 0;
+        for (const entry& e : id)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(id)
+                    << "froth '" << name() << "' injectors: entry '"
+                    << e.keyword() << "' is not a dictionary" << nl
+                    << exit(FatalIOError);
+            }
+            // Each injector's random numbers: the seed and its position.
+            injectors_.append
+            (
+                bubbleInjector::New
+                (
+                    e.keyword(), mesh_, e.dict(), label(params_.seed)*7919 + k
+                )
+            );
+            ++k;
+        }
+    }
+    for (const bubbleInjector& inj : injectors_)
+    {
+        maxInjectedDiameter_ = max(maxInjectedDiameter_, inj.maxDiameter());
+    }
+
+    maxBubbles_ = dict.getOrDefault<label>("maxBubbles", 1000000);
+    if (maxBubbles_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "froth '" << name() << "', keyword 'maxBubbles': must be >= 0, not "
+            << maxBubbles_ << nl << exit(FatalIOError);
+    }
+
+    killZones_.clear();
+    killZoneNames_.clear();
+    if (dict.found("killZones"))
+    {
+        const dictionary& kd = dict.subDict("killZones");
+        for (const entry& e : kd)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(kd)
+                    << "froth '" << name() << "' killZones: entry '"
+                    << e.keyword() << "' must be a dictionary { box (min max); }"
+                    << nl << exit(FatalIOError);
+            }
+            checkKeywords(e.dict(), {"box"}, " killZones " + e.keyword());
+            const boundBox bb(e.dict().get<boundBox>("box"));
+            if (!bb.valid())
+            {
+                FatalIOErrorInFunction(e.dict())
+                    << "froth '" << name() << "' killZones " << e.keyword()
+                    << ", keyword 'box': min must be < max" << nl
+                    << exit(FatalIOError);
+            }
+            killZones_.append(bb);
+            killZoneNames_.append(e.keyword());
+        }
+    }
+}
+
+
+void Foam::functionObjects::froth::inject
+(
+    const scalar t,
+    const volScalarField* alpha,
+    const volVectorField* U
+)
+{
+    DynamicList<bubbleInjector::newBubble> born;
+    for (bubbleInjector& inj : injectors_)
+    {
+        inj.inject(injectedTo_, t, alpha, U, born);
+    }
+    injectedTo_ = t;
+
+    const label room = max(label(0), maxBubbles_ - label(foam_->bubbles().size()));
+    const label n = min(born.size(), room);
+    if (n < born.size())
+    {
+        WarningInFunction
+            << "froth '" << name() << "': maxBubbles " << maxBubbles_
+            << " reached; " << born.size() - n << " bubbles not injected"
+            << endl;
+    }
+    if (!n)
+    {
+        return;
+    }
+    std::vector<Vec3> x(n), v(n);
+    std::vector<::froth::Scalar> r(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = toVec3(born[i].x);
+        v[i] = toVec3(born[i].U);
+        r[i] = 0.5*born[i].d;
+    }
+    guarded(dict_, "injection", [&]{ return foam_->inject(x, v, r); });
+}
+
+
+void Foam::functionObjects::froth::removeLost()
+{
+    const ::froth::Bubbles& b = foam_->bubbles();
+    const label n = b.size();
+    pointField x(n);
+    labelList cells(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = toVector(b.x[i]);
+        cells[i] = label(b.hint[i]);
+    }
+    labelList owner;
+    frothSampling::locateAll(*sampler_, x, cells, owner);
+
+    std::vector<::froth::BubbleId> left, killed;
+    for (label i = 0; i < n; ++i)
+    {
+        if (owner[i] < 0)
+        {
+            left.push_back(b.id[i]);
+            continue;
+        }
+        for (const boundBox& bb : killZones_)
+        {
+            if (bb.contains(x[i]))
+            {
+                killed.push_back(b.id[i]);
+                break;
+            }
+        }
+    }
+    if (left.size())
+    {
+        foam_->remove(left, ::froth::Removal::left);
+    }
+    if (killed.size())
+    {
+        foam_->remove(killed, ::froth::Removal::killed);
+    }
+}
+
+
+void Foam::functionObjects::froth::updateCloud()
+{
+    const ::froth::Bubbles& b = foam_->bubbles();
+    const ::froth::Topology& topo = foam_->topology();
+    const label n = b.size();
+
+    labelList nContacts(n, 0);
+    for (const auto& c : topo.contacts)
+    {
+        if (c.first < n && c.second < n)
+        {
+            ++nContacts[c.first];
+            ++nContacts[c.second];
+        }
+    }
+    const bool haveVolumes = topo.hasVolumes && label(topo.volumes.size()) == n;
+
+    // This processor's bubbles: those whose cell it holds (lowest processor).
+    pointField x(n);
+    labelList cells(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = toVector(b.x[i]);
+        cells[i] = label(b.hint[i]);
+    }
+    labelList owner;
+    frothSampling::locateAll(*sampler_, x, cells, owner);
+
+    DynamicList<point> pos;
+    DynamicList<label> cel, ids;
+    DynamicList<frothParticle::bubbleData> data;
+    for (label i = 0; i < n; ++i)
+    {
+        if (owner[i] != Pstream::myProcNo())
+        {
+            continue;
+        }
+        frothParticle::bubbleData d;
+        d.d = 2*b.r[i];
+        d.U = toVector(b.v[i]);
+        d.age = b.age[i];
+        d.type = label(b.cls[i]);
+        d.V0 = b.V0[i];
+        d.volume = haveVolumes ? topo.volumes[i] : 0;
+        d.nContacts = nContacts[i];
+        d.touchedSolid = b.touchedSolid[i];
+        d.dv = toVector(b.dv[i]);
+        pos.append(x[i]);
+        cel.append(cells[i]);
+        ids.append(label(b.id[i]));
+        data.append(d);
+    }
+    cloud_->set(pos, cel, ids, data);
+}
+
+
+void Foam::functionObjects::froth::readRestart()
+{
+    // The cloud read at construction holds this processor's part.
+    DynamicList<label> ids;
+    DynamicList<point> pos;
+    DynamicList<frothParticle::bubbleData> data;
+    for (const frothParticle& p : *cloud_)
+    {
+        ids.append(p.origId());
+        pos.append(p.position());
+        data.append(p.data());
+    }
+    List<labelList> procIds(Pstream::nProcs());
+    List<pointField> procPos(Pstream::nProcs());
+    List<List<frothParticle::bubbleData>> procData(Pstream::nProcs());
+    procIds[Pstream::myProcNo()] = ids;
+    procPos[Pstream::myProcNo()] = pos;
+    procData[Pstream::myProcNo()] = data;
+    Pstream::gatherList(procIds); Pstream::scatterList(procIds);
+    Pstream::gatherList(procPos); Pstream::scatterList(procPos);
+    Pstream::gatherList(procData); Pstream::scatterList(procData);
+
+    // Every processor: all bubbles in ascending id (the core's order).
+    std::vector<std::tuple<label, point, frothParticle::bubbleData>> all;
+    forAll(procIds, proci)
+    {
+        forAll(procIds[proci], k)
+        {
+            all.emplace_back(procIds[proci][k], procPos[proci][k], procData[proci][k]);
+        }
+    }
+    std::sort
+    (
+        all.begin(), all.end(),
+        [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); }
+    );
+
+    ::froth::Foam::State s;
+    s.time = mesh_.time().value();
+    for (const auto& t : all)
+    {
+        const frothParticle::bubbleData& d = std::get<2>(t);
+        s.bubbles.push
+        (
+            ::froth::BubbleId(std::get<0>(t)),
+            toVec3(std::get<1>(t)),
+            toVec3(d.U),
+            0.5*d.d,
+            d.V0,
+            -1
+        );
+        s.bubbles.age.back() = d.age;
+        s.bubbles.cls.back() = ::froth::BubbleClass(d.type);
+        s.bubbles.touchedSolid.back() = d.touchedSolid;
+        s.bubbles.dv.back() = toVec3(d.dv);
+    }
+
+    const dictionary& props = propertyDict();
+    s.counters.injected = props.getOrDefault<label>("injected", label(all.size()));
+    s.counters.burst = props.getOrDefault<label>("burst", 0);
+    s.counters.merged = props.getOrDefault<label>("merged", 0);
+    s.counters.left = props.getOrDefault<label>("left", 0);
+    s.counters.killed = props.getOrDefault<label>("killed", 0);
+    s.step = props.getOrDefault<label>("step", 0);
+    s.nextId = props.getOrDefault<label>
+    (
+        "nextId",
+        all.empty() ? 0 : std::get<0>(all.back()) + 1
+    );
+    injectedTo_ = props.getOrDefault<scalar>("injectedTo", s.time);
+    if (props.isDict("injectors"))
+    {
+        for (bubbleInjector& inj : injectors_)
+        {
+            const dictionary* d = props.subDict("injectors").findDict(inj.name());
+            if (d)
+            {
+                inj.readState(*d);
+            }
+        }
+    }
+    guarded(dict_, "restart", [&]{ foam_->restore(s); return 0; });
+
+    if (all.size())
+    {
+        Log << type() << " " << name() << ": restarted " << all.size()
+            << " bubbles at time " << mesh_.time().timeName() << nl;
+    }
+}
+
+
+void Foam::functionObjects::froth::writeFileHeader(Ostream& os)
+{
+    writeHeader(os, "froth: one row per foam advance");
+    writeCommented(os, "Time");
+    for
+    (
+        const char* c :
+        {
+            "alive", "liquid", "surface", "air",
+            "injected", "burst", "merged", "left", "killed",
+            "contacts", "hidden", "maxVolErr", "meanVolErr",
+            "pcgIter", "pcgMaxIter", "substeps", "retries", "maxSpeed",
+            "s_geometry", "s_sampling", "s_classification", "s_forces",
+            "s_assembly", "s_solve", "s_walls", "s_volume", "s_topology",
+            "s_core", "s_functionObject", "share"
+        }
+    )
+    {
+        writeTabbed(os, c);
+    }
+    os << endl;
+}
+
+
+void Foam::functionObjects::froth::writeStats
+(
+    const ::froth::StepStats& s,
+    const scalar foSeconds
+)
+{
+    seconds_ += foSeconds;
+    const scalar elapsed = max(scalar(runClock_.elapsed()), SMALL);
+    const scalar share = seconds_/elapsed;
+
+    Log << type() << " " << name() << ": t = " << mesh_.time().timeName()
+        << ", bubbles " << s.alive << " (liquid " << s.liquid << ", surface "
+        << s.surface << ", air " << s.air << "), injected " << s.total.injected
+        << ", burst " << s.total.burst << ", merged " << s.total.merged
+        << ", left " << s.total.left << ", killed " << s.total.killed
+        << ", contacts " << s.contacts << ", substeps " << s.substeps
+        << ", pcg " << s.pcgIterations << ", " << foSeconds << " s ("
+        << 100*share << "% of the run)" << endl;
+
+    if (!Pstream::master() || !writeToFile())
+    {
+        return;
+    }
+    OFstream& os = file();
+    writeCurrentTime(os);
+    os  << tab << s.alive << tab << s.liquid << tab << s.surface << tab << s.air
+        << tab << label(s.total.injected) << tab << label(s.total.burst)
+        << tab << label(s.total.merged) << tab << label(s.total.left)
+        << tab << label(s.total.killed)
+        << tab << s.contacts << tab << s.hidden
+        << tab << s.maxVolumeError << tab << s.meanVolumeError
+        << tab << s.pcgIterations << tab << s.pcgMaxIterations
+        << tab << s.substeps << tab << s.retries << tab << s.maxSpeed
+        << tab << s.seconds.geometry << tab << s.seconds.sampling
+        << tab << s.seconds.classification << tab << s.seconds.forces
+        << tab << s.seconds.assembly << tab << s.seconds.solve
+        << tab << s.seconds.walls << tab << s.seconds.volume
+        << tab << s.seconds.topology << tab << s.seconds.total
+        << tab << foSeconds << tab << share << endl;
+}
+
+
+void Foam::functionObjects::froth::writeVTK() const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    // Every processor holds the whole foam: the master writes it all.
+    const ::froth::Bubbles& b = foam_->bubbles();
+    const fileName dir
+    (
+        mesh_.time().globalPath()/functionObject::outputPrefix/name()/"VTK"
+    );
+    mkDir(dir);
+    const word fileStem(cloudName_ + "_" + mesh_.time().timeName());
+    std::ofstream os((dir/fileStem + ".vtp").c_str());
+    os << std::setprecision(9);
+    const std::size_t n = b.size();
+    os  << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "<PolyData>\n<Piece NumberOfPoints=\"" << n
+        << "\" NumberOfVerts=\"" << n << "\">\n<Points>\n"
+        << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        os << b.x[i].x() << ' ' << b.x[i].y() << ' ' << b.x[i].z() << '\n';
+    }
+    os  << "</DataArray>\n</Points>\n<PointData Scalars=\"radius\">\n"
+        << "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) os << b.r[i] << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Int32\" Name=\"type\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) os << int(b.cls[i]) << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Float64\" Name=\"age\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) os << b.age[i] << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) os << b.id[i] << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Float64\" Name=\"U\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        os << b.v[i].x() << ' ' << b.v[i].y() << ' ' << b.v[i].z() << '\n';
+    }
+    os  << "</DataArray>\n</PointData>\n<Verts>\n"
+        << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) os << i << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) os << i + 1 << '\n';
+    os  << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+
+    // The series file ParaView opens as one time-dependent dataset, made
+    // from the files there (so restarts extend it).
+    DynamicList<std::pair<scalar, word>> entries;
+    for (const fileName& f : readDir(dir, fileName::FILE))
+    {
+        scalar ft;
+        if
+        (
+            f.hasExt("vtp") && f.startsWith(cloudName_ + "_")
+         && readScalar(f.lessExt().substr(cloudName_.size() + 1), ft)
+        )
+        {
+            entries.append({ft, f});
+        }
+    }
+    std::sort(entries.begin(), entries.end());
+    std::ofstream ss((dir/cloudName_ + ".vtp.series").c_str());
+    ss << std::setprecision(12) << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+    forAll(entries, k)
+    {
+        ss  << "    { \"name\" : \"" << entries[k].second.c_str()
+            << "\", \"time\" : " << entries[k].first << " }"
+            << (k + 1 < entries.size() ? "," : "") << "\n";
+    }
+    ss << "  ]\n}\n";
 }
 
 
@@ -56,17 +761,27 @@ Foam::functionObjects::froth::froth
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict),
     alphaName_(),
     UName_("U"),
-    nSteps_(0)
+    cloudName_("froth"),
+    maxBubbles_(1000000),
+    minInterval_(0),
+    timeInterpolation_(false),
+    surfaceBand_(0),
+    writeVTK_(true),
+    maxInjectedDiameter_(0),
+    injectedTo_(runTime.value()),
+    runClock_(true),
+    seconds_(0),
+    nAdvances_(0)
 {
     read(dict);
-
-    Log << type() << " " << name << ": froth core " << ::froth::versionString()
-        << ", OpenFOAM API " << frothCompat::openfoamApi << nl
-        << "    liquid phase fraction: " << alphaName_ << nl
-        << "    velocity:              " << UName_ << nl << endl;
 }
+
+
+Foam::functionObjects::froth::~froth()
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -74,9 +789,127 @@ Foam::functionObjects::froth::froth
 bool Foam::functionObjects::froth::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+    dict_ = dict;
+
+    checkKeywords
+    (
+        dict,
+        {
+            // inherited from functionObject, fvMeshFunctionObject, writeFile
+            "type", "libs", "region", "enabled", "log", "timeStart", "timeEnd",
+            "executeControl", "executeInterval", "writeControl",
+            "writeInterval", "writeToFile", "useUserTime", "updateHeader",
+            // froth
+            "alpha", "U", "cloud", "preset", "physicalProperties", "forces",
+            "maxDeltaT", "minDeltaT", "maxDisplacement", "minInterval",
+            "timeInterpolation", "walls", "solidPatches", "surfaceBand",
+            "solver", "mass", "volumeCorrection", "bursting",
+            "classification", "seed", "injectors", "maxBubbles",
+            "killZones", "writeVTK"
+        },
+        word::null
+    );
 
     alphaName_ = dict.get<word>("alpha");
     UName_ = dict.getOrDefault<word>("U", "U");
+    cloudName_ = dict.getOrDefault<word>("cloud", "froth");
+    minInterval_ = dict.getOrDefault<scalar>("minInterval", 0);
+    timeInterpolation_ = dict.getOrDefault<bool>("timeInterpolation", false);
+    surfaceBand_ = dict.getOrDefault<scalar>("surfaceBand", 0);
+    writeVTK_ = dict.getOrDefault<bool>("writeVTK", true);
+    if (minInterval_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "froth '" << name() << "', keyword 'minInterval': must be >= 0"
+            << nl << exit(FatalIOError);
+    }
+    if (surfaceBand_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "froth '" << name() << "', keyword 'surfaceBand': must be >= 0"
+            << nl << exit(FatalIOError);
+    }
+
+    // The fields must exist (and be of the right type) from the start.
+    lookupField<volScalarField>(alphaName_, "alpha", true);
+    lookupField<volVectorField>(UName_, "U", true);
+
+    readParameters(dict);
+
+    if (foam_)
+    {
+        // Re-read at run time (runTimeModifiable): new parameters, same foam,
+        // same injectors and patches.
+        guarded(dict, "parameters", [&]{ foam_->setParameters(params_); return 0; });
+        Log << type() << " " << name() << ": parameters re-read" << nl;
+        return true;
+    }
+
+    readInjection(dict);
+
+    // Solid patches: named, else every wall patch.
+    labelHashSet solidPatches;
+    if (dict.found("solidPatches"))
+    {
+        const wordRes names(dict.get<wordRes>("solidPatches"));
+        solidPatches = mesh_.boundaryMesh().patchSet(names, false, true);
+        if (solidPatches.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "froth '" << name() << "', keyword 'solidPatches': "
+                << names << " matches no patch; patches: "
+                << mesh_.boundaryMesh().names() << nl << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        for (const polyPatch& pp : mesh_.boundaryMesh())
+        {
+            if (isA<wallPolyPatch>(pp))
+            {
+                solidPatches.insert(pp.index());
+            }
+        }
+    }
+
+    sampler_.reset(new frothSampling::meshSampler(mesh_, solidPatches));
+    if (timeInterpolation_)
+    {
+        previousSampler_.reset(new frothSampling::meshSampler(mesh_, solidPatches));
+    }
+
+    foam_.reset(new ::froth::Foam(params_));
+    foam_->restore(::froth::Foam::State{{}, {}, 0, 0, mesh_.time().value()});
+    cloud_.reset(new frothCloud(mesh_, cloudName_, params_.rhoGas));
+    // Written by write() after the foam has reached the write time, not
+    // by the case's write before it.
+    cloud_->writeOpt() = IOobject::NO_WRITE;
+    readRestart();
+
+    const ::froth::FieldNeeds needs = foam_->needs();
+    Log << type() << " " << name() << ": froth core " << ::froth::versionString()
+        << ", OpenFOAM API " << frothCompat::openfoamApi << nl
+        << "    liquid phase fraction " << alphaName_ << ", velocity " << UName_
+        << ", cloud " << cloudName_ << nl
+        << "    models:";
+    if (params_.stiffness > 0) Log << " strongInteraction(k " << params_.stiffness << ", wetness " << params_.wetness << ")";
+    if (params_.weakAttraction > 0) Log << " weakInteraction(alpha " << params_.weakAttraction << ")";
+    if (params_.dragCoefficient > 0) Log << " drag(Cd " << params_.dragCoefficient << ")";
+    if (params_.buoyancy) Log << " buoyancy";
+    if (params_.gravity) Log << " gravity";
+    if (params_.liquidAdhesion > 0) Log << " liquidAdhesion(" << params_.liquidAdhesion << ")";
+    if (params_.solidAdhesion > 0) Log << " solidAdhesion(" << params_.solidAdhesion << ")";
+    if (params_.solidAttraction > 0) Log << " solidAttraction(" << params_.solidAttraction << ")";
+    if (params_.viscousDamping > 0 || params_.laplacianDamping > 0) Log << " damping";
+    if (params_.walls) Log << " walls";
+    if (params_.burstRate > 0) Log << " bursting(rate " << params_.burstRate << (params_.coalesce ? ", coalescing" : "") << ")";
+    Log << nl << "    sampled: phi" << (needs.liquidVelocity ? ", U" : "")
+        << (needs.sphereSamples ? ", sphere samples" : "")
+        << (needs.solid ? ", psi" : "") << nl
+        << "    solver: PCG, " << preconditionerName(params_.preconditioner)
+        << ", max step " << params_.maxStep << " s" << nl
+        << "    injectors: " << injectors_.size() << nl << endl;
 
     return true;
 }
@@ -84,25 +917,148 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
 
 bool Foam::functionObjects::froth::execute()
 {
-    const volScalarField& alpha = lookupField<volScalarField>(alphaName_, "alpha");
-    const volVectorField& U = lookupField<volVectorField>(UName_, "U");
+    const clockValue start(true);
 
-    ++nSteps_;
+    const volScalarField* alpha = lookupField<volScalarField>(alphaName_, "alpha", true);
+    const volVectorField* U = lookupField<volVectorField>(UName_, "U", true);
+    const scalar t = mesh_.time().value();
 
-    const scalar liquidVolume = gSum(alpha.primitiveField()*mesh_.V());
-    const scalar maxU = gMax(mag(U.primitiveField())());
+    // Super-cycling: advance only every minInterval (and at write times).
+    const bool due =
+        (t - foam_->time() >= minInterval_ - SMALL) || mesh_.time().writeTime();
+    if (!due)
+    {
+        return true;
+    }
 
-    Log << type() << " " << name() << ": step " << nSteps_
-        << " time " << mesh_.time().timeName()
-        << " liquid volume " << liquidVolume
-        << " max |U| " << maxU << endl;
+    if (mesh_.moving() || mesh_.topoChanging())
+    {
+        sampler_->moveMesh();
+        if (previousSampler_.valid())
+        {
+            previousSampler_->moveMesh();
+        }
+    }
 
+    inject(t, alpha, U);
+
+    // Where phi must be exact: around the bubbles.
+    const ::froth::Bubbles& b = foam_->bubbles();
+    boundBox bubbles;
+    scalar rMax = 0;
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        bubbles.add(toVector(b.x[i]));
+        rMax = max(rMax, b.r[i]);
+    }
+    const scalar band =
+        (surfaceBand_ > 0)
+      ? surfaceBand_
+      : 4*max(2*rMax, maxInjectedDiameter_) + SMALL;
+
+    const ::froth::FieldNeeds needs = foam_->needs();
+    sampler_->updateFields(alpha, needs.liquidVelocity ? U : nullptr, bubbles, band);
+    if (previousSampler_.valid())
+    {
+        previousSampler_->updateFields
+        (
+            &alpha->oldTime(),
+            needs.liquidVelocity ? &U->oldTime() : nullptr,
+            bubbles,
+            band
+        );
+    }
+
+    frothSampling::meshLiquid liquid(*sampler_, needs.liquidVelocity);
+    frothSampling::meshSolid solid(*sampler_, band);
+    const ::froth::SolidField* solidPtr = needs.solid ? &solid : nullptr;
+
+    ::froth::StepStats stats;
+    const scalar t0 = foam_->time();
+    if (previousSampler_.valid() && t > t0)
+    {
+        // Piecewise: each piece sees the fields blended at its midpoint.
+        const scalar tOld = t - mesh_.time().deltaTValue();
+        const label nPieces = max(label(1), label(std::ceil((t - t0)/params_.maxStep - 1e-9)));
+        for (label k = 0; k < nPieces; ++k)
+        {
+            const scalar ta = t0 + (t - t0)*k/nPieces;
+            const scalar tb = (k + 1 == nPieces) ? t : t0 + (t - t0)*(k + 1)/nPieces;
+            const scalar w = min(max((0.5*(ta + tb) - tOld)/max(t - tOld, SMALL), 0), 1);
+            liquid.setTimeBlend(previousSampler_.get(), w);
+            const ::froth::StepStats s = guarded
+            (
+                dict_, "foam step",
+                [&]{ return foam_->advanceTo(&liquid, solidPtr, tb); }
+            );
+            accumulate(stats, s, k == 0);
+        }
+    }
+    else
+    {
+        stats = guarded
+        (
+            dict_, "foam step",
+            [&]{ return foam_->advanceTo(&liquid, solidPtr, t); }
+        );
+    }
+
+    removeLost();
+    if (!foam_->balanced())
+    {
+        FatalErrorInFunction
+            << "froth '" << name() << "': bookkeeping does not balance "
+            << "(injected != alive + burst + merged + left + killed)"
+            << exit(FatalError);
+    }
+    stats.total = foam_->counters();
+    stats.alive = foam_->bubbles().size();
+
+    updateCloud();
+    ++nAdvances_;
+
+    writeStats(stats, start.elapsed());
     return true;
 }
 
 
 bool Foam::functionObjects::froth::write()
 {
+    // The foam is written with the fields, at the case's write times,
+    // whatever the function object's writeControl.
+    if (!mesh_.time().writeTime())
+    {
+        return true;
+    }
+
+    // 17 digits: a restart from this time continues exactly.
+    const unsigned oldPrecision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
+    cloud_->write();
+    IOstream::defaultPrecision(oldPrecision);
+
+    const ::froth::Counters& c = foam_->counters();
+    setProperty("injected", label(c.injected));
+    setProperty("burst", label(c.burst));
+    setProperty("merged", label(c.merged));
+    setProperty("left", label(c.left));
+    setProperty("killed", label(c.killed));
+    setProperty("step", label(foam_->stepCount()));
+    setProperty("nextId", label(foam_->state().nextId));
+    setProperty("injectedTo", injectedTo_);
+    dictionary injState;
+    for (const bubbleInjector& inj : injectors_)
+    {
+        dictionary d;
+        inj.writeState(d);
+        injState.add(inj.name(), d);
+    }
+    setProperty("injectors", injState);
+
+    if (writeVTK_)
+    {
+        writeVTK();
+    }
     return true;
 }
 

@@ -8,11 +8,32 @@ Group
 Description
     Adds a Lagrangian bubble foam to a VOF (interFoam) case: bubbles that
     cluster, stack, stick to walls, float on the surface, burst and merge,
-    on a weighted Voronoi (power) diagram. One-way coupled: the fluid is
-    sampled, never changed.
+    on a weighted Voronoi (power) diagram (doc/method.md). One-way coupled:
+    the liquid moves the bubbles, the bubbles never change the liquid.
 
-    Status: this version proves the coupling chain (dictionary, fields,
-    per-step log); the foam itself is added by the core and injector issues.
+    After every fluid time step the function object
+    - finds each bubble's cell (walking from its previous cell, tree search
+      as fallback) and samples the velocity (cellPoint interpolation);
+    - builds phi, the signed distance to the alpha = 0.5 surface (negative in
+      the liquid), in a band around the bubbles only, and psi, the distance
+      to the walls (wall patches, and empty, wedge and symmetry patches,
+      which act as frictionless walls);
+    - injects the bubbles its injectors give;
+    - advances the foam core to the fluid time (sub-cycling its own step, or
+      super-cycling over several fluid steps with minInterval) and removes,
+      counted, bubbles that left the domain or entered a kill zone.
+    At write times it writes <time>/lagrangian/<cloud>/ (OpenFOAM's cloud
+    format, read by ParaView, reconstructPar -lagrangian, cloudInfo and
+    vtkCloud), a VTK series of the bubbles, and a row per foam step to
+    postProcessing/<name>/<startTime>/froth.dat.
+
+    Restart: the cloud of the start time is read back with the foam's state
+    (ids, ages, target volumes, velocities, counters, the step counter that
+    keys the random numbers); the foam continues exactly.
+
+    Parallel: every processor holds and steps the whole foam (the foam is
+    small next to the fluid); samples come from the processor that holds a
+    bubble. Each processor writes the bubbles in its subdomain.
 
 Usage
     Example of function object specification in system/controlDict:
@@ -24,17 +45,80 @@ Usage
             type        froth;
             libs        ("libfroth.so");
             alpha       alpha.water;
+            preset      beer;
+            injectors
+            {
+                nozzle
+                {
+                    type        pointSource;
+                    position    (0.05 0.05 0.01);
+                    rate        200;
+                    sizeDistribution
+                    {
+                        type    uniform;
+                        uniformDistribution { minValue 1e-3; maxValue 2e-3; }
+                    }
+                }
+            }
         }
     }
     \endverbatim
 
     Where the entries comprise:
     \table
-        Property     | Description                          | Required | Default
-        type         | Type name: froth                     | yes      |
-        libs         | Library name: libfroth.so            | yes      |
-        alpha        | Liquid phase-fraction field name     | yes      |
-        U            | Velocity field name                  | no       | U
+        Property          | Description                             | Required | Default
+        type              | Type name: froth                        | yes      |
+        libs              | Library name: libfroth.so               | yes      |
+        alpha             | Liquid phase-fraction field name        | yes      |
+        U                 | Velocity field name                     | no       | U
+        cloud             | Name of the bubble cloud                | no       | froth
+        preset            | coke, beer, soap or pouringWater        | no       | none: physical defaults
+        physicalProperties | sigma, rhoLiquid, rhoGas, muGas, bubbleRadius, liquidFraction, referenceStep | no | from transportProperties, else water and air
+        forces            | Force models to evaluate (frothForce.H) | no       | those of the preset
+        maxDeltaT         | Largest foam step [s]                   | no       | preset (0.02)
+        minDeltaT         | Smallest foam step after retries [s]    | no       | preset (1e-6)
+        maxDisplacement   | Largest move per step, in radii         | no       | preset (0.5)
+        minInterval       | Least fluid time between foam advances [s] | no    | 0 (every fluid step)
+        timeInterpolation | Blend fields between old and new fluid time | no   | false
+        walls             | No bubble centre crosses a wall         | no       | true
+        solidPatches      | Patches that are solids (wordRes)       | no       | all wall patches
+        surfaceBand       | Half-width of the band where phi is exact [m] | no | 4 x largest bubble diameter
+        solver            | preconditioner, tolerance, maxIterations, warmStart | no | preset
+        mass              | addedMass, filmMassFraction             | no       | preset
+        volumeCorrection  | gamma, passes, solidFactor              | no       | preset
+        bursting          | law (hazard, paper), rate, referenceStep, coalesce | no | preset
+        classification    | samples: sphere samples per bubble      | no       | preset (32)
+        seed              | Seed of all random numbers              | no       | 1
+        injectors         | Injectors (bubbleInjector.H)            | no       | none
+        maxBubbles        | Most bubbles alive; injection stops there | no     | 1000000
+        killZones         | Boxes whose bubbles are removed: name { box (min max); } | no | none
+        writeVTK          | Write a VTK series to postProcessing/<name>/VTK| no       | true
+    \endtable
+
+    Sub-dictionary keywords:
+    \table
+        Property                          | Description                  | Default
+        physicalProperties.sigma          | surface tension [N/m]        | transportProperties, else 0.072
+        physicalProperties.rhoLiquid      | liquid density [kg/m^3]      | transportProperties, else 998
+        physicalProperties.rhoGas         | gas density [kg/m^3]         | transportProperties, else 1.2
+        physicalProperties.muGas          | gas viscosity [Pa s]         | 1.8e-5
+        physicalProperties.bubbleRadius   | reference radius [m]         | 1e-3
+        physicalProperties.liquidFraction | liquid fraction of the foam  | 0.05
+        physicalProperties.referenceStep  | step of the paper's laws [s] | 0.01
+        solver.preconditioner             | jacobi, blockJacobi, incompleteCholesky | preset
+        solver.tolerance                  | PCG relative residual        | preset
+        solver.maxIterations              | PCG iteration cap            | preset
+        solver.warmStart                  | start PCG from the last step | preset
+        mass.addedMass                    | C_m of the submerged part    | preset (0.5)
+        mass.filmMassFraction             | film liquid per gas volume   | preset
+        volumeCorrection.gamma            | correction rate [1/s]        | preset
+        volumeCorrection.passes           | passes per step              | preset
+        volumeCorrection.solidFactor      | volume factor at a solid     | preset (1)
+        bursting.law                      | hazard or paper              | hazard
+        bursting.rate                     | tau [1/(m s)]; 0: no bursting | preset
+        bursting.referenceStep            | h at which hazard == paper [s] | preset
+        bursting.coalesce                 | inner bubbles merge          | preset
+        classification.samples            | sphere samples per bubble    | preset
     \endtable
 
     The inherited entries (region, enabled, log, timeStart, timeEnd,
@@ -49,12 +133,35 @@ SourceFiles
 #define functionObjects_froth_H
 
 #include "fvMeshFunctionObject.H"
+#include "writeFile.H"
 #include "volFieldsFwd.H"
+#include "PtrList.H"
+#include "boundBox.H"
+#include "HashSet.H"
+#include "clockValue.H"
+
+#include <memory>
+#include <froth/Parameters.h>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+namespace froth
+{
+    class Foam;
+    struct StepStats;
+}
+
 namespace Foam
 {
+
+class frothCloud;
+class bubbleInjector;
+
+namespace frothSampling
+{
+    class meshSampler;
+}
+
 namespace functionObjects
 {
 
@@ -64,7 +171,8 @@ namespace functionObjects
 
 class froth
 :
-    public fvMeshFunctionObject
+    public fvMeshFunctionObject,
+    public writeFile
 {
     // Private Data
 
@@ -74,19 +182,98 @@ class froth
         //- Name of the velocity field
         word UName_;
 
-        //- Number of fluid steps seen
-        label nSteps_;
+        //- Name of the cloud
+        word cloudName_;
+
+        //- The parameters before the forces list (preset or physical)
+        ::froth::Parameters defaults_;
+
+        //- The parameters of the foam
+        ::froth::Parameters params_;
+
+        //- The foam core
+        std::unique_ptr<::froth::Foam> foam_;
+
+        //- Sampling of the current and (time interpolation) previous fields
+        autoPtr<frothSampling::meshSampler> sampler_;
+        autoPtr<frothSampling::meshSampler> previousSampler_;
+
+        PtrList<bubbleInjector> injectors_;
+
+        autoPtr<frothCloud> cloud_;
+
+        label maxBubbles_;
+        List<boundBox> killZones_;
+        wordList killZoneNames_;
+        scalar minInterval_;
+        bool timeInterpolation_;
+        scalar surfaceBand_;
+        bool writeVTK_;
+
+        //- Largest bubble diameter the injectors can give [m]
+        scalar maxInjectedDiameter_;
+
+        //- Time the injectors were last asked up to
+        scalar injectedTo_;
+
+        //- Wall clock since construction (the share of the run)
+        clockValue runClock_;
+
+        //- Wall-clock seconds spent in this function object
+        scalar seconds_;
+
+        //- Number of foam advances
+        label nAdvances_;
+
+        //- The froth dictionary (for error messages)
+        dictionary dict_;
 
 
     // Private Member Functions
 
-        //- The named field, or a FatalError that names the field and keyword
+        //- The named field, or a FatalIOError that names field and keyword
         template<class FieldType>
-        const FieldType& lookupField
+        const FieldType* lookupField
         (
             const word& fieldName,
-            const word& keyword
+            const word& keyword,
+            const bool required
         ) const;
+
+        //- Parameters from the dictionary (preset, physics, sub-dicts)
+        void readParameters(const dictionary& dict);
+
+        //- Injectors, kill zones, limits
+        void readInjection(const dictionary& dict);
+
+        //- Stop on unknown keywords in dict (typos)
+        void checkKeywords
+        (
+            const dictionary& dict,
+            const wordList& known,
+            const word& context
+        ) const;
+
+        //- Restore the foam from the cloud of the start time, if any
+        void readRestart();
+
+        //- Inject the bubbles born up to time t
+        void inject(const scalar t, const volScalarField* alpha, const volVectorField* U);
+
+        //- Remove bubbles outside the domain or in kill zones (counted)
+        void removeLost();
+
+        //- Refill the registered cloud from the foam (this processor's part)
+        void updateCloud();
+
+        //- Write the VTK file of the bubbles (master)
+        void writeVTK() const;
+
+        //- Write the header of froth.dat
+        void writeFileHeader(Ostream& os);
+
+        //- A row of froth.dat
+        void writeStats(const ::froth::StepStats& s, const scalar foSeconds);
 
         //- No copy construct
         froth(const froth&) = delete;
@@ -113,7 +300,7 @@ public:
 
 
     //- Destructor
-    virtual ~froth() = default;
+    virtual ~froth();
 
 
     // Member Functions

@@ -25,7 +25,8 @@ Foam::frothCloud::frothCloud
 :
     Cloud<frothParticle>(mesh, cloudName, false),
     kinematicCloud(),
-    rhoGas_(rhoGas)
+    rhoGas_(rhoGas),
+    mesh_(refCast<const fvMesh>(mesh))
 {
     frothParticle::readFields(*this);
 }
@@ -115,6 +116,71 @@ Foam::scalar Foam::frothCloud::Dmax() const
         d = max(d, p.data().d);
     }
     return returnReduce(d, maxOp<scalar>());
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::frothCloud::volumeFraction
+(
+    const word& fieldName
+) const
+{
+    tmp<volScalarField> tf
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                name() + ":" + fieldName,
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    scalarField& f = tf.ref().primitiveFieldRef();
+    for (const frothParticle& p : *this)
+    {
+        f[p.cell()] += p.data().V0;
+    }
+    f /= mesh_.V();
+    tf.ref().correctBoundaryConditions();
+    return tf;
+}
+
+
+const Foam::tmp<Foam::volScalarField> Foam::frothCloud::vDotSweep() const
+{
+    tmp<volScalarField> tf(volumeFraction("vDotSweep"));
+    tf.ref().primitiveFieldRef() = 0;
+    tf.ref().dimensions().reset(dimless/dimTime);
+    return tf;
+}
+
+
+const Foam::tmp<Foam::volScalarField> Foam::frothCloud::theta() const
+{
+    return volumeFraction("theta");
+}
+
+
+const Foam::tmp<Foam::volScalarField> Foam::frothCloud::alpha() const
+{
+    tmp<volScalarField> tf(volumeFraction("alpha"));
+    tf.ref().primitiveFieldRef() = 1 - tf().primitiveField();
+    return tf;
+}
+
+
+const Foam::tmp<Foam::volScalarField> Foam::frothCloud::rhoEff() const
+{
+    tmp<volScalarField> tf(volumeFraction("rhoEff"));
+    tf.ref().primitiveFieldRef() *= rhoGas_;
+    tf.ref().dimensions().reset(dimDensity);
+    return tf;
 }
 
 

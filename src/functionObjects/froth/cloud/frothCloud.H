@@ -22,6 +22,7 @@ SourceFiles
 #include "Cloud.H"
 #include "kinematicCloud.H"
 #include "frothParticle.H"
+#include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,6 +48,11 @@ class frothCloud
 
         //- Mean diameter moment sum_i d^p over all processors
         scalar sumDiameterPower(const label p) const;
+
+        //- Per cell: sum of the bubbles' target volumes over cell volume
+        tmp<volScalarField> volumeFraction(const word& name) const;
+
+        const fvMesh& mesh_;
 
         //- No copy construct
         frothCloud(const frothCloud&) = delete;
@@ -107,6 +113,18 @@ public:
 
         //- Max diameter (all processors)
         virtual scalar Dmax() const;
+
+        //- Volume swept per unit time (bubbles do not sweep the mesh): zero
+        virtual const tmp<volScalarField> vDotSweep() const;
+
+        //- Gas volume fraction of the bubbles per cell
+        virtual const tmp<volScalarField> theta() const;
+
+        //- One minus theta
+        virtual const tmp<volScalarField> alpha() const;
+
+        //- Gas mass of the bubbles per cell volume [kg/m^3]
+        virtual const tmp<volScalarField> rhoEff() const;
 
         //- Write the bubble fields into an objectRegistry (vtkCloud)
         virtual void writeObjects(objectRegistry& obr) const;

@@ -36,7 +36,7 @@ Foam::frothParticle::frothParticle
         {
             is  >> data_.d >> data_.U >> data_.age >> data_.type
                 >> data_.V0 >> data_.volume >> data_.nContacts
-                >> data_.touchedSolid;
+                >> data_.touchedSolid >> data_.dv;
         }
         else
         {
@@ -118,7 +118,8 @@ namespace Foam
     APPLY(scalar, V0)                                                         \
     APPLY(scalar, volume)                                                     \
     APPLY(label,  nContacts)                                                  \
-    APPLY(label,  touchedSolid)
+    APPLY(label,  touchedSolid)                                               \
+    APPLY(vector, dv)
 
 
 void Foam::frothParticle::readFields(Cloud<frothParticle>& c)
@@ -171,6 +172,32 @@ void Foam::frothParticle::writeObjects
 
 // * * * * * * * * * * * * * * * IOstream Operators  * * * * * * * * * * * * //
 
+Foam::Ostream& Foam::operator<<
+(
+    Ostream& os,
+    const frothParticle::bubbleData& b
+)
+{
+    os  << token::BEGIN_LIST << b.d << token::SPACE << b.U << token::SPACE
+        << b.age << token::SPACE << b.type << token::SPACE << b.V0
+        << token::SPACE << b.volume << token::SPACE << b.nContacts
+        << token::SPACE << b.touchedSolid << token::SPACE << b.dv
+        << token::END_LIST;
+    return os;
+}
+
+
+Foam::Istream& Foam::operator>>(Istream& is, frothParticle::bubbleData& b)
+{
+    is.readBegin("bubbleData");
+    is  >> b.d >> b.U >> b.age >> b.type >> b.V0 >> b.volume >> b.nContacts
+        >> b.touchedSolid >> b.dv;
+    is.readEnd("bubbleData");
+    is.check(FUNCTION_NAME);
+    return is;
+}
+
+
 Foam::Ostream& Foam::operator<<(Ostream& os, const frothParticle& p)
 {
     const frothParticle::bubbleData& b = p.data();
@@ -180,7 +207,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const frothParticle& p)
             << token::SPACE << b.d << token::SPACE << b.U
             << token::SPACE << b.age << token::SPACE << b.type
             << token::SPACE << b.V0 << token::SPACE << b.volume
-            << token::SPACE << b.nContacts << token::SPACE << b.touchedSolid;
+            << token::SPACE << b.nContacts << token::SPACE << b.touchedSolid
+            << token::SPACE << b.dv;
     }
     else
     {

@@ -18,6 +18,7 @@ Description
         volume       | measured volume (ball within power cell) [m^3]
         nContacts    | number of contacting bubbles
         touchedSolid | 1 once the bubble has touched a solid, else 0
+        dv           | last velocity change (solver warm start) [m/s]
     \endtable
     origId is the bubble's unique id, kept through restarts and parallel runs.
 
@@ -62,6 +63,8 @@ public:
         scalar volume = 0;
         label nContacts = 0;
         label touchedSolid = 0;
+        //- Last velocity change: the PCG warm start of the next step
+        vector dv = Zero;
     };
 
 private:
@@ -147,6 +150,23 @@ public:
 
         friend Ostream& operator<<(Ostream&, const frothParticle&);
 };
+
+
+//- Streaming of the bubble data (gathering over processors at a restart)
+Ostream& operator<<(Ostream& os, const frothParticle::bubbleData& b);
+Istream& operator>>(Istream& is, frothParticle::bubbleData& b);
+
+inline bool operator!=
+(
+    const frothParticle::bubbleData& a,
+    const frothParticle::bubbleData& b
+)
+{
+    return
+        a.d != b.d || a.U != b.U || a.age != b.age || a.type != b.type
+     || a.V0 != b.V0 || a.volume != b.volume || a.nContacts != b.nContacts
+     || a.touchedSolid != b.touchedSolid || a.dv != b.dv;
+}
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

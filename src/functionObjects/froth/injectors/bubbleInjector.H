@@ -158,6 +158,12 @@ public:
             return name_;
         }
 
+        //- Largest diameter this injector gives [m]
+        virtual scalar maxDiameter() const
+        {
+            return sizes_.valid() ? sizes_->maxValue() : 0;
+        }
+
         //- Bubbles born in (t0, t1], the same list on every processor.
         //- alpha and U are the current fluid fields (nullptr if absent).
         virtual void inject

@@ -52,6 +52,16 @@ public:
         const label seed
     );
 
+    virtual scalar maxDiameter() const
+    {
+        scalar d = 0;
+        for (const newBubble& b : bubbles_)
+        {
+            d = max(d, b.d);
+        }
+        return d;
+    }
+
     virtual void inject
     (
         const scalar t0,
