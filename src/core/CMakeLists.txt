@@ -4,5 +4,6 @@ add_library(frothCore STATIC
   src/PowerDiagram.cpp
 )
 target_include_directories(frothCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(frothCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+find_package(Threads REQUIRED)
+target_link_libraries(frothCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
 target_compile_options(frothCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,6 +1,6 @@
 // frothBench — timings of the foam core.
 //
-//   frothBench --phase geometry --bubbles N [--repeat R] [--seed S]
+//   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T]
 //
 // Foam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
 // over a 12x range, random sequential addition with overlapping hard cores:
@@ -62,7 +62,7 @@ double median(std::vector<double> v)
 {
     std::fprintf(stderr,
                  "frothBench: %s\n"
-                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S]\n",
+                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2]\n",
                  error.c_str());
     std::exit(2);
 }
@@ -82,7 +82,7 @@ long parseInt(const std::string& name, const char* text, long lo, long hi)
 int main(int argc, char** argv)
 {
     std::string phase;
-    long bubbles = -1, repeat = 3, seed = 1;
+    long bubbles = -1, repeat = 3, seed = 1, threads = 2;
     for (int k = 1; k < argc; ++k)
     {
         const std::string a = argv[k];
@@ -95,6 +95,8 @@ int main(int argc, char** argv)
             bubbles = parseInt(a, v, 1, 100000000);
         else if (a == "--repeat")
             repeat = parseInt(a, v, 1, 1000);
+        else if (a == "--threads")
+            threads = parseInt(a, v, 1, 2);
         else if (a == "--seed")
             seed = parseInt(a, v, 0, 2147483647);
         else
@@ -122,6 +124,7 @@ int main(int argc, char** argv)
         double t0, t1;
         {
             froth::PowerDiagram pd;
+            pd.setThreads(int(threads));
             t0 = now();
             pd.build(n, foam.x.data(), foam.y.data(), foam.z.data(), foam.r.data());
             t1 = now();
@@ -163,12 +166,12 @@ int main(int argc, char** argv)
         std::fflush(stdout);
     }
     const double floorS = median(tFloor), geomS = median(tGeom);
-    std::printf("{\"phase\": \"geometry\", \"bubbles\": %zu, \"repeat\": %ld, \"seed\": %ld, \"floor_s\": %.4f, "
+    std::printf("{\"phase\": \"geometry\", \"bubbles\": %zu, \"repeat\": %ld, \"seed\": %ld, \"threads\": %ld, \"floor_s\": %.4f, "
                 "\"geometry_s\": %.4f, \"ratio\": %.3f, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, "
                 "\"volumes_s\": %.4f, \"contacts_volumes_s\": %.4f, \"films_s\": %.4f, "
                 "\"bytes_per_bubble\": %.0f, \"contacts_per_bubble\": %.3f, \"weak_neighbours\": %zu, "
                 "\"hidden\": %zu}\n",
-                n, repeat, seed, floorS, geomS, geomS / floorS, median(tTri), median(tCon), median(tVol),
+                n, repeat, seed, threads, floorS, geomS, geomS / floorS, median(tTri), median(tCon), median(tVol),
                 median(tConVol), median(tFilm), bytesPerBubble, contactsPerBubble, weak, hidden);
     return 0;
 }

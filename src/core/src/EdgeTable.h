@@ -56,6 +56,18 @@ public:
         return slot < inl ? rows_[slot / width].flags[slot % width] : overflowFlags_[slot - inl];
     }
 
+    std::uint8_t flags(std::int64_t slot) const
+    {
+        const std::int64_t inl = std::int64_t(n_) * width;
+        return slot < inl ? rows_[slot / width].flags[slot % width] : overflowFlags_[slot - inl];
+    }
+
+    /// Adds the edges of another table (same vertices), OR-ing the flags.
+    void mergeFrom(const EdgeTable& other)
+    {
+        other.forEach([&](std::int32_t s, std::int32_t t, std::int64_t o) { flags(slot(s, t)) |= other.flags(o); });
+    }
+
     /// Calls f(s, t, slot) for every edge.
     template <class F>
     void forEach(F&& f) const

@@ -38,6 +38,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 
 namespace froth {
@@ -298,6 +299,15 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
 
 } // namespace
 
+// What one thread of a sweep writes.
+struct SweepOut
+{
+    EdgeTable* edges = nullptr;
+    std::vector<double> acc;                    // volume sums by seq
+    std::vector<std::int32_t> negA;             // planes behind x_i, by seq
+    std::vector<std::pair<Cell_handle, int>> pending; // facets to settle after a threaded sweep
+};
+
 struct PowerDiagram::Impl
 {
     Rt rt;
@@ -310,6 +320,8 @@ struct PowerDiagram::Impl
     std::vector<std::int32_t> slotContact; // slot -> contact index or -1
     bool haveContacts = false, haveVolumes = false, haveFilms = false;
     std::uint32_t sweeps = 0; // contact sweeps so far (parity marks visited cells)
+    int threads = 2;          // threads of a sweep (1 or 2)
+    Rt::All_cells_iterator middleCell; // where the second thread starts
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;
 
@@ -325,6 +337,9 @@ struct PowerDiagram::Impl
 
     template <bool Contacts, bool Volumes, bool Films>
     void sweep3();
+    template <bool Contacts, bool Volumes, bool Films>
+    void sweepRange(Rt::All_cells_iterator begin, Rt::All_cells_iterator end, std::uint32_t parity, bool threaded,
+                    SweepOut& out);
     template <bool Contacts, bool Volumes, bool Films>
     void sweepLow();
     void hullWedges(std::vector<double>* acc);
@@ -344,27 +359,18 @@ struct PowerDiagram::Impl
 
 // One pass over the finite cells (dimension 3).
 template <bool Contacts, bool Volumes, bool Films>
-void PowerDiagram::Impl::sweep3()
+void PowerDiagram::Impl::sweepRange(Rt::All_cells_iterator begin, Rt::All_cells_iterator end, std::uint32_t parity,
+                                    bool threaded, SweepOut& out)
 {
-    const std::size_t nv = vertexOfSeq.size();
-    std::vector<double> acc;
-    std::vector<std::int32_t> negA;
-    if (Volumes)
-    {
-        acc.assign(nv, 0.0);
-        negA.assign(nv, 0);
-    }
-    if (Films) films.assign(contacts.size(), 0.0);
-
-    // Cells seen in this sweep carry its parity (see CellInfo).
-    if (Contacts) ++sweeps;
-    const std::uint32_t parity = sweeps & 1u;
     CellGeometry g;
-    for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+    const Vertex_handle infinite = rt.infinite_vertex();
+    for (Rt::All_cells_iterator it = begin; it != end; ++it)
     {
+        const Cell_handle c = it;
+        if (c->has_vertex(infinite)) continue;
         loadCell(c, radius, g);
         const bool K = cellInK(g);
-        const std::uint32_t old = c->info();
+        const std::uint32_t old = __atomic_load_n(&c->info(), __ATOMIC_RELAXED);
         bool hullFacet[4];
         for (int l = 0; l < 4; ++l) hullFacet[l] = (old >> (cgal::hullShift + l)) & 1u;
         if (Contacts)
@@ -372,12 +378,12 @@ void PowerDiagram::Impl::sweep3()
             std::uint32_t info = (old & cgal::hullMask) | (parity << cgal::parityShift) | (K ? 1u : 0u);
             for (int l = 0; l < 4; ++l)
                 if (facetCandidate(g, l)) info |= 2u << l;
-            c->info() = info;
+            __atomic_store_n(&c->info(), info, __ATOMIC_RELAXED);
             for (int e = 0; e < 6; ++e)
             {
                 std::uint8_t fl = K ? EdgeTable::inCell : 0;
                 if (g.b[e][0] < 0.0 || g.b[e][1] < 0.0) fl |= EdgeTable::attached;
-                edges.flags(edges.slot(g.seq[kEdge[e][0]], g.seq[kEdge[e][1]])) |= fl;
+                out.edges->flags(out.edges->slot(g.seq[kEdge[e][0]], g.seq[kEdge[e][1]])) |= fl;
             }
             // Triangles of the complex that are no face of a cell of the
             // complex: unattached from both sides, orthocentre inside the
@@ -389,15 +395,21 @@ void PowerDiagram::Impl::sweep3()
                     if (!hullFacet[l])
                     {
                         const Cell_handle nb = c->neighbor(l);
-                        const std::uint32_t ninfo = nb->info();
-                        if (((ninfo >> cgal::parityShift) & 1u) != parity) continue; // not seen yet
+                        const std::uint32_t ninfo = __atomic_load_n(&nb->info(), __ATOMIC_RELAXED);
+                        if (((ninfo >> cgal::parityShift) & 1u) != parity)
+                        {
+                            // Not seen yet: it decides, unless another thread
+                            // is at it right now; settled after the sweep.
+                            if (threaded) out.pending.emplace_back(c, l);
+                            continue;
+                        }
                         if (ninfo & 1u) continue; // its edges are marked already
                         if (!(ninfo & (2u << nb->index(c)))) continue;
                     }
                     const std::int32_t s0 = g.seq[(l + 1) & 3], s1 = g.seq[(l + 2) & 3], s2 = g.seq[(l + 3) & 3];
-                    edges.flags(edges.slot(s0, s1)) |= EdgeTable::inTriangle;
-                    edges.flags(edges.slot(s1, s2)) |= EdgeTable::inTriangle;
-                    edges.flags(edges.slot(s0, s2)) |= EdgeTable::inTriangle;
+                    out.edges->flags(out.edges->slot(s0, s1)) |= EdgeTable::inTriangle;
+                    out.edges->flags(out.edges->slot(s1, s2)) |= EdgeTable::inTriangle;
+                    out.edges->flags(out.edges->slot(s0, s2)) |= EdgeTable::inTriangle;
                 }
         }
 
@@ -405,12 +417,12 @@ void PowerDiagram::Impl::sweep3()
         {
             for (int e = 0; e < 6; ++e)
             {
-                if (g.a[e][0] <= 0.0) ++negA[g.seq[kEdge[e][0]]];
-                if (g.a[e][1] <= 0.0) ++negA[g.seq[kEdge[e][1]]];
+                if (g.a[e][0] <= 0.0) ++out.negA[g.seq[kEdge[e][0]]];
+                if (g.a[e][1] <= 0.0) ++out.negA[g.seq[kEdge[e][1]]];
             }
             const bool slow = hullFacet[0] || hullFacet[1] || hullFacet[2] || hullFacet[3] || farLegs(g);
             if (!slow)
-                cellVolumesFast(g, K, acc);
+                cellVolumesFast(g, K, out.acc);
             else
                 for (int e = 0; e < 6; ++e)
                 {
@@ -433,7 +445,7 @@ void PowerDiagram::Impl::sweep3()
                                 sum += sgn(a) * sgn(g.b[e][f]) *
                                        orthoscheme<Part::Plane>(std::abs(a), legOrInf(g.b[e][f], r), inf, r);
                         }
-                        acc[g.seq[v]] += sum;
+                        out.acc[g.seq[v]] += sum;
                     }
                 }
         }
@@ -442,7 +454,7 @@ void PowerDiagram::Impl::sweep3()
             for (int e = 0; e < 6; ++e)
             {
                 const std::int32_t si = g.seq[kEdge[e][0]], sj = g.seq[kEdge[e][1]];
-                const std::int64_t slot = edges.slot(si, sj);
+                const std::int64_t slot = out.edges->slot(si, sj);
                 const std::int32_t ci = slotContact[slot];
                 if (ci < 0) continue;
                 const double a = std::abs(g.a[e][0]);
@@ -461,9 +473,74 @@ void PowerDiagram::Impl::sweep3()
             }
         }
     }
+}
+
+// One pass over the finite cells (dimension 3), split over `threads` threads
+// that each keep their own edge table and volume sums.
+template <bool Contacts, bool Volumes, bool Films>
+void PowerDiagram::Impl::sweep3()
+{
+    const std::size_t nv = vertexOfSeq.size();
+    if (Films) films.assign(contacts.size(), 0.0);
+    // Cells seen in this sweep carry its parity (see CellInfo).
+    if (Contacts) ++sweeps;
+    const std::uint32_t parity = sweeps & 1u;
+    // Films read the finished tables; they are not on the solver's path.
+    const int nt = Films ? 1 : std::max(1, std::min(threads, 2));
+
+    std::vector<SweepOut> out(nt);
+    std::vector<EdgeTable> extraTables(Contacts ? nt - 1 : 0);
+    for (int t = 0; t < nt; ++t)
+    {
+        out[t].edges = (t == 0 || !Contacts) ? &edges : &extraTables[t - 1];
+        if (Contacts && t > 0) out[t].edges->reset(nv);
+        if (Volumes)
+        {
+            out[t].acc.assign(nv, 0.0);
+            out[t].negA.assign(nv, 0);
+        }
+    }
+    if (nt == 1)
+        sweepRange<Contacts, Volumes, Films>(rt.all_cells_begin(), rt.all_cells_end(), parity, false, out[0]);
+    else
+    {
+        if (middleCell == Rt::All_cells_iterator())
+        {
+            middleCell = rt.all_cells_begin();
+            for (std::size_t k = 0, m = rt.tds().number_of_cells() / 2; k < m; ++k) ++middleCell;
+        }
+        std::thread worker([&] {
+            sweepRange<Contacts, Volumes, Films>(middleCell, rt.all_cells_end(), parity, true, out[1]);
+        });
+        sweepRange<Contacts, Volumes, Films>(rt.all_cells_begin(), middleCell, parity, true, out[0]);
+        worker.join();
+        if (Contacts)
+        {
+            edges.mergeFrom(extraTables[0]);
+            // Facets whose two cells were processed concurrently.
+            for (int t = 0; t < nt; ++t)
+                for (const auto& cl : out[t].pending)
+                {
+                    const Cell_handle c = cl.first, nb = c->neighbor(cl.second);
+                    if ((nb->info() & 1u) || !(nb->info() & (2u << nb->index(c)))) continue;
+                    const int l = cl.second;
+                    const std::int32_t s0 = c->vertex((l + 1) & 3)->info().seq, s1 = c->vertex((l + 2) & 3)->info().seq,
+                                       s2 = c->vertex((l + 3) & 3)->info().seq;
+                    edges.flags(edges.slot(s0, s1)) |= EdgeTable::inTriangle;
+                    edges.flags(edges.slot(s1, s2)) |= EdgeTable::inTriangle;
+                    edges.flags(edges.slot(s0, s2)) |= EdgeTable::inTriangle;
+                }
+        }
+        if (Volumes)
+            for (std::size_t k = 0; k < nv; ++k)
+            {
+                out[0].acc[k] += out[1].acc[k];
+                out[0].negA[k] += out[1].negA[k];
+            }
+    }
     if (Contacts) emitContacts();
-    if (Volumes || Films) hullWedges(Volumes ? &acc : nullptr);
-    if (Volumes) finishVolumes(acc, negA);
+    if (Volumes || Films) hullWedges(Volumes ? &out[0].acc : nullptr);
+    if (Volumes) finishVolumes(out[0].acc, out[0].negA);
 }
 
 // An unbounded power face (dual of a hull edge e) is not covered by the
@@ -777,6 +854,7 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
     }
     // Hull facets, marked once so that sweeps need not look at neighbours.
     m.sweeps = 0;
+    m.middleCell = Rt::All_cells_iterator();
     for (auto c = m.rt.all_cells_begin(); c != m.rt.all_cells_end(); ++c) c->info() = 0;
     if (m.rt.dimension() == 3)
     {
@@ -817,6 +895,8 @@ void PowerDiagram::computeFilmAreas()
     impl_->run<false, false, true>();
     impl_->haveFilms = true;
 }
+
+void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::min(threads, 2)); }
 
 std::size_t PowerDiagram::numBubbles() const { return impl_->n; }
 int PowerDiagram::dimension() const { return impl_->rt.dimension(); }

@@ -77,6 +77,10 @@ public:
     /// each chord is <= chordTolerance (absolute length).
     FilmPolygons filmPolygons(double chordTolerance) const;
 
+    /// Threads of the sweeps over the tetrahedra (1 or 2; default 2).  Results
+    /// do not depend on it beyond round-off in the volume sums.
+    void setThreads(int threads);
+
     std::size_t numBubbles() const;
     /// Dimension of the triangulation: -1 (no bubble) .. 3.
     int dimension() const;
