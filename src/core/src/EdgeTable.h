@@ -7,6 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <unordered_map>
 #include <vector>
 
@@ -39,8 +42,19 @@ public:
         if (s > t) std::swap(s, t);
         Row& row = rows_[s];
         const int c = row.count;
+#if defined(__SSE2__)
+        // Branch-free search of the row (the match position is unpredictable).
+        const __m128i key = _mm_set1_epi32(t);
+        const __m128i* p = reinterpret_cast<const __m128i*>(row.nbr);
+        const unsigned m0 = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_load_si128(p), key))));
+        const unsigned m1 = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_load_si128(p + 1), key))));
+        const unsigned m2 = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_load_si128(p + 2), key))));
+        const unsigned hit = (m0 | (m1 << 4) | (m2 << 8)) & ((1u << c) - 1u);
+        if (hit) return std::int64_t(s) * width + __builtin_ctz(hit);
+#else
         for (int k = 0; k < c; ++k)
             if (row.nbr[k] == t) return std::int64_t(s) * width + k;
+#endif
         if (c < width)
         {
             row.nbr[c] = t;
@@ -106,7 +120,7 @@ private:
     {
         std::uint8_t count = 0; // == width: row full, the rest is in the overflow
         std::uint8_t flags[width] = {};
-        std::int32_t nbr[width];
+        alignas(16) std::int32_t nbr[width];
     };
     static_assert(sizeof(Row) == 64, "EdgeTable::Row should fill one cache line");
 

@@ -321,7 +321,7 @@ struct PowerDiagram::Impl
     bool haveContacts = false, haveVolumes = false, haveFilms = false;
     std::uint32_t sweeps = 0; // contact sweeps so far (parity marks visited cells)
     int threads = 2;          // threads of a sweep (1 or 2)
-    Rt::All_cells_iterator middleCell; // where the second thread starts
+    std::vector<Cell_handle> cells; // finite cells in vertex-memory order (dimension 3)
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;
 
@@ -338,8 +338,9 @@ struct PowerDiagram::Impl
     template <bool Contacts, bool Volumes, bool Films>
     void sweep3();
     template <bool Contacts, bool Volumes, bool Films>
-    void sweepRange(Rt::All_cells_iterator begin, Rt::All_cells_iterator end, std::uint32_t parity, bool threaded,
+    void sweepRange(const Cell_handle* begin, const Cell_handle* end, std::uint32_t parity, bool threaded,
                     SweepOut& out);
+    void collectCells();
     template <bool Contacts, bool Volumes, bool Films>
     void sweepLow();
     void hullWedges(std::vector<double>* acc);
@@ -359,15 +360,13 @@ struct PowerDiagram::Impl
 
 // One pass over the finite cells (dimension 3).
 template <bool Contacts, bool Volumes, bool Films>
-void PowerDiagram::Impl::sweepRange(Rt::All_cells_iterator begin, Rt::All_cells_iterator end, std::uint32_t parity,
+void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, const Cell_handle* end, std::uint32_t parity,
                                     bool threaded, SweepOut& out)
 {
     CellGeometry g;
-    const Vertex_handle infinite = rt.infinite_vertex();
-    for (Rt::All_cells_iterator it = begin; it != end; ++it)
+    for (const Cell_handle* it = begin; it != end; ++it)
     {
-        const Cell_handle c = it;
-        if (c->has_vertex(infinite)) continue;
+        const Cell_handle c = *it;
         loadCell(c, radius, g);
         const bool K = cellInK(g);
         const std::uint32_t old = __atomic_load_n(&c->info(), __ATOMIC_RELAXED);
@@ -500,19 +499,15 @@ void PowerDiagram::Impl::sweep3()
             out[t].negA.assign(nv, 0);
         }
     }
+    const Cell_handle* first = cells.data();
+    const Cell_handle* last = first + cells.size();
+    const Cell_handle* middle = first + cells.size() / 2;
     if (nt == 1)
-        sweepRange<Contacts, Volumes, Films>(rt.all_cells_begin(), rt.all_cells_end(), parity, false, out[0]);
+        sweepRange<Contacts, Volumes, Films>(first, last, parity, false, out[0]);
     else
     {
-        if (middleCell == Rt::All_cells_iterator())
-        {
-            middleCell = rt.all_cells_begin();
-            for (std::size_t k = 0, m = rt.tds().number_of_cells() / 2; k < m; ++k) ++middleCell;
-        }
-        std::thread worker([&] {
-            sweepRange<Contacts, Volumes, Films>(middleCell, rt.all_cells_end(), parity, true, out[1]);
-        });
-        sweepRange<Contacts, Volumes, Films>(rt.all_cells_begin(), middleCell, parity, true, out[0]);
+        std::thread worker([&] { sweepRange<Contacts, Volumes, Films>(middle, last, parity, true, out[1]); });
+        sweepRange<Contacts, Volumes, Films>(first, middle, parity, true, out[0]);
         worker.join();
         if (Contacts)
         {
@@ -607,6 +602,21 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc)
                 if (c >= 0) films[c] += 0.5 * rho2 * psi;
             }
         }
+    }
+}
+
+// The finite cells as an array, so that a sweep can be split between
+// threads.  (Sorting them by vertex address for locality was tried: no gain,
+// CGAL's containers are coherent enough.)  Their flags are cleared here.
+void PowerDiagram::Impl::collectCells()
+{
+    cells.clear();
+    if (rt.dimension() != 3) return;
+    cells.reserve(rt.number_of_finite_cells());
+    for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+    {
+        c->info() = 0;
+        cells.push_back(c);
     }
 }
 
@@ -854,8 +864,7 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
     }
     // Hull facets, marked once so that sweeps need not look at neighbours.
     m.sweeps = 0;
-    m.middleCell = Rt::All_cells_iterator();
-    for (auto c = m.rt.all_cells_begin(); c != m.rt.all_cells_end(); ++c) c->info() = 0;
+    m.collectCells();
     if (m.rt.dimension() == 3)
     {
         std::vector<Cell_handle> outside;
