@@ -156,7 +156,26 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     // Physical properties: transportProperties of interFoam where it has
     // them, then the dictionary's physicalProperties.
     ::froth::PhysicalProperties q;
-    if (const auto* tp = mesh_.findObject<IOdictionary>("transportProperties"))
+    autoPtr<IOdictionary> tpFile;
+    const IOdictionary* tp = mesh_.findObject<IOdictionary>("transportProperties");
+    if (!tp)
+    {
+        IOobject io
+        (
+            "transportProperties",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (io.typeHeaderOk<IOdictionary>(true))
+        {
+            tpFile.reset(new IOdictionary(io));
+            tp = tpFile.get();
+        }
+    }
+    if (tp)
     {
         wordList phases;
         if (tp->readIfPresent("phases", phases) && phases.size() == 2)
@@ -181,6 +200,22 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     if (const auto* g = mesh_.findObject<uniformDimensionedVectorField>("g"))
     {
         q.g = toVec3(g->value());
+    }
+    else
+    {
+        IOobject io
+        (
+            "g",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (io.typeHeaderOk<uniformDimensionedVectorField>(true))
+        {
+            q.g = toVec3(uniformDimensionedVectorField(io).value());
+        }
     }
     if (dict.found("physicalProperties"))
     {
@@ -831,9 +866,8 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
             << nl << exit(FatalIOError);
     }
 
-    // The fields must exist (and be of the right type) from the start.
-    lookupField<volScalarField>(alphaName_, "alpha", true);
-    lookupField<volVectorField>(UName_, "U", true);
+    // The fields are looked up at each execute: with -postProcess they are
+    // read after the function objects are constructed.
 
     readParameters(dict);
 
@@ -847,6 +881,11 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
     }
 
     readInjection(dict);
+
+    if (Pstream::master() && writeToFile())
+    {
+        writeFileHeader(file());
+    }
 
     // Solid patches: named, else every wall patch.
     labelHashSet solidPatches;
@@ -1025,8 +1064,9 @@ bool Foam::functionObjects::froth::execute()
 bool Foam::functionObjects::froth::write()
 {
     // The foam is written with the fields, at the case's write times,
-    // whatever the function object's writeControl.
-    if (!mesh_.time().writeTime())
+    // whatever the function object's writeControl; with -postProcess at
+    // every time processed.
+    if (!mesh_.time().writeTime() && !functionObject::postProcess)
     {
         return true;
     }
