@@ -297,3 +297,48 @@ TEST(RandomFoam, FilmAreaIsTheVolumeDerivative)
     }
     EXPECT_EQ(checked, 30);
 }
+
+// Film polygons: built from the orthocentres around each contact edge and
+// clipped by the lens disk -- an independent route to the film areas.  Both
+// are exact (closed forms), so they agree to round-off (1e-9 relative covers
+// the far-away points closing unbounded faces).  Every tessellated point lies
+// on the power plane and inside both balls.
+TEST(RandomFoam, FilmPolygonsMatchFilmAreas)
+{
+    const std::size_t n = 1000;
+    const RandomFoam f = foam(n, 9);
+    PowerDiagram pd;
+    pd.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
+    pd.computeFilmAreas();
+    const double tol = 1e-3; // chord sagitta, in bubble radii (rMin = 1)
+    const FilmPolygons poly = pd.filmPolygons(tol);
+    ASSERT_EQ(poly.area.size(), pd.contacts().size());
+    ASSERT_EQ(poly.offsets.size(), pd.contacts().size() + 1);
+    for (std::size_t k = 0; k < pd.contacts().size(); ++k)
+    {
+        EXPECT_NEAR(poly.area[k], pd.filmAreas()[k], 1e-9 * pd.filmAreas()[k] + 1e-12) << "contact " << k;
+        const int i = pd.contacts()[k].i, j = pd.contacts()[k].j;
+        EXPECT_GE(poly.offsets[k + 1] - poly.offsets[k], 3);
+        double shoelace[3] = {0, 0, 0};
+        for (std::int64_t p = poly.offsets[k]; p < poly.offsets[k + 1]; ++p)
+        {
+            const double* X = &poly.xyz[3 * p];
+            const double pi_ = (X[0] - f.x[i]) * (X[0] - f.x[i]) + (X[1] - f.y[i]) * (X[1] - f.y[i]) +
+                               (X[2] - f.z[i]) * (X[2] - f.z[i]) - f.r[i] * f.r[i];
+            const double pj = (X[0] - f.x[j]) * (X[0] - f.x[j]) + (X[1] - f.y[j]) * (X[1] - f.y[j]) +
+                              (X[2] - f.z[j]) * (X[2] - f.z[j]) - f.r[j] * f.r[j];
+            EXPECT_NEAR(pi_, pj, 1e-9 * f.r[i] * f.r[i]); // on the power plane
+            EXPECT_LE(pi_, 1e-9 * f.r[i] * f.r[i]);        // inside both balls
+            const double* Y = &poly.xyz[3 * (p + 1 < poly.offsets[k + 1] ? p + 1 : poly.offsets[k])];
+            shoelace[0] += X[1] * Y[2] - X[2] * Y[1];
+            shoelace[1] += X[2] * Y[0] - X[0] * Y[2];
+            shoelace[2] += X[0] * Y[1] - X[1] * Y[0];
+        }
+        // The tessellation falls short of the arcs by at most the sagitta
+        // times the perimeter (2 pi r_max): a loose but failing-if-wrong bound.
+        const double tessellated = 0.5 * std::sqrt(shoelace[0] * shoelace[0] + shoelace[1] * shoelace[1] +
+                                                   shoelace[2] * shoelace[2]);
+        EXPECT_LE(tessellated, poly.area[k] * (1 + 1e-9) + 1e-12);
+        EXPECT_GE(tessellated, poly.area[k] - tol * 2.0 * M_PI * 12.0);
+    }
+}

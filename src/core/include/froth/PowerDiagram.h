@@ -46,6 +46,10 @@ struct FilmPolygons
 {
     std::vector<std::int64_t> offsets;
     std::vector<double> xyz;
+    /// Exact area of each film from its clipped boundary (straight pieces and
+    /// circular sectors, not the tessellation): a second, independent route
+    /// to filmAreas().
+    std::vector<double> area;
 };
 
 class PowerDiagram
