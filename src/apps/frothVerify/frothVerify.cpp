@@ -161,6 +161,68 @@ void surfaceEquilibrium()
            kv("phi", phi) + ", " + kv("root", root) + ", \"class\": \"" + toString(foam.bubbles().cls[0]) + "\"");
 }
 
+// --- volume_squeezed_cluster ------------------------------------------------
+// 512 bubbles (8 layers of 8x8, face-centred cubic, touching) in a closed
+// box full of liquid, the top layer on the lid; buoyancy presses them into
+// the lid (contacts compress by ~0.25 r at the top).  Wetness 1 (rest
+// length r_i + r_j) makes the start exact (V = V0), so every error is made by
+// the squeeze.  Maximum over 100 frames at 30 Hz (every sub-step) of the
+// relative volume error of the state the step hands out, with correction
+// (gamma h = 1, two passes) and without; the error after the move and
+// before correction is reported beside it.
+struct SqueezeResult { double maxErr = 0, meanErr = 0, before = 0, maxOverlap = 0; int pcgMax = 0; };
+
+SqueezeResult squeeze(bool correct, int passes, int side)
+{
+    Parameters p = Parameters::fromPhysics();
+    p.wetness = 1.0;
+    p.weakAttraction = 0; p.liquidAdhesion = 0; p.solidAttraction = 0; p.solidAdhesion = 0;
+    p.burstRate = 0;
+    p.volumeCorrection = correct ? 1e3 : 0; // gamma h clamped to 1
+    p.volumePasses = passes;
+    p.measureVolumes = true;
+    const Scalar r = 1e-3, a = 2 * r, L = side * a;
+    const BoxContainer box(Vec3(0, 0, 0), Vec3(L + r, L + r, L));
+    const FlatLiquid liquid = FlatLiquid::still(1.0); // level far above the lid
+    Foam foam(p);
+    std::vector<Vec3> x, v;
+    std::vector<Scalar> rad;
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k)
+            {
+                x.emplace_back((i + 0.5) * a + (k % 2) * r, (j + 0.5) * a + (k % 2) * r, L - k * std::sqrt(2.0) * r);
+                v.emplace_back(0, 0, 0);
+                rad.push_back(r * 0.999); // just apart: V = V0 at the start
+            }
+    foam.inject(x, v, rad);
+    SqueezeResult res;
+    for (int frame = 0; frame < 100; ++frame)
+    {
+        const StepStats st = foam.advance(&liquid, &box, 1.0 / 30);
+        res.maxErr = std::max(res.maxErr, st.maxVolumeError);
+        res.meanErr = std::max(res.meanErr, st.meanVolumeError);
+        res.before = std::max(res.before, st.maxVolumeErrorBeforeCorrection);
+        res.pcgMax = std::max(res.pcgMax, st.pcgMaxIterations);
+    }
+    const auto& b = foam.bubbles();
+    for (const auto& [i, j] : foam.topology().contacts)
+        res.maxOverlap = std::max(res.maxOverlap, (b.r[i] + b.r[j] - (b.x[i] - b.x[j]).norm()) / std::min(b.r[i], b.r[j]));
+    return res;
+}
+
+void volumeSqueezedCluster()
+{
+    const int side = 8;
+    const SqueezeResult off = squeeze(false, 0, side);
+    const SqueezeResult on = squeeze(true, 2, side);
+    report("volume_squeezed_cluster", "max_relative_volume_error_corrected", on.maxErr, "<= 0.02", on.maxErr <= 0.02,
+           kv("bubbles", side * side * side) + ", " + kv("mean", on.meanErr) + ", " + kv("max_overlap_in_r", on.maxOverlap) +
+               ", " + kv("before_correction", on.before) + ", " + kv("pcg_max", on.pcgMax) + ", \"paper\": 0.25");
+    report("volume_squeezed_cluster", "max_relative_volume_error_uncorrected", off.maxErr, "reported", true,
+           kv("mean", off.meanErr) + ", " + kv("max_overlap_in_r", off.maxOverlap) + ", \"paper\": 0.75");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -180,6 +242,7 @@ int main(int argc, char** argv)
         {"terminal_velocity", terminalVelocity},
         {"two_bubble_plateau", twoBubblePlateau},
         {"surface_equilibrium", surfaceEquilibrium},
+        {"volume_squeezed_cluster", volumeSqueezedCluster},
     };
     try
     {

@@ -533,27 +533,41 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         if (b_.cls[i] != BubbleClass::liquid) b_.age[i] += h;
     topoValid_ = false;
 
-    // Volume correction: passes on the moved foam.
+    // Volume correction: passes on the moved foam.  The error reported is
+    // that of the state the step hands out (measured after the passes, one
+    // more geometry that the next step reuses exactly); without
+    // measureVolumes it is the error before the last pass.
     t0 = Clock::now();
     const int passes = p_.volumeCorrection > 0 ? p_.volumePasses : 0;
     std::vector<Scalar> factor(n, 1.0);
     if (p_.solidVolumeFactor != 1 && s_.hasSolid)
         for (std::size_t i = 0; i < n; ++i)
             if (s_.psi[i] < b_.r[i]) factor[i] = p_.solidVolumeFactor;
-    const int measured = std::max(passes, p_.measureVolumes ? 1 : 0);
-    for (int k = 0; k < measured; ++k)
+    for (int k = 0; k < passes; ++k)
     {
         auto tg = Clock::now();
         geometry_->compute(b_, true, topo_);
         T.geometry += since(tg);
-        topoValid_ = p_.reuseTopology;
-        if (k == 0)
+        const VolumeError e = volumeError(b_, topo_, factor);
+        if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, e.max);
+        if (!p_.measureVolumes && k == passes - 1)
         {
-            const VolumeError e = volumeError(b_, topo_, factor);
             st.maxVolumeError = std::max(st.maxVolumeError, e.max);
             st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
         }
-        if (k < passes) correctVolumes(b_, topo_, factor, p_.volumeCorrection * h);
+        correctVolumes(b_, topo_, factor, p_.volumeCorrection * h);
+        topoValid_ = p_.reuseTopology; // contacts of radii one small pass ago
+    }
+    if (p_.measureVolumes)
+    {
+        auto tg = Clock::now();
+        geometry_->compute(b_, true, topo_);
+        T.geometry += since(tg);
+        topoValid_ = true; // exactly the current state
+        const VolumeError e = volumeError(b_, topo_, factor);
+        st.maxVolumeError = std::max(st.maxVolumeError, e.max);
+        st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
+        if (passes == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, e.max);
     }
     T.volume += since(t0);
 

@@ -47,7 +47,10 @@ struct StepStats
     std::size_t contacts = 0, weakNeighbours = 0, hidden = 0;
     Counters total;           ///< cumulative
     Counters delta;           ///< during this call
-    Scalar maxVolumeError = 0, meanVolumeError = 0; ///< worst over sub-steps, measured before correction
+    /// Worst over sub-steps of the relative volume error |V_i - V0_i| / V0_i
+    /// of the state handed out (measureVolumes; else before the last pass).
+    Scalar maxVolumeError = 0, meanVolumeError = 0;
+    Scalar maxVolumeErrorBeforeCorrection = 0; ///< after the move, before the first pass
     int pcgIterations = 0, pcgMaxIterations = 0;
     bool pcgConverged = true; ///< every accepted sub-step converged
     bool preconditionerFailed = false;
