@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -223,6 +224,83 @@ void volumeSqueezedCluster()
            kv("mean", off.meanErr) + ", " + kv("max_overlap_in_r", off.maxOverlap) + ", \"paper\": 0.75");
 }
 
+// --- burst_lifetime_dt ------------------------------------------------------
+// 4000 floating bubbles, apart from each other, at rest on a flat surface:
+// every one is exposed, so every removal is a burst.  Lifetime = age at
+// burst.  The default (hazard) law's median must not depend on h; the
+// paper's per-step law is reported beside it.  Sampling error of a median of
+// n = 4000 is about 1.3 % (sd), so 5 % between any two h is > 3.5 sd apart
+// for independent draws; the quantisation of lifetimes to h (<= 0.02 s) is
+// < 1 % of the ~2 s median.
+double medianLifetime(BurstLaw law, Scalar h, int n, double& analytic)
+{
+    const Scalar r = 1e-3;
+    Parameters p = Parameters::fromPhysics();
+    p.stiffness = 0; p.weakAttraction = 0; p.solidAdhesion = 0; p.solidAttraction = 0;
+    p.volumeCorrection = 0; p.measureVolumes = false;
+    p.viscousDamping = 1e-3;
+    p.burstLaw = law;
+    p.burstReferenceStep = 0.01;
+    const Scalar tm = 2.0; // median lifetime of the hazard law [s]
+    p.burstRate = 2 * std::log(2.0) * p.burstReferenceStep / (r * (tm * tm + tm * p.burstReferenceStep));
+    p.maxStep = h;
+    analytic = tm;
+    const FlatLiquid liquid = FlatLiquid::still(0.0);
+    Foam foam(p);
+    const int side = int(std::ceil(std::sqrt(double(n))));
+    std::vector<Vec3> x, v;
+    std::vector<Scalar> rad;
+    for (int k = 0; k < n; ++k)
+    {
+        x.emplace_back((k % side) * 5 * r, (k / side) * 5 * r, 4.02e-5); // at the float root
+        v.emplace_back(0, 0, 0);
+        rad.push_back(r);
+    }
+    foam.inject(x, v, rad);
+    std::vector<double> life;
+    std::vector<BubbleId> alive(foam.bubbles().id);
+    while (int(life.size()) <= n / 2)
+    {
+        const StepStats st = foam.advance(&liquid, nullptr, h);
+        if (!foam.balanced()) throw std::runtime_error("burst_lifetime_dt: bookkeeping broken");
+        if (st.delta.merged) throw std::runtime_error("burst_lifetime_dt: isolated bubbles merged");
+        const auto& ids = foam.bubbles().id;
+        std::vector<BubbleId> still;
+        std::size_t k = 0;
+        for (BubbleId id : alive)
+        {
+            while (k < ids.size() && ids[k] < id) ++k;
+            if (k < ids.size() && ids[k] == id) still.push_back(id);
+            else life.push_back(foam.time());
+        }
+        alive.swap(still);
+        if (foam.time() > 100) throw std::runtime_error("burst_lifetime_dt: no bursts");
+    }
+    std::sort(life.begin(), life.end());
+    return life[n / 2];
+}
+
+void burstLifetimeDt()
+{
+    const int n = full ? 8000 : 4000;
+    std::string hz, pp;
+    double lo = INFINITY, hi = 0, plo = INFINITY, phi = 0, analytic = 0;
+    for (Scalar h : {0.005, 0.01, 0.02})
+    {
+        const double m = medianLifetime(BurstLaw::hazard, h, n, analytic);
+        const double q = medianLifetime(BurstLaw::paper, h, n, analytic);
+        lo = std::min(lo, m); hi = std::max(hi, m);
+        plo = std::min(plo, q); phi = std::max(phi, q);
+        hz += (hz.empty() ? "" : ", ") + std::to_string(m);
+        pp += (pp.empty() ? "" : ", ") + std::to_string(q);
+    }
+    const double spread = hi / lo - 1;
+    report("burst_lifetime_dt", "median_spread_default_law", spread, "<= 0.05", spread <= 0.05,
+           kv("bubbles", n) + ", \"h\": [0.005, 0.01, 0.02], \"median_s\": [" + hz + "], " + kv("analytic_median_s", analytic));
+    report("burst_lifetime_dt", "median_spread_paper_law", phi / plo - 1, "reported", true,
+           "\"h\": [0.005, 0.01, 0.02], \"median_s\": [" + pp + "]");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -243,6 +321,7 @@ int main(int argc, char** argv)
         {"two_bubble_plateau", twoBubblePlateau},
         {"surface_equilibrium", surfaceEquilibrium},
         {"volume_squeezed_cluster", volumeSqueezedCluster},
+        {"burst_lifetime_dt", burstLifetimeDt},
     };
     try
     {
