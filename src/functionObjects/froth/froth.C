@@ -342,7 +342,56 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         params_.sphereSamples = cd.getOrDefault<label>("samples", params_.sphereSamples);
     }
 
-    guarded(dict, "parameters", [&]{ params_.validate(); return 0; });
+    try
+    {
+        params_.validate();
+    }
+    catch (const std::exception& e)
+    {
+        // The core names its parameters; say which keyword sets each.
+        static const std::pair<const char*, const char*> keywords[] =
+        {
+            {"rhoLiquid", "physicalProperties.rhoLiquid"},
+            {"rhoGas", "physicalProperties.rhoGas"},
+            {"wetness", "forces.strongInteraction.wetness"},
+            {"stiffness", "forces.strongInteraction.stiffness"},
+            {"weakAttraction", "forces.weakInteraction.alpha"},
+            {"dragCoefficient", "forces.drag.Cd"},
+            {"liquidAdhesion", "forces.liquidAdhesion.sigma"},
+            {"solidAdhesion", "forces.solidAdhesion.sigma"},
+            {"solidAttractionRange", "forces.solidAttraction.range"},
+            {"solidAttraction", "forces.solidAttraction.beta"},
+            {"viscousDamping", "forces.damping.viscous"},
+            {"laplacianDamping", "forces.damping.laplacian"},
+            {"addedMass", "mass.addedMass"},
+            {"filmMassFraction", "mass.filmMassFraction"},
+            {"maxStep", "maxDeltaT"},
+            {"minStep", "minDeltaT"},
+            {"maxDisplacement", "maxDisplacement"},
+            {"pcgTolerance", "solver.tolerance"},
+            {"pcgMaxIterations", "solver.maxIterations"},
+            {"volumePasses", "volumeCorrection.passes"},
+            {"volumeCorrection", "volumeCorrection.gamma"},
+            {"solidVolumeFactor", "volumeCorrection.solidFactor"},
+            {"burstReferenceStep", "bursting.referenceStep"},
+            {"burstRate", "bursting.rate"},
+            {"sphereSamples", "classification.samples"}
+        };
+        const std::string what(e.what());
+        std::string keyword;
+        for (const auto& k : keywords)
+        {
+            if (what.find(std::string("parameter ") + k.first) != std::string::npos)
+            {
+                keyword = k.second;
+                break;
+            }
+        }
+        FatalIOErrorInFunction(dict)
+            << "froth '" << name() << "'"
+            << (keyword.size() ? (", keyword '" + keyword + "'").c_str() : "")
+            << ": " << what.c_str() << nl << exit(FatalIOError);
+    }
 }
 
 
@@ -811,7 +860,22 @@ Foam::functionObjects::froth::froth
     seconds_(0),
     nAdvances_(0)
 {
-    read(dict);
+    // OpenFOAM turns a FatalError while constructing a function object into
+    // a warning and runs on without it; bad input to froth must stop the run.
+    try
+    {
+        read(dict);
+    }
+    catch (const Foam::IOerror&)
+    {
+        throw;
+    }
+    catch (const Foam::error& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "froth '" << name << "': " << err.message().c_str() << nl
+            << exit(FatalIOError);
+    }
 }
 
 

@@ -50,11 +50,19 @@ Foam::bubbleInjector::bubbleInjector
             "missing: a dictionary of a distributionModel of diameters [m]"
         );
     }
-    sizes_ = distributionModel::New
-    (
-        dict.subDict("sizeDistribution"),
-        rnd_
-    );
+    // distributionModels stop with a FatalError that does not say where:
+    // catch it and name the keyword.
+    const bool throwing = FatalError.throwExceptions();
+    try
+    {
+        sizes_ = distributionModel::New(dict.subDict("sizeDistribution"), rnd_);
+    }
+    catch (const Foam::error& err)
+    {
+        FatalError.throwExceptions(throwing);
+        badEntry("sizeDistribution", err.message());
+    }
+    FatalError.throwExceptions(throwing);
     if (sizes_->minValue() <= 0)
     {
         badEntry

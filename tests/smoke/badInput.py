@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Bad input to the froth function object: each dictionary below must stop
+interFoam with a FOAM FATAL (IO) ERROR that names the offending keyword,
+value, patch or field -- never a crash, a hang, a NaN or a silent run.
+
+usage: badInput.py CASE_DIR     (a meshed damBreak without a functions entry)
+Prints one line per case and "N passed, M failed"; exit status 1 on failure.
+"""
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+SIZES = "sizeDistribution { type uniform; uniformDistribution { minValue 1e-3; maxValue 2e-3; } }"
+POINT = f"nozzle {{ type pointSource; position (0.07 0.02 0.0073); rate 100; {SIZES} }}"
+
+
+def entry(body, injectors=POINT):
+    return ("functions { froth { type froth; libs (\"libfroth.so\"); "
+            + body + (f" injectors {{ {injectors} }}" if injectors else "") + " } }\n")
+
+
+# (name, froth entry, text the error must contain)
+CASES = [
+    ("missing alpha", entry("U U;"), "alpha"),
+    ("alpha names no field", entry("alpha alpha.oil;"), "alpha.oil"),
+    ("U names no field", entry("alpha alpha.water; U Uwater;"), "Uwater"),
+    ("unknown keyword", entry("alpha alpha.water; stiffnes 3;"), "stiffnes"),
+    ("unknown preset", entry("alpha alpha.water; preset lager;"), "lager"),
+    ("unknown force model", entry("alpha alpha.water; forces { dragg {} }"), "dragg"),
+    ("wetness above 1", entry("alpha alpha.water; forces { strongInteraction { wetness 1.5; } }"), "wetness"),
+    ("unknown force keyword", entry("alpha alpha.water; forces { strongInteraction { stifness 2; } }"), "stifness"),
+    ("negative drag coefficient", entry("alpha alpha.water; forces { drag { Cd -1; } }"), "Cd"),
+    ("unknown preconditioner", entry("alpha alpha.water; solver { preconditioner amg; }"), "amg"),
+    ("unknown solver keyword", entry("alpha alpha.water; solver { tol 1e-6; }"), "tol"),
+    ("unknown bursting law", entry("alpha alpha.water; bursting { law sometimes; }"), "sometimes"),
+    ("negative step", entry("alpha alpha.water; maxDeltaT -0.01;"), "maxDeltaT"),
+    ("volume passes out of range", entry("alpha alpha.water; volumeCorrection { passes 1000; }"), "volumeCorrection.passes"),
+    ("negative maxBubbles", entry("alpha alpha.water; maxBubbles -5;"), "maxBubbles"),
+    ("unknown injector type", entry("alpha alpha.water;", f"nozzle {{ type pointSauce; {SIZES} }}"), "pointSauce"),
+    ("point source without rate", entry("alpha alpha.water;", f"nozzle {{ type pointSource; position (0.07 0.02 0.0073); {SIZES} }}"), "rate"),
+    ("negative rate", entry("alpha alpha.water;", f"nozzle {{ type pointSource; position (0.07 0.02 0.0073); rate -3; {SIZES} }}"), "rate"),
+    ("source outside the mesh", entry("alpha alpha.water;", f"nozzle {{ type pointSource; position (5 5 5); rate 3; {SIZES} }}"), "position"),
+    ("no size distribution", entry("alpha alpha.water;", "nozzle { type pointSource; position (0.07 0.02 0.0073); rate 3; }"), "sizeDistribution"),
+    ("unknown distribution", entry("alpha alpha.water;", "nozzle { type pointSource; position (0.07 0.02 0.0073); rate 3; sizeDistribution { type gaussian; } }"), "gaussian"),
+    ("non-positive diameters", entry("alpha alpha.water;", "nozzle { type pointSource; position (0.07 0.02 0.0073); rate 3; sizeDistribution { type uniform; uniformDistribution { minValue -1e-3; maxValue 2e-3; } } }"), "sizeDistribution"),
+    ("box fill with number and fraction", entry("alpha alpha.water;", f"fill {{ type boxFill; box (0 0 0) (0.1 0.1 0.01); number 10; volumeFraction 0.1; {SIZES} }}"), "number"),
+    ("inverted box", entry("alpha alpha.water;", f"fill {{ type boxFill; box (0.1 0.1 0.01) (0 0 0); number 10; {SIZES} }}"), "box"),
+    ("no such cellZone", entry("alpha alpha.water;", f"fill {{ type boxFill; cellZone tank; number 10; {SIZES} }}"), "tank"),
+    ("no such patch", entry("alpha alpha.water;", f"glass {{ type patchNucleation; patches (glass); siteDensity 1e4; ratePerSite 1; {SIZES} }}"), "patches"),
+    ("missing bubble file", entry("alpha alpha.water;", "list { type fromFile; file \"constant/noSuchFile\"; }"), "noSuchFile"),
+    ("entrainment range min > max", entry("alpha alpha.water;", f"wave {{ type entrainment; trappedAir (5 1); waveCrest (0.1 1); kineticEnergy (0.1 1); trappedAirRate 1e6; waveCrestRate 1e6; {SIZES} }}"), "trappedAir"),
+    ("inverted kill zone", entry("alpha alpha.water; killZones { top { box (1 1 1) (0 0 0); } }"), "box"),
+    ("no such solid patch", entry("alpha alpha.water; solidPatches (glass);"), "solidPatches"),
+]
+
+
+def run(case_dir, name, text, expect):
+    work = case_dir.parent / ("bad-" + name.replace(" ", "_"))
+    if work.exists():
+        shutil.rmtree(work)
+    shutil.copytree(case_dir, work)
+    cd = work / "system" / "controlDict"
+    cd.write_text(cd.read_text() + "\n" + text)
+    try:
+        p = subprocess.run(["interFoam"], cwd=work, capture_output=True, text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        return False, "hung (no exit within 120 s)"
+    out = p.stdout + p.stderr
+    if p.returncode == 0:
+        return False, "interFoam ran to the end: the bad input was not caught"
+    if p.returncode < 0 or p.returncode > 128:
+        return False, f"crashed (exit status {p.returncode})"
+    if "FOAM FATAL" not in out:
+        return False, "no FOAM FATAL error in the output"
+    error = out[out.index("FOAM FATAL"):]
+    if expect not in error:
+        return False, f"the error does not name '{expect}'"
+    first = next((l for l in error.splitlines() if expect in l), "").strip()
+    return True, first[:110]
+
+
+def main():
+    case_dir = Path(sys.argv[1]).resolve()
+    passed = failed = 0
+    for name, text, expect in CASES:
+        ok, why = run(case_dir, name, text, expect)
+        print(("PASS" if ok else "FAIL") + f" bad input: {name}: {why}")
+        passed += ok
+        failed += not ok
+    print(f"{passed} passed, {failed} failed")
+    return 0 if failed == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
