@@ -65,7 +65,7 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     const Scalar m = (q.rhoGas + p.addedMass * q.rhoLiquid) * V;
     p.laplacianDamping = 2 * 0.5 * std::sqrt(p.stiffness * m);
     p.maxStep = 2 * q.referenceStep;
-    p.volumeCorrection = 0.5 / q.referenceStep;
+    p.volumeCorrection = 1.0 / q.referenceStep; // gamma h = 1 at the reference step
     p.burstRate = 0.1;
     p.burstReferenceStep = q.referenceStep;
     return p;
