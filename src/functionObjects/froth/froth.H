@@ -119,6 +119,7 @@ Usage
         bursting.referenceStep            | h at which hazard == paper [s] | preset
         bursting.coalesce                 | inner bubbles merge          | preset
         classification.samples            | sphere samples per bubble    | preset
+        killZones.<name>.box              | (min max) of a kill zone [m] | required
     \endtable
 
     The inherited entries (region, enabled, log, timeStart, timeEnd,

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Every documented keyword is read by the code, every read keyword is
+documented: the Usage tables in the function object's headers against the
+keywords its sources read.
+
+usage: keywords.py SRC_DIR    (src/functionObjects/froth)
+"""
+import re
+import sys
+from pathlib import Path
+
+# Read by OpenFOAM itself (function object selection and time controls).
+INHERITED = {"type", "libs", "region", "enabled", "log", "timeStart", "timeEnd",
+             "executeControl", "executeInterval", "writeControl", "writeInterval",
+             "writeToFile", "useUserTime", "updateHeader"}
+
+READ = re.compile(r'(\w+)(?:\(\))?(?:->|\.)(?:get|getOrDefault|readEntry|readIfPresent|found|isDict|subDict|findDict)'
+                  r'(?:<[^()]*>)?\s*\(\s*"(\w+)"|(readRange)\(\s*"(\w+)"')
+# Not user dictionaries: restart state, interFoam's transportProperties.
+NOT_USER = {"props", "state", "tp", "liquid", "gas"}
+ENUM = re.compile(r'\.getOrDefault\(\s*"(\w+)"')
+LISTS = re.compile(r'checkKeywords\s*\(\s*(?:\w+\s*,\s*)?(?:wordList\s*)?\(?\{([^}]*)\}')
+
+
+def documented(header):
+    """First-column keywords of the \\table blocks (Property | ...)."""
+    text = header.read_text()
+    words = set()
+    for block in re.findall(r"\\table(.*?)\\endtable", text, re.S):
+        rows = [r for r in block.splitlines() if "|" in r]
+        if not rows or not rows[0].split("|")[0].strip() in ("Property", "Model"):
+            continue
+        for row in rows[1:]:
+            cells = [c.strip() for c in row.split("|")]
+            first = cells[0]
+            if rows[0].split("|")[0].strip() == "Model":
+                words.add(cells[1])     # frothForce: Model | Keyword | ...
+                continue
+            for w in re.split(r"[,\s]+", first):
+                if w:
+                    words.add(w)
+    return words
+
+
+def read(sources):
+    words = set()
+    for src in sources:
+        text = src.read_text()
+        for recv, key, rr, rkey in READ.findall(text):
+            if rr:
+                words.add(rkey)
+            elif recv not in NOT_USER:
+                words.add(key)
+        words |= set(ENUM.findall(text))
+        for lst in LISTS.findall(text):
+            words |= set(re.findall(r'"(\w+)"', lst))
+        # FROTH_FORCE(name, ({"k1", "k2"}), ...)
+        for lst in re.findall(r'FROTH_FORCE\(\w+,\s*\(\{([^}]*)\}\)', text):
+            words |= set(re.findall(r'"(\w+)"', lst))
+    return words
+
+
+def main():
+    src = Path(sys.argv[1])
+    groups = {
+        "froth": (src / "froth.H", [src / "froth.C"]),
+        "forces": (src / "forces/frothForce.H", [src / "forces/frothForces.C"]),
+    }
+    for h in sorted((src / "injectors").glob("*.H")):
+        if h.stem == "bubbleInjector":
+            continue
+        groups["injector " + h.stem] = (h, [h.with_suffix(".C"), src / "injectors/bubbleInjector.C"])
+    failed = 0
+    for name, (header, sources) in groups.items():
+        doc = documented(header)
+        # Sub-dictionary rows are written "sub.keyword": both parts count.
+        flat = set()
+        for d in doc:
+            flat |= {p for p in d.split(".") if "<" not in p}
+        code = read(sources)
+        if name == "froth":
+            code -= INHERITED
+            flat -= INHERITED
+        elif name.startswith("injector"):
+            flat.discard("type")
+            code.discard("type")
+            flat.discard("start"); flat.discard("end")
+            code.discard("start"); code.discard("end")
+            if "fromFile" not in name:
+                flat.discard("sizeDistribution")
+            code.discard("sizeDistribution")
+            flat.discard("sizeDistribution")
+        undocumented = sorted(code - flat)
+        unread = sorted(flat - code)
+        ok = not undocumented and not unread
+        failed += not ok
+        print(("PASS" if ok else "FAIL") + f" keywords {name}: {len(code)} read"
+              + (f"; read but not documented: {undocumented}" if undocumented else "")
+              + (f"; documented but not read: {unread}" if unread else ""))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
