@@ -342,3 +342,27 @@ TEST(RandomFoam, FilmPolygonsMatchFilmAreas)
         EXPECT_GE(tessellated, poly.area[k] - tol * 2.0 * M_PI * 12.0);
     }
 }
+
+// One or two threads: the same contacts, volumes equal up to the order of the
+// floating-point sums (1e-12 relative).
+TEST(RandomFoam, ThreadsGiveTheSameResults)
+{
+    const std::size_t n = 3000;
+    const RandomFoam f = foam(n, 13);
+    PowerDiagram one, two;
+    one.setThreads(1);
+    two.setThreads(2);
+    for (PowerDiagram* pd : {&one, &two})
+    {
+        pd->build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
+        pd->computeContactsAndVolumes();
+        pd->computeContactsAndVolumes(); // a second sweep flips the visit parity
+    }
+    std::set<std::pair<int, int>> a, b;
+    for (const BubblePair& c : one.contacts()) a.insert({c.i, c.j});
+    for (const BubblePair& c : two.contacts()) b.insert({c.i, c.j});
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(one.weakNeighbours().size(), two.weakNeighbours().size());
+    for (std::size_t i = 0; i < n; ++i)
+        EXPECT_NEAR(one.volumes()[i], two.volumes()[i], 1e-12 * (one.volumes()[i] + 1e-300)) << i;
+}

@@ -150,9 +150,9 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
             el[k] = g.P[l][k] - g.P[p][k];
         }
         cross(e1, e2, n[l]);
-        double len = std::sqrt(dot(n[l], n[l]));
-        if (dot(n[l], el) < 0.0) len = -len;
-        for (int k = 0; k < 3; ++k) n[l][k] /= len;
+        double inv = 1.0 / std::sqrt(dot(n[l], n[l]));
+        if (dot(n[l], el) < 0.0) inv = -inv;
+        for (int k = 0; k < 3; ++k) n[l][k] *= inv;
         g.h[l] = dot(g.yv[p], n[l]);
     }
     for (int e = 0; e < 6; ++e)
@@ -165,9 +165,9 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
             dk[c3] = g.P[k][c3] - g.P[i][c3];
             dl[c3] = g.P[l][c3] - g.P[i][c3];
         }
-        const double L2 = dot(u, u), L = std::sqrt(L2);
-        for (int c3 = 0; c3 < 3; ++c3) u[c3] /= L;
-        g.a[e][0] = (L2 + g.w[i] - g.w[j]) / (2.0 * L);
+        const double L2 = dot(u, u), L = std::sqrt(L2), invL = 1.0 / L;
+        for (int c3 = 0; c3 < 3; ++c3) u[c3] *= invL;
+        g.a[e][0] = 0.5 * (L2 + g.w[i] - g.w[j]) * invL;
         g.a[e][1] = L - g.a[e][0];
         double m[3];
         cross(n[l], u, m);
