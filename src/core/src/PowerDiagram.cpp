@@ -218,18 +218,38 @@ struct AngleSum
     double angle() const { return (y == 0.0 && x > 0.0) ? 0.0 : std::atan2(y, x); }
 };
 
+// Half solid angles of orthoschemes (each in [-pi/4, pi/4]) summed four at a
+// time per atan2, so the partial sums never wrap.
+struct HalfSolidAngleSum
+{
+    AngleSum part;
+    int terms = 0;
+    double done = 0.0;
+    void add(double cx, double cy)
+    {
+        part.add(cx, cy);
+        if (++terms == 4)
+        {
+            done += part.angle();
+            part = AngleSum();
+            terms = 0;
+        }
+    }
+    double total() const { return terms ? done + part.angle() : done; }
+};
+
 // Plane parts of the 24 flags of a bounded cell, summed per vertex:
 //   plane(flag) = (|a| A(T∩D) - r^3 Ω(T∩D)) / 3,  signed by sign(a b h).
 // Shared pieces are computed once: the disk angle psi of a frame belongs to
 // the edge (same disk for both end points); solid angles are summed as
-// complex products (each orthoscheme's half solid angle is <= pi/4, so three
+// complex products (each orthoscheme's half solid angle is <= pi/4, so four
 // of them can share one atan2).
 void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
 {
     double R3[4];
     for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
     double sum[4] = {0.0, 0.0, 0.0, 0.0};
-    AngleSum omega[4][2]; // per vertex, per frame index: Σ sign * Ω/2
+    HalfSolidAngleSum omega[4]; // per vertex: Σ sign * Ω/2
 
     for (int e = 0; e < 6; ++e)
     {
@@ -248,7 +268,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
                     const double bb = std::abs(g.b[e][f]), h = std::abs(hh[f]);
                     const double R2sq = a * a + bb * bb, R2 = std::sqrt(R2sq);
                     const double sgnf = sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]);
-                    omega[v][f].add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);
+                    omega[v].add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);
                 }
             }
             continue;
@@ -278,7 +298,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
                 const int v = vi[side];
                 const double a = g.a[e][side], aa = std::abs(a), r = g.r[v];
                 const double R2sq = a * a + bb * bb, R2 = std::sqrt(R2sq);
-                omega[v][f].add(R2 * r + aa * r + aa * R2 + R2sq, sgn(a) * sf * bb * sq);
+                omega[v].add(R2 * r + aa * r + aa * R2 + R2sq, sgn(a) * sf * bb * sq);
             }
         }
         const double Psi = psi.angle();
@@ -293,7 +313,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
     for (int v = 0; v < 4; ++v)
     {
         const double r = g.r[v];
-        const double om = 2.0 * (omega[v][0].angle() + omega[v][1].angle());
+        const double om = 2.0 * omega[v].total();
         acc[g.seq[v]] += sum[v] - r * r * r * om / 3.0;
     }
 }
