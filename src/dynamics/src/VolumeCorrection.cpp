@@ -28,7 +28,10 @@ void correctVolumes(Bubbles& b, const Topology& t, const std::vector<Scalar>& fa
         const Scalar V = factor[i] * t.volumes[i];
         // V = 0 (hidden): grow by the bound, never divide by zero.
         const Scalar q = V > 0 ? std::clamp(std::cbrt(b.V0[i] / V), lo, hi) : hi;
-        b.r[i] *= 1 + gh * (q - 1);
+        // The ball stays within [0.5, 2.5] of the volume-equivalent radius:
+        // a hidden bubble grows until it shows, not without bound.
+        const Scalar req = std::cbrt(3 * b.V0[i] / (4 * 3.14159265358979323846));
+        b.r[i] = std::clamp(b.r[i] * (1 + gh * (q - 1)), 0.5 * req, maxRadiusFactor * req);
     }
 }
 

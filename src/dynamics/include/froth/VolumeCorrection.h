@@ -21,7 +21,11 @@ VolumeError volumeError(const Bubbles& b, const Topology& t, const std::vector<S
 /// One correction pass on the radii (needs t.hasVolumes).
 void correctVolumes(Bubbles& b, const Topology& t, const std::vector<Scalar>& factor, Scalar gammaH);
 
-/// Bound on the per-pass cube-root ratio.
-constexpr Scalar maxVolumeRatioRoot = 2.0;
+/// Bound on the per-pass cube-root ratio (a radius changes by at most 25 %
+/// per pass).
+constexpr Scalar maxVolumeRatioRoot = 1.25;
+/// Bound on a radius, in volume-equivalent radii (a dry close-packed foam
+/// needs ~1.8).
+constexpr Scalar maxRadiusFactor = 2.5;
 
 } // namespace froth
