@@ -84,7 +84,7 @@ struct CellGeometry
     double pc;       // power of c_c
     double h[4];     // facet opposite l: signed distance of c_c, positive towards l
     double a[6][2];  // edge e: plane position from x_i (a[e][0]) and from x_j (a[e][1])
-    double b[6][2];  // edge e, frame f
+    double b[6][2];  // edge e, frame f (0 if the lens of e is empty)
 };
 
 // Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
@@ -169,6 +169,13 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
         for (int c3 = 0; c3 < 3; ++c3) u[c3] *= invL;
         g.a[e][0] = 0.5 * (L2 + g.w[i] - g.w[j]) * invL;
         g.a[e][1] = L - g.a[e][0];
+        if (g.w[i] - g.a[e][0] * g.a[e][0] <= 0.0)
+        {
+            // Empty lens: never a contact, no piece of either ball reaches the
+            // face; b is not needed (0 makes every piece flat).
+            g.b[e][0] = g.b[e][1] = 0.0;
+            continue;
+        }
         double m[3];
         cross(n[l], u, m);
         g.b[e][0] = dot(g.yv[i], m) * sgn(dot(m, dk));
