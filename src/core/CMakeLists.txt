@@ -2,6 +2,7 @@
 # CGAL stays private: the public headers need Eigen only.
 add_library(frothCore STATIC
   src/PowerDiagram.cpp
+  src/version.cpp
 )
 target_include_directories(frothCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
