@@ -17,6 +17,7 @@
 #include "addToRunTimeSelectionTable.H"
 
 #include <froth/Foam.h>
+#include <froth/PowerDiagram.h>
 #include <froth/version.h>
 
 #include <algorithm>
@@ -807,6 +808,11 @@ void Foam::functionObjects::froth::writeVTK() const
     for (std::size_t i = 0; i < n; ++i) os << i + 1 << '\n';
     os  << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 
+    if (writeFilms_ && n > 1)
+    {
+        writeFilmsVTK(dir/("films_" + mesh_.time().timeName() + ".vtp"));
+    }
+
     // The series file ParaView opens as one time-dependent dataset, made
     // from the files there (so restarts extend it).
     DynamicList<std::pair<scalar, word>> entries;
@@ -835,6 +841,49 @@ void Foam::functionObjects::froth::writeVTK() const
 }
 
 
+void Foam::functionObjects::froth::writeFilmsVTK(const fileName& file) const
+{
+    // The films: power faces within the lenses of contacting bubbles.
+    const ::froth::Bubbles& b = foam_->bubbles();
+    ::froth::PowerDiagram pd;
+    pd.build(b.x, b.r);
+    pd.computeContacts();
+    scalar meanR = 0;
+    for (const scalar r : b.r)
+    {
+        meanR += r;
+    }
+    meanR /= max(b.size(), std::size_t(1));
+    const scalar tol = (filmTolerance_ > 0) ? filmTolerance_ : 0.05*meanR;
+    const ::froth::FilmPolygons films = pd.filmPolygons(tol);
+    const std::size_t nPoly = films.offsets.empty() ? 0 : films.offsets.size() - 1;
+    const std::size_t nPts = films.xyz.size()/3;
+
+    std::ofstream os(file.c_str());
+    os << std::setprecision(9);
+    os  << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "<PolyData>\n<Piece NumberOfPoints=\"" << nPts
+        << "\" NumberOfPolys=\"" << nPoly << "\">\n<Points>\n"
+        << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < nPts; ++k)
+    {
+        os << films.xyz[3*k] << ' ' << films.xyz[3*k + 1] << ' ' << films.xyz[3*k + 2] << '\n';
+    }
+    os  << "</DataArray>\n</Points>\n<CellData>\n"
+        << "<DataArray type=\"Int64\" Name=\"bubbleA\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < nPoly; ++k) os << b.id[pd.contacts()[k].i] << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"bubbleB\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < nPoly; ++k) os << b.id[pd.contacts()[k].j] << '\n';
+    os  << "</DataArray>\n</CellData>\n<Polys>\n"
+        << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < nPts; ++k) os << k << '\n';
+    os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (std::size_t k = 1; k <= nPoly; ++k) os << films.offsets[k] << '\n';
+    os  << "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::froth::froth
@@ -854,6 +903,8 @@ Foam::functionObjects::froth::froth
     timeInterpolation_(false),
     surfaceBand_(0),
     writeVTK_(true),
+    writeFilms_(false),
+    filmTolerance_(0),
     maxInjectedDiameter_(0),
     injectedTo_(runTime.value()),
     runClock_(true),
@@ -905,7 +956,7 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
             "timeInterpolation", "walls", "solidPatches", "surfaceBand",
             "solver", "mass", "volumeCorrection", "bursting",
             "classification", "seed", "injectors", "maxBubbles",
-            "killZones", "writeVTK"
+            "killZones", "writeVTK", "writeFilms", "filmTolerance"
         },
         word::null
     );
@@ -917,6 +968,8 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
     timeInterpolation_ = dict.getOrDefault<bool>("timeInterpolation", false);
     surfaceBand_ = dict.getOrDefault<scalar>("surfaceBand", 0);
     writeVTK_ = dict.getOrDefault<bool>("writeVTK", true);
+    writeFilms_ = dict.getOrDefault<bool>("writeFilms", false);
+    filmTolerance_ = dict.getOrDefault<scalar>("filmTolerance", 0);
     if (minInterval_ < 0)
     {
         FatalIOErrorInFunction(dict)

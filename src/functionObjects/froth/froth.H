@@ -92,7 +92,9 @@ Usage
         injectors         | Injectors (bubbleInjector.H)            | no       | none
         maxBubbles        | Most bubbles alive; injection stops there | no     | 1000000
         killZones         | Boxes whose bubbles are removed: name { box (min max); } | no | none
-        writeVTK          | Write a VTK series to postProcessing/<name>/VTK| no       | true
+        writeVTK          | Write a VTK series to postProcessing/<name>/VTK | no | true
+        writeFilms        | Also the film polygons (films_<time>.vtp) | no     | false
+        filmTolerance     | Largest sagitta of a film's arc chords [m] | no    | 0.05 x mean radius
     \endtable
 
     Sub-dictionary keywords:
@@ -210,6 +212,8 @@ class froth
         bool timeInterpolation_;
         scalar surfaceBand_;
         bool writeVTK_;
+        bool writeFilms_;
+        scalar filmTolerance_;
 
         //- Largest bubble diameter the injectors can give [m]
         scalar maxInjectedDiameter_;
@@ -269,6 +273,9 @@ class froth
 
         //- Write the VTK file of the bubbles (master)
         void writeVTK() const;
+
+        //- Write the film polygons of the bubbles to a VTK file
+        void writeFilmsVTK(const fileName& file) const;
 
         //- Write the header of froth.dat
         void writeFileHeader(Ostream& os);
