@@ -488,6 +488,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         }
     }
     SolveReport rep;
+    int retries = 0;
     for (;;)
     {
         t0 = Clock::now();
@@ -507,6 +508,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         if (ok || h * 0.5 < p_.minStep) break;
         h *= 0.5;
         ++st.retries;
+        ++retries;
     }
     st.pcgConverged &= rep.converged;
     lastH_ = h;
@@ -580,7 +582,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     ++st.substeps;
     st.minSubstep = std::min(st.minSubstep, h);
     st.maxSubstep = std::max(st.maxSubstep, h);
-    hNext_ = st.retries ? h : std::min(p_.maxStep, 2 * h);
+    hNext_ = retries ? h : std::min(p_.maxStep, 2 * h);
 }
 
 void Foam::topologyChanges(Scalar h, StepStats&)
