@@ -122,7 +122,10 @@ int main(int argc, char** argv)
     for (long rep = 0; rep < repeat; ++rep)
     {
         double t0, t1;
-        {
+        // Alternate which build goes first (allocator and page-cache state
+        // favour the second); repetition 0 runs ours first so that the peak
+        // RSS it leaves is ours alone.
+        auto ours = [&] {
             froth::PowerDiagram pd;
             pd.setThreads(int(threads));
             t0 = now();
@@ -150,14 +153,24 @@ int main(int argc, char** argv)
             hidden = pd.hidden().size();
             weak = pd.weakNeighbours().size();
             if (rep == 0) bytesPerBubble = (peakRss() - rssBase) / double(n);
-        }
-        {
+        };
+        auto bare = [&] {
             t0 = now();
             BareRt rt(points.begin(), points.end());
             t1 = now();
             tFloor.push_back(t1 - t0);
             if (rt.number_of_vertices() + hidden != n)
                 std::fprintf(stderr, "frothBench: floor and PowerDiagram disagree on the vertex count\n");
+        };
+        if (rep % 2 == 0)
+        {
+            ours();
+            bare();
+        }
+        else
+        {
+            bare();
+            ours();
         }
         std::printf("{\"rep\": %ld, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, \"volumes_s\": %.4f, "
                     "\"contacts_volumes_s\": %.4f, \"films_s\": %.4f, \"geometry_s\": %.4f, \"floor_s\": %.4f}\n",
