@@ -14,7 +14,8 @@
 //                        bases, range insert) of the same weighted points
 // and prints one JSON object per repetition, then a summary object of
 // medians:  geometry_s = triangulation + contacts_volumes (films excluded),
-// ratio = geometry_s / floor_s, bytes_per_bubble = peak RSS increase (VmHWM)
+// ratio = geometry_s / floor_s, ratio_paired = median of the per-repetition
+// ratios (robust to load changes on a shared machine), bytes_per_bubble = peak RSS increase (VmHWM)
 // of the first repetition's PowerDiagram work / N (measured before any floor
 // build).
 #include <froth/PowerDiagram.h>
@@ -179,12 +180,16 @@ int main(int argc, char** argv)
         std::fflush(stdout);
     }
     const double floorS = median(tFloor), geomS = median(tGeom);
+    // Per-repetition ratios: the floor and ours run back to back, so load
+    // changes on a shared machine mostly cancel in them.
+    std::vector<double> paired;
+    for (std::size_t k = 0; k < tGeom.size(); ++k) paired.push_back(tGeom[k] / tFloor[k]);
     std::printf("{\"phase\": \"geometry\", \"bubbles\": %zu, \"repeat\": %ld, \"seed\": %ld, \"threads\": %ld, \"floor_s\": %.4f, "
-                "\"geometry_s\": %.4f, \"ratio\": %.3f, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, "
+                "\"geometry_s\": %.4f, \"ratio\": %.3f, \"ratio_paired\": %.3f, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, "
                 "\"volumes_s\": %.4f, \"contacts_volumes_s\": %.4f, \"films_s\": %.4f, "
                 "\"bytes_per_bubble\": %.0f, \"contacts_per_bubble\": %.3f, \"weak_neighbours\": %zu, "
                 "\"hidden\": %zu}\n",
-                n, repeat, seed, threads, floorS, geomS, geomS / floorS, median(tTri), median(tCon), median(tVol),
+                n, repeat, seed, threads, floorS, geomS, geomS / floorS, median(paired), median(tTri), median(tCon), median(tVol),
                 median(tConVol), median(tFilm), bytesPerBubble, contactsPerBubble, weak, hidden);
     return 0;
 }
