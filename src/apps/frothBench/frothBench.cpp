@@ -13,11 +13,13 @@
 //   floor_s              a bare CGAL Regular_triangulation_3 (EPICK, default
 //                        bases, range insert) of the same weighted points
 // and prints one JSON object per repetition, then a summary object of
-// medians:  geometry_s = triangulation + contacts_volumes (films excluded),
+// medians: geometry_s = triangulation + contacts_volumes (films excluded),
 // ratio = geometry_s / floor_s, ratio_paired = median of the per-repetition
-// ratios (robust to load changes on a shared machine), bytes_per_bubble = peak RSS increase (VmHWM)
-// of the first repetition's PowerDiagram work / N (measured before any floor
-// build).
+// ratios (robust to load changes on a shared machine), bytes_per_bubble =
+// peak RSS increase (VmHWM) of the first repetition's PowerDiagram work / N
+// (measured before any floor build).  --threads 2 splits the sweeps over two
+// threads (default 1; the floor is always single-threaded).  The generator is
+// slow at 1M bubbles (tens of seconds, not timed).
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
 
@@ -83,7 +85,7 @@ long parseInt(const std::string& name, const char* text, long lo, long hi)
 int main(int argc, char** argv)
 {
     std::string phase;
-    long bubbles = -1, repeat = 3, seed = 1, threads = 2;
+    long bubbles = -1, repeat = 3, seed = 1, threads = 1;
     for (int k = 1; k < argc; ++k)
     {
         const std::string a = argv[k];

@@ -348,7 +348,7 @@ struct PowerDiagram::Impl
     std::vector<std::int32_t> slotContact; // slot -> contact index or -1
     bool haveContacts = false, haveVolumes = false, haveFilms = false;
     std::uint32_t sweeps = 0; // contact sweeps so far (parity marks visited cells)
-    int threads = 2;          // threads of a sweep (1 or 2)
+    int threads = 1;          // threads of a sweep (1 or 2)
     std::vector<Cell_handle> cells; // finite cells in vertex-memory order (dimension 3)
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;

@@ -17,6 +17,24 @@
 // The header does not include CGAL: the triangulation lives behind a pimpl so
 // that the OpenFOAM function object compiles quickly.
 //
+// Typical use, once per time step:
+//
+//     froth::PowerDiagram pd;                       // keep it: buffers are reused
+//     pd.build(n, x, y, z, r);                      // SoA centres and radii
+//     pd.computeContactsAndVolumes();               // one sweep over the cells
+//     for (froth::BubblePair c : pd.contacts()) ... // springs, films
+//     for (froth::BubblePair w : pd.weakNeighbours()) ...
+//     pd.volumes()[i]                               // exact vol(B_i ∩ P_i)
+//     pd.hidden()                                   // bubbles without a cell
+//     pd.computeFilmAreas(); pd.filmAreas()[k]      // optional, per contact
+//     pd.filmPolygons(1e-3 * rMin)                  // optional, for rendering
+//
+// Hidden bubbles get volume 0 and appear in no pair: callers must find their
+// overlaps another way (a neighbour query) and must not divide by their
+// volume.  Every result is exact up to round-off (closed forms); sets of any
+// dimension (0 to 3 affinely independent centres: collinear, coplanar) and
+// degenerate ones (cospherical lattices, duplicate centres) are handled.
+//
 // Volumes are the geometric ones.  The paper doubles the measured volume of a
 // bubble touching a solid wall; that is a dynamics-layer rule (it knows the
 // walls) and is not applied here.
@@ -77,12 +95,15 @@ public:
     void computeContactsAndVolumes();
     /// Film area of every contact (runs computeContacts() if needed).
     void computeFilmAreas();
-    /// Film polygons of every contact, arcs tessellated so that the sagitta of
-    /// each chord is <= chordTolerance (absolute length).
+    /// Film polygons of the contacts found by the last computeContacts() (or
+    /// computeContactsAndVolumes()), arcs tessellated so that the sagitta of
+    /// each chord is <= chordTolerance (absolute length).  On request only:
+    /// it circulates around every contact edge.
     FilmPolygons filmPolygons(double chordTolerance) const;
 
-    /// Threads of the sweeps over the tetrahedra (1 or 2; default 2).  Results
-    /// do not depend on it beyond round-off in the volume sums.
+    /// Threads of the sweeps over the tetrahedra (1 or 2; default 1, since
+    /// the solver usually runs one MPI rank per core).  Results do not depend
+    /// on it beyond round-off in the volume sums.
     void setThreads(int threads);
 
     std::size_t numBubbles() const;
