@@ -63,7 +63,7 @@ Foam::bubbleInjectors::entrainment::entrainment
         dict.getOrDefault<Tuple2<scalar, scalar>>
         (
             "alphaRange",
-            Tuple2<scalar, scalar>(0.05, 0.95)
+            Tuple2<scalar, scalar>(0.5, 0.95)
         )
     ),
     maxPerStep_(dict.getOrDefault<label>("maxPerStep", 100000)),

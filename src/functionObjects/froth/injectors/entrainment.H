@@ -7,7 +7,9 @@ Description
     strained: the trapped-air and wave-crest potentials of Ihmsen et al.
     2012 ("Unified spray, foam and bubbles for particle-based fluids"),
     which whitewater tools use, evaluated on the mesh in the interface cells
-    (alpha within alphaRange) over face neighbours j of cell i:
+    (alpha within alphaRange: by default the liquid side of the interface,
+    so that entrained bubbles start in the liquid) over face neighbours j of
+    cell i:
 
         trapped air  v_diff = sum_j |u_ij| (1 - u_ij/|u_ij| . x_ij/|x_ij|)
         wave crest   kappa  = sum_j (1 - n_i . n_j)  for j behind i
@@ -30,7 +32,7 @@ Usage
         kineticEnergy  | (min max) of E_k [m^2/s^2]            | yes      |
         trappedAirRate | Bubbles per volume and time [1/(m^3 s)] | yes    |
         waveCrestRate  | Bubbles per volume and time [1/(m^3 s)] | yes    |
-        alphaRange     | (min max) alpha of interface cells    | no       | (0.05 0.95)
+        alphaRange     | (min max) alpha of emitting cells     | no       | (0.5 0.95)
         maxPerStep     | Cap on bubbles per foam step          | no       | 100000
         sizeDistribution | Diameters (distributionModel)       | yes      |
         start, end     | Active interval [s]                   | no       | 0, GREAT
