@@ -1,0 +1,112 @@
+# froth: render the last state of a tutorial with ParaView (pvbatch):
+# bubbles as spheres coloured by class (liquid, surface, air), the films if
+# written, the alpha = 0.5 surface translucent.
+#
+# usage: pvbatch render.py CASE_DIR OUTPUT.png [CLOUD]
+import glob
+import json
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+
+case = os.path.abspath(sys.argv[1])
+out = os.path.abspath(sys.argv[2])
+cloud = sys.argv[3] if len(sys.argv) > 3 else "froth"
+vtk = os.path.join(case, "postProcessing", "froth", "VTK")
+
+with open(os.path.join(vtk, cloud + ".vtp.series")) as f:
+    last = json.load(f)["files"][-1]
+last_time = last["time"]
+
+view = CreateView("RenderView")
+view.ViewSize = [1200, 900]
+view.Background = [1, 1, 1]
+view.OrientationAxesVisibility = 0
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+
+# The liquid surface.
+open(os.path.join(case, "case.foam"), "a").close()
+fluid = OpenFOAMReader(FileName=os.path.join(case, "case.foam"))
+fluid.MeshRegions = ["internalMesh"]
+fluid.CellArrays = ["alpha.water"]
+fluid.UpdatePipeline(last_time)
+times = fluid.TimestepValues
+t = min(times, key=lambda x: abs(x - last_time)) if times else 0
+view.ViewTime = t
+points = CellDatatoPointData(Input=fluid)
+surface = Contour(Input=points, ContourBy=["POINTS", "alpha.water"], Isosurfaces=[0.5])
+sd = Show(surface, view)
+sd.ColorArrayName = ["POINTS", ""]
+sd.DiffuseColor = [0.35, 0.6, 0.85]
+sd.Opacity = 0.35
+
+# The domain outline.
+od = Show(Outline(Input=fluid), view)
+od.ColorArrayName = ["POINTS", ""]
+od.DiffuseColor = [0.3, 0.3, 0.3]
+
+# The bubbles: spheres of their radius, coloured by class.
+bubbles = XMLPolyDataReader(FileName=[os.path.join(vtk, last["name"])])
+glyph = Glyph(Input=bubbles, GlyphType="Sphere")
+glyph.ScaleArray = ["POINTS", "radius"]
+glyph.ScaleFactor = 2.0
+glyph.GlyphMode = "All Points"
+glyph.GlyphType.ThetaResolution = 16
+glyph.GlyphType.PhiResolution = 12
+gd = Show(glyph, view)
+ColorBy(gd, ("POINTS", "type"))
+lut = GetColorTransferFunction("type")
+lut.InterpretValuesAsCategories = 1
+lut.Annotations = ["0", "liquid", "1", "surface", "2", "air"]
+lut.IndexedColors = [0.15, 0.35, 0.8, 0.95, 0.55, 0.1, 0.85, 0.85, 0.85]
+gd.SetScalarBarVisibility(view, True)
+bar = GetScalarBar(lut, view)
+bar.Title = "bubble class"
+bar.ComponentTitle = ""
+bar.TitleColor = [0, 0, 0]
+bar.LabelColor = [0, 0, 0]
+
+# The films, if written.
+films = os.path.join(vtk, "films_" + last["name"][len(cloud) + 1:])
+if os.path.exists(films):
+    fd = Show(XMLPolyDataReader(FileName=[films]), view)
+    fd.ColorArrayName = ["POINTS", ""]
+    fd.DiffuseColor = [0.9, 0.9, 1.0]
+    fd.Opacity = 0.5
+
+# Look from the side and a little above, "up" against gravity (constant/g).
+import re  # noqa: E402
+up = [0.0, 0.0, 1.0]
+try:
+    g = re.search(r"value\s*\(([^)]*)\)", open(os.path.join(case, "constant", "g")).read())
+    gv = [float(x) for x in g.group(1).split()]
+    n = sum(x * x for x in gv) ** 0.5
+    if n > 0:
+        up = [-x / n for x in gv]
+except (OSError, AttributeError, ValueError):
+    pass
+b = fluid.GetDataInformation().GetBounds()
+c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+d = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
+# A side direction perpendicular to up, with some of each other axis.
+side = [1.0, -1.6, 0.7]
+dot = sum(s_ * u for s_, u in zip(side, up))
+side = [s_ - dot * u for s_, u in zip(side, up)]
+ns = sum(x * x for x in side) ** 0.5
+side = [x / ns for x in side]
+if abs(up[2]) < 0.5:          # 2D cases in the x-y plane: look along z
+    side = [0.25, 0.0, 1.0]
+view.CameraFocalPoint = c
+view.CameraPosition = [c[k] + 1.6 * d * (side[k] + 0.35 * up[k]) for k in range(3)]
+view.CameraViewUp = up
+view.CameraParallelProjection = 0
+text = Text(Text="t = %.2f s" % last_time)
+td = Show(text, view)
+td.Color = [0, 0, 0]
+td.WindowLocation = "Upper Left Corner"
+SaveScreenshot(out, view, ImageResolution=[1200, 900])
+print("rendered", out)
