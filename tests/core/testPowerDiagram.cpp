@@ -242,6 +242,12 @@ TEST(PowerDiagram, DuplicatesAreHidden)
         if (std::find(pd.hidden().begin(), pd.hidden().end(), i) == pd.hidden().end()) kept = i;
     }
     ASSERT_GE(kept, 0);
+    ASSERT_EQ(pd.duplicates().size(), 2u);
+    for (const BubblePair& d : pd.duplicates())
+    {
+        EXPECT_EQ(d.j, kept);
+        EXPECT_NE(d.i, kept);
+    }
     const double v = ballVolume(1.0) - capVolume(1.0, 0.75);
     EXPECT_NEAR(sum, v, tol * v);
     EXPECT_NEAR(pd.volumes()[kept], v, tol * v);
@@ -259,6 +265,7 @@ TEST(PowerDiagram, NestedBubbles)
              {1.0, 0.3, 0.1, 0.4, 0.3});
     computeAll(pd);
     EXPECT_EQ(pd.hidden(), std::vector<std::int32_t>{1});
+    EXPECT_TRUE(pd.duplicates().empty()); // hidden, but no duplicate
     EXPECT_EQ(pd.volumes()[1], 0.0);
     EXPECT_NEAR(pd.volumes()[2], 0.0, 1e-15);
     for (const BubblePair& c : pd.contacts()) EXPECT_TRUE(c.i != 2 && c.j != 2 && c.i != 1 && c.j != 1);

@@ -313,6 +313,10 @@ TEST(RandomFoam, FilmPolygonsMatchFilmAreas)
     const double tol = 1e-3; // chord sagitta, in bubble radii (rMin = 1)
     const FilmPolygons poly = pd.filmPolygons(tol);
     ASSERT_EQ(poly.area.size(), pd.contacts().size());
+    // Other sweeps leave the film areas alone.
+    const std::vector<double> films = pd.filmAreas();
+    pd.computeVolumes();
+    EXPECT_EQ(pd.filmAreas(), films);
     ASSERT_EQ(poly.offsets.size(), pd.contacts().size() + 1);
     for (std::size_t k = 0; k < pd.contacts().size(); ++k)
     {

@@ -37,9 +37,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <utility>
 
 namespace froth {
@@ -208,6 +210,7 @@ struct AngleSum
     double x = 1.0, y = 0.0;
     void add(double cx, double cy) // adds atan2(cy, cx)
     {
+        if (cx == 0.0 && cy == 0.0) return; // a flat piece: no angle
         const double nx = x * cx - y * cy, ny = x * cy + y * cx;
         // Rescale now and then: only the direction matters.
         const double m = std::abs(nx) + std::abs(ny);
@@ -343,6 +346,7 @@ struct PowerDiagram::Impl
     std::vector<Vertex_handle> vertexOfSeq;
     std::vector<double> radius; // by seq
     std::vector<std::int32_t> hidden;
+    std::vector<BubblePair> duplicates; // (hidden, kept)
 
     EdgeTable edges;
     std::vector<std::int32_t> slotContact; // slot -> contact index or -1
@@ -371,7 +375,7 @@ struct PowerDiagram::Impl
     void collectCells();
     template <bool Contacts, bool Volumes, bool Films>
     void sweepLow();
-    void hullWedges(std::vector<double>* acc);
+    void hullWedges(std::vector<double>* acc, bool withFilms);
     void emitContacts();
     void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);
 
@@ -562,7 +566,7 @@ void PowerDiagram::Impl::sweep3()
             }
     }
     if (Contacts) emitContacts();
-    if (Volumes || Films) hullWedges(Volumes ? &out[0].acc : nullptr);
+    if (Volumes || Films) hullWedges(Volumes ? &out[0].acc : nullptr, Films);
     if (Volumes) finishVolumes(out[0].acc, out[0].negA);
 }
 
@@ -570,7 +574,7 @@ void PowerDiagram::Impl::sweep3()
 // pieces over its edges: from c_e, its recession wedge between the two rays
 // (outward normals of the two hull facets at e) is left.  Its cone meets the
 // ball in a sector-shaped piece of angle psi = exterior dihedral angle.
-void PowerDiagram::Impl::hullWedges(std::vector<double>* acc)
+void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
 {
     std::vector<Cell_handle> outside;
     rt.incident_cells(rt.infinite_vertex(), std::back_inserter(outside));
@@ -624,7 +628,7 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc)
                     (*acc)[vv[side]->info().seq] += sgn(a[side]) * psi / 3.0 * (aa * rho2 / 2.0 - r * r * (r - aa));
                 }
             }
-            if (!films.empty())
+            if (withFilms)
             {
                 const std::int32_t c = slotContact[edges.slot(vi->info().seq, vj->info().seq)];
                 if (c >= 0) films[c] += 0.5 * rho2 * psi;
@@ -652,6 +656,8 @@ void PowerDiagram::Impl::emitContacts()
 {
     contacts.clear();
     weak.clear();
+    films.clear(); // they were parallel to the old contacts
+    haveFilms = false;
     slotContact.assign(edges.numSlots(), -1);
     edges.forEach([&](std::int32_t s, std::int32_t t, std::int64_t slot) {
         const std::uint8_t fl = edges.flags(slot);
@@ -906,6 +912,36 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
     m.hidden.clear();
     for (std::size_t i = 0; i < n; ++i)
         if (!present[i]) m.hidden.push_back(std::int32_t(i));
+    // Which hidden bubbles are exact duplicates of a kept one.
+    m.duplicates.clear();
+    if (!m.hidden.empty())
+    {
+        auto key = [](double a, double b, double c, double d) {
+            std::uint64_t h = 1469598103934665603ull;
+            for (double v : {a, b, c, d})
+            {
+                std::uint64_t bits;
+                std::memcpy(&bits, &v, sizeof bits);
+                h = (h ^ bits) * 1099511628211ull;
+            }
+            return h;
+        };
+        std::unordered_multimap<std::uint64_t, std::int32_t> byKey;
+        for (std::int32_t i : m.hidden) byKey.emplace(key(x[i], y[i], z[i], r[i] * r[i]), i);
+        for (const Vertex_handle v : m.vertexOfSeq)
+        {
+            const Weighted_point& p = v->point();
+            auto range = byKey.equal_range(key(p.x(), p.y(), p.z(), p.weight()));
+            for (auto it = range.first; it != range.second; ++it)
+            {
+                const std::int32_t i = it->second;
+                if (x[i] == p.x() && y[i] == p.y() && z[i] == p.z() && r[i] * r[i] == p.weight())
+                    m.duplicates.push_back({i, v->info().id});
+            }
+        }
+        std::sort(m.duplicates.begin(), m.duplicates.end(),
+                  [](const BubblePair& a, const BubblePair& b) { return a.i < b.i; });
+    }
 }
 
 void PowerDiagram::build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
@@ -938,6 +974,7 @@ void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::m
 std::size_t PowerDiagram::numBubbles() const { return impl_->n; }
 int PowerDiagram::dimension() const { return impl_->rt.dimension(); }
 const std::vector<std::int32_t>& PowerDiagram::hidden() const { return impl_->hidden; }
+const std::vector<BubblePair>& PowerDiagram::duplicates() const { return impl_->duplicates; }
 const std::vector<BubblePair>& PowerDiagram::contacts() const { return impl_->contacts; }
 const std::vector<BubblePair>& PowerDiagram::weakNeighbours() const { return impl_->weak; }
 const std::vector<double>& PowerDiagram::volumes() const { return impl_->volumes; }

@@ -113,6 +113,9 @@ public:
     /// Bubbles without a power cell, ascending.  Duplicates of a kept bubble
     /// (same centre and radius) are among them.
     const std::vector<std::int32_t>& hidden() const;
+    /// The hidden bubbles that duplicate a kept one (same centre and radius,
+    /// merged by CGAL): pairs (hidden, kept), by hidden index.
+    const std::vector<BubblePair>& duplicates() const;
 
     const std::vector<BubblePair>& contacts() const;
     const std::vector<BubblePair>& weakNeighbours() const;
