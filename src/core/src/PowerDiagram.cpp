@@ -204,26 +204,18 @@ inline bool farLegs(const CellGeometry& g)
 }
 
 // A sum of angles kept as a product of complex numbers, so that one atan2
-// serves many terms.  Valid while the true sum stays in (-pi, pi].
+// serves many terms.  Valid while the true sum stays in (-pi, pi].  Used for
+// at most four factors, each of size O(length^2): no rescaling needed for
+// lengths between 1e-35 and 1e35.
 struct AngleSum
 {
     double x = 1.0, y = 0.0;
     void add(double cx, double cy) // adds atan2(cy, cx)
     {
         if (cx == 0.0 && cy == 0.0) return; // a flat piece: no angle
-        const double nx = x * cx - y * cy, ny = x * cy + y * cx;
-        // Rescale now and then: only the direction matters.
-        const double m = std::abs(nx) + std::abs(ny);
-        if (m > 1e100 || m < 1e-100)
-        {
-            x = nx / m;
-            y = ny / m;
-        }
-        else
-        {
-            x = nx;
-            y = ny;
-        }
+        const double nx = x * cx - y * cy;
+        y = x * cy + y * cx;
+        x = nx;
     }
     double angle() const { return (y == 0.0 && x > 0.0) ? 0.0 : std::atan2(y, x); }
 };
@@ -258,6 +250,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
 {
     double R3[4];
     for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
+    double R2c[4][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}};
     double sum[4] = {0.0, 0.0, 0.0, 0.0};
     HalfSolidAngleSum omega[4]; // per vertex: Σ sign * Ω/2
 
@@ -276,7 +269,10 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
                 for (int f = 0; f < 2; ++f)
                 {
                     const double bb = std::abs(g.b[e][f]), h = std::abs(hh[f]);
-                    const double R2sq = a * a + bb * bb, R2 = std::sqrt(R2sq);
+                    // |c_t - x_v|, shared by the two edges of t at v.
+                    const int t = kEdge[e][f == 0 ? 3 : 2];
+                    if (R2c[v][t] < 0.0) R2c[v][t] = std::sqrt(std::max(R3[v] * R3[v] - h * h, 0.0));
+                    const double R2 = R2c[v][t], R2sq = R2 * R2;
                     const double sgnf = sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]);
                     omega[v].add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);
                 }
