@@ -370,3 +370,43 @@ TEST(RandomFoam, ThreadsGiveTheSameResults)
     for (std::size_t i = 0; i < n; ++i)
         EXPECT_NEAR(one.volumes()[i], two.volumes()[i], 1e-12 * (one.volumes()[i] + 1e-300)) << i;
 }
+
+// SI units: millimetre bubbles far from the origin.  Scaling by s and
+// translating must scale volumes by s^3 and films by s^2 and keep the
+// contacts; the offset costs digits (coordinates ~1e3 times the radii), so
+// 1e-9 relative.
+TEST(RandomFoam, ScaleAndTranslationInvariance)
+{
+    const std::size_t n = 1000;
+    const RandomFoam f = foam(n, 17);
+    RandomFoam g = f;
+    const double s = 1e-4, off[3] = {0.25, -3.0, 1.5};
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        g.x[i] = off[0] + s * f.x[i];
+        g.y[i] = off[1] + s * f.y[i];
+        g.z[i] = off[2] + s * f.z[i];
+        g.r[i] = s * f.r[i];
+    }
+    PowerDiagram a, b;
+    a.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
+    b.build(n, g.x.data(), g.y.data(), g.z.data(), g.r.data());
+    for (PowerDiagram* pd : {&a, &b})
+    {
+        pd->computeContactsAndVolumes();
+        pd->computeFilmAreas();
+    }
+    std::set<std::pair<int, int>> ca, cb;
+    for (const BubblePair& c : a.contacts()) ca.insert({c.i, c.j});
+    for (const BubblePair& c : b.contacts()) cb.insert({c.i, c.j});
+    EXPECT_EQ(ca, cb);
+    for (std::size_t i = 0; i < n; ++i)
+        EXPECT_NEAR(b.volumes()[i], s * s * s * a.volumes()[i], 1e-9 * s * s * s * (a.volumes()[i] + 1e-3)) << i;
+    if (ca == cb)
+    {
+        double fa = 0, fb = 0;
+        for (double x : a.filmAreas()) fa += x;
+        for (double x : b.filmAreas()) fb += x;
+        EXPECT_NEAR(fb, s * s * fa, 1e-9 * s * s * fa);
+    }
+}
