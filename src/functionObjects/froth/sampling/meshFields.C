@@ -63,41 +63,51 @@ void Foam::frothSampling::meshLiquid::sampleWith
     const bool withU
 ) const
 {
-    // Side of the surface far from it: from the owner's alpha, reduced.
-    scalarField alpha(x.size(), 0);
+    // From the processor holding each point (cells >= 0 there only): the
+    // side of the surface (for points beyond the band) and u. One packed
+    // reduction: [side, ux, uy, uz] per point.
+    const label n = x.size();
+    scalarField alpha(n, 0);
     s.sampleAlpha(x, cells, alpha);
-    scalarField side(x.size(), 0);
+    vectorField uLocal;
+    if (withU)
+    {
+        s.sampleU(x, cells, uLocal);
+    }
+    const label w = withU ? 4 : 1;
+    scalarField packed(w*n, 0);
     forAll(x, i)
     {
         if (cells[i] >= 0)
         {
-            side[i] = (alpha[i] > 0.5) ? -1 : 1;
+            packed[w*i] = (alpha[i] > 0.5) ? -1 : 1;
+            if (withU)
+            {
+                packed[w*i + 1] = uLocal[i].x();
+                packed[w*i + 2] = uLocal[i].y();
+                packed[w*i + 3] = uLocal[i].z();
+            }
         }
     }
     if (Pstream::parRun())
     {
-        // Only the owner of a point has a side (the others have -1 cells).
-        Pstream::listCombineGather(side, plusEqOp<scalar>());
-        Pstream::listCombineScatter(side);
+        Pstream::listCombineGather(packed, plusEqOp<scalar>());
+        Pstream::listCombineScatter(packed);
     }
+    scalarField side(n);
     forAll(side, i)
     {
-        if (side[i] == 0)
-        {
-            side[i] = 1;   // held by no processor: outside, gas
-        }
+        // Held by no processor: outside the mesh, gas.
+        side[i] = (packed[w*i] == 0) ? 1 : packed[w*i];
     }
-    s.samplePhi(x, labelList(x.size(), -1), side, phi, gradPhi);
+    s.samplePhi(x, labelList(n, -1), side, phi, gradPhi);
 
     if (withU)
     {
-        u.setSize(x.size());
-        s.sampleU(x, cells, u);
-        if (Pstream::parRun())
+        u.setSize(n);
+        forAll(u, i)
         {
-            // Only held points contribute; sum over processors.
-            Pstream::listCombineGather(u, plusEqOp<vector>());
-            Pstream::listCombineScatter(u);
+            u[i] = vector(packed[w*i + 1], packed[w*i + 2], packed[w*i + 3]);
         }
     }
 }

@@ -90,6 +90,8 @@ Foam::frothSampling::meshSampler::meshSampler
 void Foam::frothSampling::meshSampler::moveMesh()
 {
     search_.reset(new meshSearch(mesh_));
+    localBounds_ = boundBox(mesh_.points(), false);
+    localBounds_.inflate(1e-6);
 
     pointField pts;
     List<triFace> tris;
@@ -183,6 +185,11 @@ Foam::label Foam::frothSampling::meshSampler::locate
     if (seed >= 0 && seed < mesh_.nCells() && mesh_.pointInCell(p, seed))
     {
         return seed;
+    }
+    // Parallel: most bubbles are on other processors; reject them cheaply.
+    if (seed < 0 && !localBounds_.contains(p))
+    {
+        return -1;
     }
     return search_->findCell(p, (seed < mesh_.nCells() ? seed : -1), true);
 }

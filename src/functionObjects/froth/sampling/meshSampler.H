@@ -56,6 +56,9 @@ class meshSampler
 
         autoPtr<meshSearch> search_;
 
+        //- This processor's mesh bounds, slightly inflated
+        boundBox localBounds_;
+
         surfaceDistance liquidSurface_;
 
         surfaceDistance solids_;
