@@ -410,3 +410,104 @@ TEST(RandomFoam, ScaleAndTranslationInvariance)
         EXPECT_NEAR(fb, s * s * fa, 1e-9 * s * s * fa);
     }
 }
+
+// A random monolayer (all centres coplanar: dimension 2) against Monte Carlo,
+// and a random collinear chain (dimension 1) against ball-minus-caps.
+TEST(RandomFoam, LowDimensionalSets)
+{
+    RandomFoam f = foam(400, 21);
+    for (double& z : f.z) z = 0.5;
+    PowerDiagram pd;
+    pd.build(f.r.size(), f.x.data(), f.y.data(), f.z.data(), f.r.data());
+    pd.computeContactsAndVolumes();
+    ASSERT_EQ(pd.dimension(), 2);
+    const MonteCarlo mc = monteCarlo(f, 4e6, 5);
+    double sumZ2 = 0.0;
+    int used = 0;
+    for (std::size_t i = 0; i < f.r.size(); ++i)
+    {
+        const double p = pd.volumes()[i] / mc.boxVolume;
+        if (p == 0.0) continue;
+        const double z = (mc.count[i] - mc.samples * p) / std::sqrt(mc.samples * p * (1 - p));
+        EXPECT_LT(std::abs(z), 4.0) << "bubble " << i;
+        sumZ2 += z * z;
+        ++used;
+    }
+    EXPECT_NEAR(sumZ2 / used, 1.0, 0.25); // sqrt(2/400) = 0.07 standard deviation
+
+    // The same monolayer in a tilted plane: rounding lifts it to dimension 3
+    // with only nearly flat cells.  Volumes must not change (1e-9 relative:
+    // the tilt itself rounds the coordinates).
+    const std::vector<double> flatVolumes = pd.volumes();
+    RandomFoam g = f;
+    const double c = 0.6, sn = 0.8; // rotation about the x axis
+    for (std::size_t i = 0; i < f.r.size(); ++i)
+    {
+        g.y[i] = c * f.y[i] - sn * f.z[i];
+        g.z[i] = sn * f.y[i] + c * f.z[i];
+    }
+    pd.build(g.r.size(), g.x.data(), g.y.data(), g.z.data(), g.r.data());
+    pd.computeContactsAndVolumes();
+    for (std::size_t i = 0; i < f.r.size(); ++i)
+        EXPECT_NEAR(pd.volumes()[i], flatVolumes[i], 1e-9 * 4.0 * f.r[i] * f.r[i] * f.r[i])
+            << "bubble " << i << " dimension " << pd.dimension();
+
+    // Chain along a tilted line, random spacings and radii.
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    const int m = 50;
+    std::vector<double> t(m), r(m), x(m), y(m), z(m);
+    double pos = 0.0;
+    for (int k = 0; k < m; ++k)
+    {
+        r[k] = 0.5 + uni(rng);
+        t[k] = pos;
+        pos += 0.8 + uni(rng); // neighbours overlap or not
+    }
+    for (bool tilted : {false, true})
+    {
+    const double dir[3] = {tilted ? 0.6 : 1.0, 0.0, tilted ? 0.8 : 0.0};
+    std::vector<int> perm(m);
+    for (int k = 0; k < m; ++k) perm[k] = k;
+    std::shuffle(perm.begin(), perm.end(), rng); // input order != line order
+    for (int k = 0; k < m; ++k)
+    {
+        x[perm[k]] = 1.0 + t[k] * dir[0];
+        y[perm[k]] = -2.0 + t[k] * dir[1];
+        z[perm[k]] = 0.5 + t[k] * dir[2];
+    }
+    std::vector<double> rr(m);
+    for (int k = 0; k < m; ++k) rr[perm[k]] = r[k];
+    pd.build(m, x.data(), y.data(), z.data(), rr.data());
+    pd.computeContactsAndVolumes();
+    // Exactly collinear only along an axis; the tilted line is collinear up
+    // to rounding, so CGAL (exact predicates) sees a very flat dimension 2:
+    // nearly degenerate faces, hence 1e-9 there.
+    EXPECT_EQ(pd.dimension(), tilted ? 2 : 1);
+    const double tolerance = tilted ? 1e-9 : 1e-12;
+    for (int k = 0; k < m; ++k)
+    {
+        // Brute-force power cell on the line: the interval [lo, hi] where
+        // bubble k has the least power; the ball minus what lies outside.
+        double lo = -1e300, hi = 1e300;
+        for (int q = 0; q < m; ++q)
+        {
+            if (q == k) continue;
+            // pow_k(s) <= pow_q(s)  <=>  2 s (t_q - t_k) <= t_q^2 - t_k^2 - r_q^2 + r_k^2
+            const double c = (t[q] * t[q] - t[k] * t[k] - r[q] * r[q] + r[k] * r[k]) / (2.0 * (t[q] - t[k]));
+            if (t[q] > t[k]) hi = std::min(hi, c);
+            else lo = std::max(lo, c);
+        }
+        auto cap = [&](double a) { // beyond a plane at signed distance a
+            if (a >= r[k]) return 0.0;
+            if (a <= -r[k]) return 4.0 / 3.0 * M_PI * r[k] * r[k] * r[k];
+            return M_PI * (r[k] - a) * (r[k] - a) * (2 * r[k] + a) / 3.0;
+        };
+        double v = 0.0;
+        if (lo < hi) v = 4.0 / 3.0 * M_PI * r[k] * r[k] * r[k] - cap(hi - t[k]) - cap(t[k] - lo);
+        if (lo < hi && hi - t[k] < -r[k]) v = 0.0; // cell entirely beyond the ball
+        if (lo < hi && t[k] - lo < -r[k]) v = 0.0;
+        EXPECT_NEAR(pd.volumes()[perm[k]], std::max(v, 0.0), tolerance * (4.0 * r[k] * r[k] * r[k])) << k << " tilted " << tilted;
+    }
+    }
+}

@@ -91,7 +91,9 @@ struct CellGeometry
 
 // Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
 // exact kernel only when the tetrahedron is nearly flat.
-void orthocentre(const CellGeometry& g, double* y)
+// Returns false when the tetrahedron is nearly flat: then y comes from the
+// exact kernel and the caller must also derive the frames exactly.
+bool orthocentre(const CellGeometry& g, double* y)
 {
     double d[3][3], q[3];
     for (int k = 0; k < 3; ++k)
@@ -109,7 +111,7 @@ void orthocentre(const CellGeometry& g, double* y)
     {
         const double f = 0.5 / det;
         for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * c23[c] + q[1] * c31[c] + q[2] * c12[c]);
-        return;
+        return true;
     }
     typedef CGAL::Exact_predicates_exact_constructions_kernel E;
     E::Weighted_point_3 p[4];
@@ -119,6 +121,60 @@ void orthocentre(const CellGeometry& g, double* y)
     y[0] = CGAL::to_double(c.x() - p[0].x());
     y[1] = CGAL::to_double(c.y() - p[0].y());
     y[2] = CGAL::to_double(c.z() - p[0].z());
+    return false;
+}
+
+typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
+
+// Signed distance (dot(v, n) / |n|) with the sign decided exactly: in a
+// nearly flat cell the frame vectors are differences of nearly equal
+// quantities, and only the signs tell the pieces how to cancel.
+inline double exactSignedDistance(const Exact::Vector_3& v, const Exact::Vector_3& n, const Exact::FT& orient)
+{
+    const Exact::FT d = (v * n) * orient;
+    const int s = CGAL::sign(d);
+    if (s == 0) return 0.0;
+    const double mag = std::abs(CGAL::to_double(v * n)) / std::sqrt(CGAL::to_double(n * n));
+    return s > 0 ? mag : -mag;
+}
+
+// The frames of a nearly flat cell, with the exact kernel (rare: slivers;
+// every cell of a "coplanar" set that rounding made three-dimensional).
+void exactFrames(CellGeometry& g)
+{
+    Exact::Point_3 P[4];
+    Exact::Weighted_point_3 W[4];
+    for (int v = 0; v < 4; ++v)
+    {
+        P[v] = Exact::Point_3(g.P[v][0], g.P[v][1], g.P[v][2]);
+        W[v] = Exact::Weighted_point_3(P[v], g.w[v]);
+    }
+    const Exact::Point_3 C = Exact().construct_weighted_circumcenter_3_object()(W[0], W[1], W[2], W[3]);
+    Exact::Vector_3 Y[4];
+    for (int v = 0; v < 4; ++v)
+    {
+        Y[v] = C - P[v];
+        for (int k = 0; k < 3; ++k) g.yv[v][k] = CGAL::to_double(Y[v][k]);
+    }
+    g.pc = CGAL::to_double(Y[0] * Y[0] - Exact::FT(g.w[0]));
+    Exact::Vector_3 N[4];
+    Exact::FT orientN[4];
+    for (int l = 0; l < 4; ++l)
+    {
+        const int p = (l + 1) & 3, q = (l + 2) & 3, t = (l + 3) & 3;
+        N[l] = CGAL::cross_product(P[q] - P[p], P[t] - P[p]);
+        orientN[l] = Exact::FT(CGAL::sign(N[l] * (P[l] - P[p]))); // towards l
+        g.h[l] = exactSignedDistance(Y[p], N[l], orientN[l]);
+    }
+    for (int e = 0; e < 6; ++e)
+    {
+        const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
+        if (g.w[i] - g.a[e][0] * g.a[e][0] <= 0.0) continue; // empty lens: b stays 0
+        const Exact::Vector_3 U = P[j] - P[i];
+        const Exact::Vector_3 M0 = CGAL::cross_product(N[l], U), M1 = CGAL::cross_product(N[k], U);
+        g.b[e][0] = exactSignedDistance(Y[i], M0, Exact::FT(CGAL::sign(M0 * (P[k] - P[i]))));
+        g.b[e][1] = exactSignedDistance(Y[i], M1, Exact::FT(CGAL::sign(M1 * (P[l] - P[i]))));
+    }
 }
 
 void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
@@ -135,7 +191,7 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
         g.r[v] = radius[g.seq[v]];
     }
     double y[3];
-    orthocentre(g, y);
+    const bool wellShaped = orthocentre(g, y);
     for (int v = 0; v < 4; ++v)
         for (int k = 0; k < 3; ++k) g.yv[v][k] = y[k] - (g.P[v][k] - g.P[0][k]);
     g.pc = dot(y, y) - g.w[0];
@@ -184,6 +240,7 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
         cross(n[k], u, m);
         g.b[e][1] = dot(g.yv[i], m) * sgn(dot(m, dl));
     }
+    if (!wellShaped) exactFrames(g);
 }
 
 inline bool cellInK(const CellGeometry& g) { return g.pc <= 0.0; }
@@ -583,10 +640,11 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
         const Weighted_point& p2 = ci->vertex((li + 3) & 3)->point();
         const double e1[3] = {p1.x() - p0.x(), p1.y() - p0.y(), p1.z() - p0.z()};
         const double e2[3] = {p2.x() - p0.x(), p2.y() - p0.y(), p2.z() - p0.z()};
-        const double e4[3] = {p4.x() - p0.x(), p4.y() - p0.y(), p4.z() - p0.z()};
         cross(e1, e2, n);
         double len = std::sqrt(dot(n, n));
-        if (dot(n, e4) > 0.0) len = -len;
+        // Exact side test: in a flat hull the fourth vertex is nearly in the
+        // facet plane and a dot product would be noise.
+        if (CGAL::orientation(p0.point(), p1.point(), p2.point(), p4.point()) == CGAL::POSITIVE) len = -len;
         for (int k = 0; k < 3; ++k) n[k] /= len;
     };
     for (Cell_handle ci : outside)
@@ -777,9 +835,29 @@ void PowerDiagram::Impl::sweepLow()
             const double g11 = dot(d1, d1), g12 = dot(d1, d2), g22 = dot(d2, d2);
             const double q1 = 0.5 * (g11 - w[1] + w[0]), q2 = 0.5 * (g22 - w[2] + w[0]);
             const double G = g11 * g22 - g12 * g12;
-            const double al = (q1 * g22 - q2 * g12) / G, be = (q2 * g11 - q1 * g12) / G;
             double y[3];
-            for (int k = 0; k < 3; ++k) y[k] = al * d1[k] + be * d2[k];
+            // A nearly collinear face (rounding makes "collinear" input
+            // two-dimensional): orthocentre and frame signs exactly.
+            const bool flat = !(G > 1e-9 * g11 * g22);
+            Exact::Point_3 EP[3];
+            Exact::Point_3 EC;
+            if (!flat)
+            {
+                const double al = (q1 * g22 - q2 * g12) / G, be = (q2 * g11 - q1 * g12) / G;
+                for (int k = 0; k < 3; ++k) y[k] = al * d1[k] + be * d2[k];
+            }
+            else
+            {
+                Exact::Weighted_point_3 EW[3];
+                for (int k = 0; k < 3; ++k)
+                {
+                    EP[k] = Exact::Point_3(P[k][0], P[k][1], P[k][2]);
+                    EW[k] = Exact::Weighted_point_3(EP[k], w[k]);
+                }
+                EC = Exact().construct_weighted_circumcenter_3_object()(EW[0], EW[1], EW[2]);
+                const Exact::Vector_3 Y = EC - EP[0];
+                for (int k = 0; k < 3; ++k) y[k] = CGAL::to_double(Y[k]);
+            }
             const bool K = dot(y, y) - w[0] <= 0.0;
 
             for (int k = 0; k < 3; ++k) // edge opposite k
@@ -798,7 +876,13 @@ void PowerDiagram::Impl::sweepLow()
                 double m[3];
                 for (int c3 = 0; c3 < 3; ++c3) m[c3] = dk[c3] - t * u[c3];
                 const double mlen = std::sqrt(dot(m, m));
-                const double b = dot(yi, m) / mlen;
+                double b = dot(yi, m) / mlen;
+                if (flat)
+                {
+                    const Exact::Vector_3 EU = EP[j] - EP[i], EK = EP[k] - EP[i];
+                    const Exact::Vector_3 EM = EK * (EU * EU) - EU * (EK * EU); // in the plane, towards k
+                    b = exactSignedDistance(EC - EP[i], EM, Exact::FT(1));
+                }
                 const bool hullEdge = rt.is_infinite(c->neighbor(k));
                 if (Contacts)
                 {
