@@ -107,7 +107,9 @@ bool orthocentre(const CellGeometry& g, double* y)
     cross(d[0], d[1], c12);
     const double det = dot(d[0], c23);
     const double scale = std::sqrt(dot(d[0], d[0]) * dot(d[1], d[1]) * dot(d[2], d[2]));
-    if (std::abs(det) > 1e-9 * scale)
+    // Orthocentre error ~ 1e-16 / (det / scale) relative: 1e-11 at the
+    // threshold; below it the exact kernel (rare in random sets).
+    if (std::abs(det) > 1e-5 * scale)
     {
         const double f = 0.5 / det;
         for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * c23[c] + q[1] * c31[c] + q[2] * c12[c]);
@@ -838,7 +840,7 @@ void PowerDiagram::Impl::sweepLow()
             double y[3];
             // A nearly collinear face (rounding makes "collinear" input
             // two-dimensional): orthocentre and frame signs exactly.
-            const bool flat = !(G > 1e-9 * g11 * g22);
+            const bool flat = !(G > 1e-10 * g11 * g22); // G / (g11 g22) = sin^2 of the angle at vertex 0
             Exact::Point_3 EP[3];
             Exact::Point_3 EC;
             if (!flat)
