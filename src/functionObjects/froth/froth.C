@@ -709,7 +709,7 @@ void Foam::functionObjects::froth::writeFileHeader(Ostream& os)
             "pcgIter", "pcgMaxIter", "substeps", "retries", "maxSpeed",
             "s_geometry", "s_sampling", "s_classification", "s_forces",
             "s_assembly", "s_solve", "s_walls", "s_volume", "s_topology",
-            "s_core", "s_functionObject", "share"
+            "s_core", "s_functionObject", "cpuShare", "cpuRatioToFluid"
         }
     )
     {
@@ -722,12 +722,17 @@ void Foam::functionObjects::froth::writeFileHeader(Ostream& os)
 void Foam::functionObjects::froth::writeStats
 (
     const ::froth::StepStats& s,
-    const scalar foSeconds
+    const scalar foSeconds,
+    const scalar foCpuSeconds
 )
 {
-    seconds_ += foSeconds;
-    const scalar elapsed = max(scalar(runClock_.elapsed()), SMALL);
-    const scalar share = seconds_/elapsed;
+    // The share of the run in CPU time of this process: wall-clock shares
+    // mean little on a loaded machine.
+    cpuSeconds_ += foCpuSeconds;
+    const scalar cpuTotal = max(runCpu_.elapsedCpuTime(), SMALL);
+    const scalar share = cpuSeconds_/cpuTotal;
+    // Against interFoam's own time (everything but froth).
+    const scalar ratio = cpuSeconds_/max(cpuTotal - cpuSeconds_, SMALL);
 
     Log << type() << " " << name() << ": t = " << mesh_.time().timeName()
         << ", bubbles " << s.alive << " (liquid " << s.liquid << ", surface "
@@ -736,7 +741,8 @@ void Foam::functionObjects::froth::writeStats
         << ", left " << s.total.left << ", killed " << s.total.killed
         << ", contacts " << s.contacts << ", substeps " << s.substeps
         << ", pcg " << s.pcgIterations << ", " << foSeconds << " s ("
-        << 100*share << "% of the run)" << endl;
+        << 100*share << "% of the run's CPU time, " << 100*ratio
+        << "% of the fluid's)" << endl;
 
     if (!Pstream::master() || !writeToFile())
     {
@@ -757,7 +763,7 @@ void Foam::functionObjects::froth::writeStats
         << tab << s.seconds.assembly << tab << s.seconds.solve
         << tab << s.seconds.walls << tab << s.seconds.volume
         << tab << s.seconds.topology << tab << s.seconds.total
-        << tab << foSeconds << tab << share << endl;
+        << tab << foSeconds << tab << share << tab << ratio << endl;
 }
 
 
@@ -907,8 +913,8 @@ Foam::functionObjects::froth::froth
     filmTolerance_(0),
     maxInjectedDiameter_(0),
     injectedTo_(runTime.value()),
-    runClock_(true),
-    seconds_(0),
+    runCpu_(),
+    cpuSeconds_(0),
     nAdvances_(0)
 {
     // OpenFOAM turns a FatalError while constructing a function object into
@@ -1074,6 +1080,7 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
 bool Foam::functionObjects::froth::execute()
 {
     const clockValue start(true);
+    const scalar cpuStart = runCpu_.elapsedCpuTime();
 
     const volScalarField* alpha = lookupField<volScalarField>(alphaName_, "alpha", true);
     const volVectorField* U = lookupField<volVectorField>(UName_, "U", true);
@@ -1173,7 +1180,7 @@ bool Foam::functionObjects::froth::execute()
     updateCloud();
     ++nAdvances_;
 
-    writeStats(stats, start.elapsed());
+    writeStats(stats, start.elapsed(), runCpu_.elapsedCpuTime() - cpuStart);
     return true;
 }
 

@@ -142,6 +142,7 @@ SourceFiles
 #include "boundBox.H"
 #include "HashSet.H"
 #include "clockValue.H"
+#include "cpuTime.H"
 
 #include <memory>
 #include <froth/Parameters.h>
@@ -221,11 +222,11 @@ class froth
         //- Time the injectors were last asked up to
         scalar injectedTo_;
 
-        //- Wall clock since construction (the share of the run)
-        clockValue runClock_;
+        //- CPU time of this process since construction (the share of the run)
+        cpuTime runCpu_;
 
-        //- Wall-clock seconds spent in this function object
-        scalar seconds_;
+        //- CPU seconds spent in this function object
+        scalar cpuSeconds_;
 
         //- Number of foam advances
         label nAdvances_;
@@ -281,7 +282,12 @@ class froth
         void writeFileHeader(Ostream& os);
 
         //- A row of froth.dat
-        void writeStats(const ::froth::StepStats& s, const scalar foSeconds);
+        void writeStats
+        (
+            const ::froth::StepStats& s,
+            const scalar foSeconds,
+            const scalar foCpuSeconds
+        );
 
         //- No copy construct
         froth(const froth&) = delete;

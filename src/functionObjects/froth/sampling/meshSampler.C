@@ -5,7 +5,6 @@
 #include "meshSampler.H"
 #include "isoSurfaceTopo.H"
 #include "volPointInterpolation.H"
-#include "fvcGrad.H"
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "symmetryPolyPatch.H"
@@ -152,9 +151,11 @@ void Foam::frothSampling::meshSampler::updateFields
         );
         iso.triangulate();
 
-        // Orient each triangle toward the gas (decreasing alpha).
-        const volVectorField gradAlpha(fvc::grad(*alpha));
+        // Orient each triangle toward the gas: the centre of the cell it
+        // cuts lies on the liquid side if that cell is mostly liquid (no
+        // gradient over the whole mesh needed).
         const labelList& meshCells = iso.meshCells();
+        const vectorField& C = mesh_.C();
         pts = iso.points();
         tris.setSize(iso.size());
         ns.setSize(iso.size());
@@ -165,9 +166,15 @@ void Foam::frothSampling::meshSampler::updateFields
             vector n = f.unitNormal(pts);
             const label celli =
                 (facei < meshCells.size()) ? meshCells[facei] : -1;
-            if (celli >= 0 && (n & gradAlpha[celli]) > 0)
+            if (celli >= 0)
             {
-                n = -n;
+                const scalar toCentre = n & (C[celli] - f.centre(pts));
+                const scalar a = (*alpha)[celli] - 0.5;
+                // Liquid centre (a > 0) must be behind the normal.
+                if ((a > 0 && toCentre > 0) || (a < 0 && toCentre < 0))
+                {
+                    n = -n;
+                }
             }
             ns[facei] = n;
         }
