@@ -540,6 +540,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     // more geometry that the next step reuses exactly); without
     // measureVolumes it is the error before the last pass.
     t0 = Clock::now();
+    double geometryInVolume = 0; // counted under geometry
     const int passes = p_.volumeCorrection > 0 ? p_.volumePasses : 0;
     std::vector<Scalar> factor(n, 1.0);
     if (p_.solidVolumeFactor != 1 && s_.hasSolid)
@@ -550,6 +551,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         auto tg = Clock::now();
         geometry_->compute(b_, true, topo_);
         T.geometry += since(tg);
+        geometryInVolume += since(tg);
         const VolumeError e = volumeError(b_, topo_, factor);
         if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, e.max);
         if (!p_.measureVolumes && k == passes - 1)
@@ -565,13 +567,14 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         auto tg = Clock::now();
         geometry_->compute(b_, true, topo_);
         T.geometry += since(tg);
+        geometryInVolume += since(tg);
         topoValid_ = true; // exactly the current state
         const VolumeError e = volumeError(b_, topo_, factor);
         st.maxVolumeError = std::max(st.maxVolumeError, e.max);
         st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
         if (passes == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, e.max);
     }
-    T.volume += since(t0);
+    T.volume += since(t0) - geometryInVolume;
 
     t0 = Clock::now();
     topologyChanges(h, st);

@@ -13,7 +13,9 @@
 
 namespace froth {
 
-typedef Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int> SparseMatrix;
+// Row-major: a faster product in CG.  The pattern is filled by column
+// blocks; the matrix is symmetric, so the same arrays read as rows.
+typedef Eigen::SparseMatrix<Scalar, Eigen::RowMajor, int> SparseMatrix;
 typedef Eigen::Matrix<Scalar, Eigen::Dynamic, 1> Vector;
 
 struct SolveReport

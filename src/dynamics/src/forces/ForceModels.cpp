@@ -36,6 +36,7 @@ Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar s)
 
 Scalar inertialMass(const Parameters& p, Scalar V, Scalar s)
 {
+    if (!(V > 0)) V = 0;
     return V * (p.rhoGas + p.rhoLiquid * (p.addedMass * s + p.filmMassFraction * (1 - s)));
 }
 

@@ -1,0 +1,25 @@
+// froth dynamics — the step benchmark behind `frothBench --phase step`.
+//
+//   frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]
+//              [--preconditioner jacobi|blockJacobi|incompleteCholesky]
+//              [--passes P] [--measure 0|1] [--h SECONDS]
+//
+// A dense foam (froth::makeRandomFoam(N, S), radii 0.1-1.2 mm) at rest in
+// an open box half filled with still liquid, under gravity, with every
+// default force, volume correction and bursting: R full steps
+// (Foam::advance(h): geometry, classification, forces, solve, walls, volume
+// correction, topology changes) after W untimed ones, and R bare CGAL
+// Regular_triangulation_3 builds of the same weighted points (floor).
+// Prints one JSON object per step, then a summary whose last line has
+// bubbles, floor_s, step_s (median time of one step of the algorithm: an
+// advance(h) that sub-stepped counts as that many steps), ratio, per-phase
+// medians, pcg_iterations, and advance_s (median time of advance(h)).
+#pragma once
+
+namespace froth {
+
+/// argv as frothBench received it (options after the program name); returns
+/// the exit status.
+int runStepBenchmark(int argc, char** argv);
+
+} // namespace froth
