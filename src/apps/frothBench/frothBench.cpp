@@ -1,6 +1,7 @@
 // frothBench — timings of the foam core.
 //
 //   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T]
+//   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
 //
 // Foam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
 // over a 12x range, random sequential addition with overlapping hard cores:
@@ -22,6 +23,9 @@
 // slow at 1M bubbles (tens of seconds, not timed).
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
+#ifdef FROTH_HAVE_DYNAMICS
+#include <froth/StepBenchmark.h>
+#endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
@@ -65,7 +69,8 @@ double median(std::vector<double> v)
 {
     std::fprintf(stderr,
                  "frothBench: %s\n"
-                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2]\n",
+                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2]\n"
+                 "       frothBench --phase step --bubbles N [options of the step benchmark]\n",
                  error.c_str());
     std::exit(2);
 }
@@ -84,6 +89,16 @@ long parseInt(const std::string& name, const char* text, long lo, long hi)
 
 int main(int argc, char** argv)
 {
+    // --phase step: whole time steps of the dynamics, with its own options.
+    for (int k = 1; k + 1 < argc; ++k)
+        if (std::string(argv[k]) == "--phase" && std::string(argv[k + 1]) == "step")
+        {
+#ifdef FROTH_HAVE_DYNAMICS
+            return froth::runStepBenchmark(argc, argv);
+#else
+            usage("phase 'step' is not built (no frothDynamics)");
+#endif
+        }
     std::string phase;
     long bubbles = -1, repeat = 3, seed = 1, threads = 1;
     for (int k = 1; k < argc; ++k)
@@ -107,7 +122,7 @@ int main(int argc, char** argv)
     }
     if (phase.empty()) usage("--phase is required");
     if (phase != "geometry")
-        usage("phase '" + phase + "' is not implemented yet (available: geometry)");
+        usage("phase '" + phase + "' is not implemented yet (available: geometry, step)");
     if (bubbles < 0) usage("--bubbles is required");
 
     const std::size_t n = std::size_t(bubbles);
