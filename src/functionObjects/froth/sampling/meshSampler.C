@@ -149,12 +149,14 @@ void Foam::frothSampling::meshSampler::updateFields
             isoSurfaceTopo::filterType::DIAGCELL,
             bounds
         );
-        iso.triangulate();
+        // Triangles; faceMap: the original face (and so cell) of each.
+        const labelList originalCells(iso.meshCells());
+        labelList faceMap;
+        iso.triangulate(faceMap);
 
         // Orient each triangle toward the gas: the centre of the cell it
         // cuts lies on the liquid side if that cell is mostly liquid (no
         // gradient over the whole mesh needed).
-        const labelList& meshCells = iso.meshCells();
         const vectorField& C = mesh_.C();
         pts = iso.points();
         tris.setSize(iso.size());
@@ -164,8 +166,10 @@ void Foam::frothSampling::meshSampler::updateFields
             const face& f = iso[facei];
             tris[facei] = triFace(f[0], f[1], f[2]);
             vector n = f.unitNormal(pts);
+            const label orig = faceMap.empty() ? facei : faceMap[facei];
             const label celli =
-                (facei < meshCells.size()) ? meshCells[facei] : -1;
+                (orig >= 0 && orig < originalCells.size())
+              ? originalCells[orig] : -1;
             if (celli >= 0)
             {
                 const scalar toCentre = n & (C[celli] - f.centre(pts));
