@@ -35,7 +35,8 @@ int usage(const std::string& why)
 {
     std::fprintf(stderr, "frothBench --phase step: %s\n"
                          "usage: frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]\n"
-                         "       [--preconditioner jacobi|blockJacobi|incompleteCholesky] [--passes P] [--measure 0|1] [--h S]\n",
+                         "       [--preconditioner jacobi|blockJacobi|incompleteCholesky] [--passes P] [--measure 0|1] [--h S]\n"
+                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII]\n",
                  why.c_str());
     return 2;
 }
@@ -45,7 +46,7 @@ int usage(const std::string& why)
 int runStepBenchmark(int argc, char** argv)
 {
     long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0;
-    double h = 0.01;
+    double h = 0.01, tol = 1e-6, maxDisp = 0.5;
     std::string pc = "blockJacobi";
     for (int k = 1; k < argc; ++k)
     {
@@ -61,6 +62,8 @@ int runStepBenchmark(int argc, char** argv)
         else if (a == "--passes") passes = std::strtol(v, &end, 10);
         else if (a == "--measure") measure = std::strtol(v, &end, 10);
         else if (a == "--h") h = std::strtod(v, &end);
+        else if (a == "--tolerance") tol = std::strtod(v, &end);
+        else if (a == "--max-displacement") maxDisp = std::strtod(v, &end);
         else if (a == "--preconditioner") { pc = v; end = const_cast<char*>(v) + pc.size(); }
         else return usage("unknown option " + a);
         if (!end || *end) return usage("bad value '" + std::string(v) + "' for " + a);
@@ -73,6 +76,8 @@ int runStepBenchmark(int argc, char** argv)
     p.burstRate = 0.1;
     p.volumePasses = int(passes);
     p.measureVolumes = measure != 0;
+    p.pcgTolerance = tol;
+    p.maxDisplacement = maxDisp;
     if (pc == "jacobi") p.preconditioner = Preconditioner::jacobi;
     else if (pc == "blockJacobi") p.preconditioner = Preconditioner::blockJacobi;
     else if (pc == "incompleteCholesky") p.preconditioner = Preconditioner::incompleteCholesky;
@@ -145,11 +150,11 @@ int runStepBenchmark(int argc, char** argv)
     }
     const double f = median(floor), s = median(total);
     std::printf("{\"phase\": \"step\", \"bubbles\": %ld, \"alive\": %zu, \"repeat\": %ld, \"h\": %g, \"preconditioner\": \"%s\", "
-                "\"passes\": %ld, \"measure\": %ld, \"floor_s\": %.4f, \"step_s\": %.4f, \"ratio\": %.3f, "
+                "\"passes\": %ld, \"measure\": %ld, \"tolerance\": %g, \"max_displacement\": %g, \"floor_s\": %.4f, \"step_s\": %.4f, \"ratio\": %.3f, "
                 "\"geometry_s\": %.4f, \"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, "
                 "\"assembly_s\": %.4f, \"solve_s\": %.4f, \"walls_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, "
                 "\"pcg_iterations\": %.0f, \"substeps\": %.0f, \"advance_s\": %.4f}\n",
-                n, foam.bubbles().size(), repeat, h, pc.c_str(), passes, measure, f, s, f > 0 ? s / f : 0.0,
+                n, foam.bubbles().size(), repeat, h, pc.c_str(), passes, measure, tol, maxDisp, f, s, f > 0 ? s / f : 0.0,
                 median(geo), median(samp), median(cls), median(frc), median(asmb), median(solve), median(walls),
                 median(vol), median(topo), median(pcg), median(subs), median(adv));
     return 0;

@@ -3,6 +3,7 @@
 //   frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]
 //              [--preconditioner jacobi|blockJacobi|incompleteCholesky]
 //              [--passes P] [--measure 0|1] [--h SECONDS]
+//              [--tolerance PCG_RELATIVE_RESIDUAL (1e-6)] [--max-displacement RADII (0.5)]
 //
 // A dense foam (froth::makeRandomFoam(N, S), radii 0.1-1.2 mm) at rest in
 // an open box half filled with still liquid, under gravity, with every
