@@ -183,8 +183,9 @@ void Foam::frothSampling::meshLiquid::samplePhi
 ) const
 {
     // Sphere samples are within a radius of a surface bubble's centre,
-    // which is within a radius of the surface: inside the band, where phi
-    // comes from the gathered surface alone (no communication).
+    // which is within a radius of the surface: within two radii, a quarter
+    // of the band, where phi comes from the gathered surface alone (no
+    // communication). The tighter search bound is what makes it cheap.
     pointField pts(static_cast<label>(n));
     for (label i = 0; i < label(n); ++i)
     {
@@ -193,12 +194,18 @@ void Foam::frothSampling::meshLiquid::samplePhi
     scalarField ph;
     vectorField gph;
     const scalarField gas(label(n), 1.0);
-    current_.samplePhi(pts, labelList(label(n), -1), gas, ph, gph);
+    current_.samplePhi
+    (
+        pts, labelList(label(n), -1), gas, ph, gph, 0.5*current_.band()
+    );
     if (previous_ && weight_ < 1)
     {
         scalarField ph0;
         vectorField gph0;
-        previous_->samplePhi(pts, labelList(label(n), -1), gas, ph0, gph0);
+        previous_->samplePhi
+        (
+            pts, labelList(label(n), -1), gas, ph0, gph0, 0.5*previous_->band()
+        );
         ph = weight_*ph + (1 - weight_)*ph0;
     }
     for (label i = 0; i < label(n); ++i)

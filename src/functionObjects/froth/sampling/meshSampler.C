@@ -246,13 +246,15 @@ void Foam::frothSampling::meshSampler::samplePhi
     const labelUList& cells,
     const scalarField& fallbackSign,
     scalarField& phi,
-    vectorField& gradPhi
+    vectorField& gradPhi,
+    const scalar maxDistance
 ) const
 {
     phi.setSize(x.size());
     gradPhi.setSize(x.size());
     boolList found;
-    liquidSurface_.sample(x, band_, phi, gradPhi, found);
+    const scalar reach = (maxDistance > 0) ? maxDistance : band_;
+    liquidSurface_.sample(x, reach, phi, gradPhi, found);
     forAll(x, i)
     {
         if (found[i])
@@ -266,7 +268,7 @@ void Foam::frothSampling::meshSampler::samplePhi
         {
             side = ((*alphaPtr_)[cells[i]] > 0.5) ? -1 : 1;
         }
-        phi[i] = side*band_;
+        phi[i] = side*reach;
         gradPhi[i] = Zero;
     }
 }

@@ -130,15 +130,23 @@ public:
 
         //- phi and grad(phi). cells may be -1 (sphere samples): then a
         //- point beyond the band gets the sign of the nearest bubble's side,
-        //- given by fallbackSign (-1 liquid, +1 gas).
+        //- given by fallbackSign (-1 liquid, +1 gas). maxDistance (default:
+        //- the band) bounds the search: smaller is faster.
         void samplePhi
         (
             const UList<point>& x,
             const labelUList& cells,
             const scalarField& fallbackSign,
             scalarField& phi,
-            vectorField& gradPhi
+            vectorField& gradPhi,
+            const scalar maxDistance = -1
         ) const;
+
+        //- Half-width of the band where phi is exact [m]
+        scalar band() const
+        {
+            return band_;
+        }
 
         //- psi and grad(psi), the distance to the solids (positive in the
         //- fluid). Points farther than maxDistance get psi = maxDistance.
