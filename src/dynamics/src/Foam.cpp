@@ -151,6 +151,16 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
             if (to[h] >= 0) topo_.hidden[m++] = to[h];
         topo_.hidden.resize(m);
     }
+    // Per-bubble samples of this step follow their bubbles (statistics).
+    auto squeeze = [&](auto& a) {
+        if (a.size() != keep.size()) { a.clear(); return; }
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < keep.size(); ++i)
+            if (keep[i]) a[m++] = a[i];
+        a.resize(m);
+    };
+    squeeze(s_.phi); squeeze(s_.psi); squeeze(s_.gradPhi); squeeze(s_.gradPsi); squeeze(s_.u);
+    squeeze(s_.submerged); squeeze(s_.surfaceWeight); squeeze(exposed_);
     if (wallNormals_.size() == keep.size())
     {
         std::size_t m = 0;
@@ -164,7 +174,7 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
 
 Foam::State Foam::state() const
 {
-    return State{b_, counters_, step_, nextId_, time_};
+    return State{b_, counters_, step_, nextId_, time_, hNext_};
 }
 
 void Foam::restore(const State& s)
@@ -181,7 +191,11 @@ void Foam::restore(const State& s)
     step_ = s.step;
     nextId_ = s.nextId;
     time_ = s.time;
+    hNext_ = s.nextStep > 0 ? std::min(s.nextStep, p_.maxStep) : p_.maxStep;
     topoValid_ = false;
+    s_ = BubbleSamples();
+    exposed_.clear();
+    wallNormals_.clear();
 }
 
 StepStats Foam::advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t)

@@ -105,8 +105,9 @@ public:
     /// True if injected == alive + removed.
     bool balanced() const { return counters_.injected == b_.size() + counters_.removed(); }
 
-    /// Everything a restart needs: bubbles (ids, ages, V0, velocities, ...),
-    /// counters, the step counter that keys the random numbers, next id, time.
+    /// Everything a restart needs: bubbles (ids, ages, V0, velocities, radii,
+    /// classes, touchedSolid, hints, last Δv), counters, the step counter that
+    /// keys the random numbers, the next id, the time and the step suggestion.
     struct State
     {
         Bubbles bubbles;
@@ -114,6 +115,7 @@ public:
         std::uint64_t step = 0;
         BubbleId nextId = 0;
         Scalar time = 0;
+        Scalar nextStep = 0; ///< adaptive step suggestion (0: maxStep)
     };
     State state() const;
     void restore(const State& s);
