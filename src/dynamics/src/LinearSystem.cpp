@@ -56,12 +56,13 @@ private:
 };
 
 template <class CG>
-SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Parameters& p, const Vector& guess, Vector& dv)
+SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Parameters& p, const Vector& guess, Vector& dv,
+                  bool computed = false)
 {
     SolveReport rep;
     cg.setTolerance(p.pcgTolerance);
     cg.setMaxIterations(p.pcgMaxIterations);
-    cg.compute(A);
+    if (!computed) cg.compute(A);
     if (p.warmStart && guess.size() == b.size()) dv = cg.solveWithGuess(b, guess);
     else dv = cg.solve(b);
     rep.iterations = int(cg.iterations());
@@ -215,7 +216,7 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
         cg.compute(A_);
         if (cg.preconditioner().info() == Eigen::Success)
         {
-            SolveReport r = runCG(cg, A_, b_, p, guess, dv);
+            SolveReport r = runCG(cg, A_, b_, p, guess, dv, true);
             if (r.converged) return r;
         }
         Parameters q = p;

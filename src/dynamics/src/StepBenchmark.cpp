@@ -1,6 +1,7 @@
 #include "froth/StepBenchmark.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -149,12 +150,14 @@ int runStepBenchmark(int argc, char** argv)
         }
     }
     const double f = median(floor), s = median(total);
+    // JSON has no inf: an unlimited displacement is written as a string.
+    const std::string maxDispText = std::isfinite(maxDisp) ? std::to_string(maxDisp) : "\"inf\"";
     std::printf("{\"phase\": \"step\", \"bubbles\": %ld, \"alive\": %zu, \"repeat\": %ld, \"h\": %g, \"preconditioner\": \"%s\", "
-                "\"passes\": %ld, \"measure\": %ld, \"tolerance\": %g, \"max_displacement\": %g, \"floor_s\": %.4f, \"step_s\": %.4f, \"ratio\": %.3f, "
+                "\"passes\": %ld, \"measure\": %ld, \"tolerance\": %g, \"max_displacement\": %s, \"floor_s\": %.4f, \"step_s\": %.4f, \"ratio\": %.3f, "
                 "\"geometry_s\": %.4f, \"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, "
                 "\"assembly_s\": %.4f, \"solve_s\": %.4f, \"walls_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, "
                 "\"pcg_iterations\": %.0f, \"substeps\": %.0f, \"advance_s\": %.4f}\n",
-                n, foam.bubbles().size(), repeat, h, pc.c_str(), passes, measure, tol, maxDisp, f, s, f > 0 ? s / f : 0.0,
+                n, foam.bubbles().size(), repeat, h, pc.c_str(), passes, measure, tol, maxDispText.c_str(), f, s, f > 0 ? s / f : 0.0,
                 median(geo), median(samp), median(cls), median(frc), median(asmb), median(solve), median(walls),
                 median(vol), median(topo), median(pcg), median(subs), median(adv));
     return 0;
