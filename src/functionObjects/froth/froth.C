@@ -673,6 +673,7 @@ void Foam::functionObjects::froth::readRestart()
         "nextId",
         all.empty() ? 0 : std::get<0>(all.back()) + 1
     );
+    s.nextStep = props.getOrDefault<scalar>("nextStep", 0);
     injectedTo_ = props.getOrDefault<scalar>("injectedTo", s.time);
     if (props.isDict("injectors"))
     {
@@ -1042,7 +1043,11 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
     }
 
     foam_.reset(new ::froth::Foam(params_));
-    foam_->restore(::froth::Foam::State{{}, {}, 0, 0, mesh_.time().value()});
+    {
+        ::froth::Foam::State start;
+        start.time = mesh_.time().value();
+        foam_->restore(start);
+    }
     cloud_.reset(new frothCloud(mesh_, cloudName_, params_.rhoGas));
     // Written by write() after the foam has reached the write time, not
     // by the case's write before it.
@@ -1208,7 +1213,9 @@ bool Foam::functionObjects::froth::write()
     setProperty("left", label(c.left));
     setProperty("killed", label(c.killed));
     setProperty("step", label(foam_->stepCount()));
-    setProperty("nextId", label(foam_->state().nextId));
+    const ::froth::Foam::State state(foam_->state());
+    setProperty("nextId", label(state.nextId));
+    setProperty("nextStep", state.nextStep);
     setProperty("injectedTo", injectedTo_);
     dictionary injState;
     for (const bubbleInjector& inj : injectors_)
