@@ -282,18 +282,7 @@ void Foam::frothSampling::meshSampler::samplePsi
     vectorField& gradPsi
 ) const
 {
-    psi.setSize(x.size());
-    gradPsi.setSize(x.size());
-    boolList found;
-    solids_.sample(x, maxDistance, psi, gradPsi, found);
-    forAll(x, i)
-    {
-        if (!found[i])
-        {
-            psi[i] = maxDistance;
-            gradPsi[i] = Zero;
-        }
-    }
+    solids_.sampleCapped(x, maxDistance, psi, gradPsi);
 }
 
 
@@ -305,18 +294,7 @@ void Foam::frothSampling::meshSampler::sampleContainer
     vectorField& gradDist
 ) const
 {
-    dist.setSize(x.size());
-    gradDist.setSize(x.size());
-    boolList found;
-    container_.sample(x, maxDistance, dist, gradDist, found);
-    forAll(x, i)
-    {
-        if (!found[i])
-        {
-            dist[i] = maxDistance;
-            gradDist[i] = Zero;
-        }
-    }
+    container_.sampleCapped(x, maxDistance, dist, gradDist);
 }
 
 

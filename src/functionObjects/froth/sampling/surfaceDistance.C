@@ -113,4 +113,27 @@ void Foam::frothSampling::surfaceDistance::sample
 }
 
 
+void Foam::frothSampling::surfaceDistance::sampleCapped
+(
+    const UList<point>& samples,
+    const scalar maxDistance,
+    scalarField& distance,
+    vectorField& gradient
+) const
+{
+    distance.setSize(samples.size());
+    gradient.setSize(samples.size());
+    boolList found;
+    sample(samples, maxDistance, distance, gradient, found);
+    forAll(samples, i)
+    {
+        if (!found[i])
+        {
+            distance[i] = maxDistance;
+            gradient[i] = Zero;
+        }
+    }
+}
+
+
 // ************************************************************************* //

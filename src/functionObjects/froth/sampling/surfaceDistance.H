@@ -84,6 +84,16 @@ public:
             vectorField& gradient,
             boolList& found
         ) const;
+
+        //- As sample, but samples farther than maxDistance get
+        //- distance = maxDistance and a zero gradient
+        void sampleCapped
+        (
+            const UList<point>& samples,
+            const scalar maxDistance,
+            scalarField& distance,
+            vectorField& gradient
+        ) const;
 };
 
 
