@@ -521,11 +521,13 @@ void Foam::functionObjects::froth::removeLost()
     frothSampling::locateAll(*sampler_, x, cells, owner);
 
     std::vector<::froth::BubbleId> left, killed;
+    boolList lost(n, false);
     for (label i = 0; i < n; ++i)
     {
         if (owner[i] < 0)
         {
             left.push_back(b.id[i]);
+            lost[i] = true;
             continue;
         }
         for (const boundBox& bb : killZones_)
@@ -533,10 +535,16 @@ void Foam::functionObjects::froth::removeLost()
             if (bb.contains(x[i]))
             {
                 killed.push_back(b.id[i]);
+                lost[i] = true;
                 break;
             }
         }
     }
+
+    // The cloud from the same cells, while the topology still indexes the
+    // bubbles as they are now.
+    updateCloud(x, cells, owner, lost);
+
     if (left.size())
     {
         foam_->remove(left, ::froth::Removal::left);
@@ -548,7 +556,13 @@ void Foam::functionObjects::froth::removeLost()
 }
 
 
-void Foam::functionObjects::froth::updateCloud()
+void Foam::functionObjects::froth::updateCloud
+(
+    const pointField& x,
+    const labelList& cells,
+    const labelList& owner,
+    const boolList& lost
+)
 {
     const ::froth::Bubbles& b = foam_->bubbles();
     const ::froth::Topology& topo = foam_->topology();
@@ -566,22 +580,12 @@ void Foam::functionObjects::froth::updateCloud()
     const bool haveVolumes = topo.hasVolumes && label(topo.volumes.size()) == n;
 
     // This processor's bubbles: those whose cell it holds (lowest processor).
-    pointField x(n);
-    labelList cells(n);
-    for (label i = 0; i < n; ++i)
-    {
-        x[i] = toVector(b.x[i]);
-        cells[i] = label(b.hint[i]);
-    }
-    labelList owner;
-    frothSampling::locateAll(*sampler_, x, cells, owner);
-
     DynamicList<point> pos;
     DynamicList<label> cel, ids;
     DynamicList<frothParticle::bubbleData> data;
     for (label i = 0; i < n; ++i)
     {
-        if (owner[i] != Pstream::myProcNo())
+        if (owner[i] != Pstream::myProcNo() || lost[i])
         {
             continue;
         }
@@ -1171,6 +1175,8 @@ bool Foam::functionObjects::froth::execute()
         );
     }
 
+    // Removes (counted) the bubbles that left or entered a kill zone, and
+    // refills the registered cloud with the others.
     removeLost();
     if (!foam_->balanced())
     {
@@ -1182,7 +1188,6 @@ bool Foam::functionObjects::froth::execute()
     stats.total = foam_->counters();
     stats.alive = foam_->bubbles().size();
 
-    updateCloud();
     ++nAdvances_;
 
     writeStats(stats, start.elapsed(), runCpu_.elapsedCpuTime() - cpuStart);

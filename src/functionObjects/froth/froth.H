@@ -266,11 +266,19 @@ class froth
         //- Inject the bubbles born up to time t
         void inject(const scalar t, const volScalarField* alpha, const volVectorField* U);
 
-        //- Remove bubbles outside the domain or in kill zones (counted)
+        //- Remove bubbles outside the domain or in kill zones (counted),
+        //- refilling the cloud with the others
         void removeLost();
 
-        //- Refill the registered cloud from the foam (this processor's part)
-        void updateCloud();
+        //- Refill the registered cloud from the foam (this processor's
+        //- part: owner == this processor, not lost), cells as located
+        void updateCloud
+        (
+            const pointField& x,
+            const labelList& cells,
+            const labelList& owner,
+            const boolList& lost
+        );
 
         //- Write the VTK file of the bubbles (master)
         void writeVTK() const;
