@@ -3,7 +3,7 @@ Class
     Foam::frothForce
 
 Description
-    Runtime-selectable force models of the foam (method.md section 4). Each
+    Runtime-selectable force models of the foam (doc/method.md, §4). Each
     entry of the froth dictionary's `forces` sub-dictionary selects one
     model by its keyword and switches that force on in the foam core, with
     its coefficients; forces not listed are not evaluated. Coefficients
