@@ -6,6 +6,7 @@
 #include "frothCompat.H"
 #include "frothCloud.H"
 #include "frothForce.H"
+#include "frothKeywords.H"
 #include "bubbleInjector.H"
 #include "meshSampler.H"
 #include "meshFields.H"
@@ -92,6 +93,37 @@ namespace
         acc = sum;
     }
 
+    // The registered object, else one read from constant/ (with
+    // -postProcess the solver has not created it yet), else nullptr.
+    template<class Type>
+    const Type* findOrRead
+    (
+        const Foam::fvMesh& mesh,
+        const Foam::word& name,
+        Foam::autoPtr<Type>& storage
+    )
+    {
+        if (const Type* p = mesh.findObject<Type>(name))
+        {
+            return p;
+        }
+        Foam::IOobject io
+        (
+            name,
+            mesh.time().constant(),
+            mesh,
+            Foam::IOobject::MUST_READ,
+            Foam::IOobject::NO_WRITE,
+            false
+        );
+        if (io.typeHeaderOk<Type>(true))
+        {
+            storage.reset(new Type(io));
+            return storage.get();
+        }
+        return nullptr;
+    }
+
     const char* preconditionerName(::froth::Preconditioner p)
     {
         switch (p)
@@ -139,16 +171,7 @@ void Foam::functionObjects::froth::checkKeywords
     const word& context
 ) const
 {
-    for (const entry& e : dict)
-    {
-        if (!known.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "froth '" << name() << "'" << context << ": unknown keyword '"
-                << e.keyword() << "'" << nl << "    known keywords: " << known
-                << nl << exit(FatalIOError);
-        }
-    }
+    checkFrothKeywords(dict, known, "froth '" + name() + "'" + context);
 }
 
 
@@ -158,24 +181,8 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     // them, then the dictionary's physicalProperties.
     ::froth::PhysicalProperties q;
     autoPtr<IOdictionary> tpFile;
-    const IOdictionary* tp = mesh_.findObject<IOdictionary>("transportProperties");
-    if (!tp)
-    {
-        IOobject io
-        (
-            "transportProperties",
-            mesh_.time().constant(),
-            mesh_,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (io.typeHeaderOk<IOdictionary>(true))
-        {
-            tpFile.reset(new IOdictionary(io));
-            tp = tpFile.get();
-        }
-    }
+    const IOdictionary* tp =
+        findOrRead<IOdictionary>(mesh_, "transportProperties", tpFile);
     if (tp)
     {
         wordList phases;
@@ -183,7 +190,6 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         {
             const dictionary* liquid = tp->findDict(phases[0]);
             const dictionary* gas = tp->findDict(phases[1]);
-            dimensionedScalar rho("rho", dimDensity, 0);
             if (liquid && liquid->found("rho"))
             {
                 q.rhoLiquid = dimensionedScalar("rho", dimDensity, *liquid).value();
@@ -198,25 +204,10 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             q.sigma = dimensionedScalar("sigma", dimMass/sqr(dimTime), *tp).value();
         }
     }
-    if (const auto* g = mesh_.findObject<uniformDimensionedVectorField>("g"))
+    autoPtr<uniformDimensionedVectorField> gFile;
+    if (const auto* g = findOrRead<uniformDimensionedVectorField>(mesh_, "g", gFile))
     {
         q.g = toVec3(g->value());
-    }
-    else
-    {
-        IOobject io
-        (
-            "g",
-            mesh_.time().constant(),
-            mesh_,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (io.typeHeaderOk<uniformDimensionedVectorField>(true))
-        {
-            q.g = toVec3(uniformDimensionedVectorField(io).value());
-        }
     }
     if (dict.found("physicalProperties"))
     {

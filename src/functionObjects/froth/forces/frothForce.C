@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "frothForce.H"
+#include "frothKeywords.H"
 
 namespace Foam
 {
@@ -31,16 +32,7 @@ Foam::scalar Foam::frothForce::coefficient
 
 void Foam::frothForce::checkKeywords(const wordList& known) const
 {
-    for (const entry& e : dict_)
-    {
-        if (!known.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "froth force '" << dict_.dictName() << "': unknown keyword '"
-                << e.keyword() << "'; known: " << known << nl
-                << exit(FatalIOError);
-        }
-    }
+    checkFrothKeywords(dict_, known, "froth force '" + dict_.dictName() + "'");
 }
 
 
