@@ -285,3 +285,77 @@ TEST(Classification, SurfaceLiquidAirAndCovering)
     EXPECT_EQ(cls[0], BubbleClass::air);
     EXPECT_EQ(cls[1], BubbleClass::surface);
 }
+
+namespace {
+// A drop of liquid: phi = |x - c| - R, negative inside; curved on the
+// bubble's scale when R is a few radii.
+struct DropLiquid : LiquidField
+{
+    Vec3 c = Vec3::Zero();
+    Scalar R = 10e-3;
+    mutable std::size_t sphereQueries = 0;
+    void sample(std::size_t n, const Vec3* x, Hint*, Scalar* phi, Vec3* g, Vec3* u) const override
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            phi[i] = (x[i] - c).norm() - R;
+            g[i] = (x[i] - c).normalized();
+            if (u) u[i] = Vec3::Zero();
+        }
+    }
+    void samplePhi(std::size_t n, const Vec3* p, const Hint*, Scalar* phi) const override
+    {
+        sphereQueries += n;
+        for (std::size_t i = 0; i < n; ++i) phi[i] = (p[i] - c).norm() - R;
+    }
+};
+}
+
+TEST(Classification, TangentPlaneMatchesFieldSamples)
+{
+    // Bubbles on a drop's surface, a raft of them in contact, so that
+    // covering matters: the tangent plane must give the classes and surface
+    // weights of the exact samples (to O(r/R) in the weights) and no queries.
+    DropLiquid drop;
+    const Scalar r = 1e-3;
+    Bubbles b;
+    int id = 0;
+    for (Scalar h : {-0.9, -0.5, 0.0, 0.4, 0.8})
+        for (int k = 0; k < 4; ++k)
+        {
+            const Scalar a = 0.5 * k + 0.3 * h;
+            const Vec3 d(std::sin(a) * std::cos(2 * a), std::sin(a) * std::sin(2 * a), std::cos(a));
+            b.push(id, drop.c + (drop.R + h * r) * d, Vec3::Zero(), r, 1, -1);
+            ++id;
+        }
+    b.push(id++, drop.c + Vec3(0, 0, drop.R + 1.5 * r), Vec3::Zero(), r, 1, -1); // on top of one
+    Topology t;
+    for (std::size_t i = 0; i < b.size(); ++i)
+        for (std::size_t j = i + 1; j < b.size(); ++j)
+            if ((b.x[i] - b.x[j]).norm() < b.r[i] + b.r[j]) t.contacts.push_back({std::int32_t(i), std::int32_t(j)});
+    ASSERT_FALSE(t.contacts.empty());
+    Adjacency adj;
+    adj.build(b.size(), t, true);
+    BubbleSamples s;
+    s.phi.resize(b.size()); s.gradPhi.resize(b.size());
+    std::vector<Hint> h(b.size(), -1);
+    drop.sample(b.size(), b.x.data(), h.data(), s.phi.data(), s.gradPhi.data(), nullptr);
+    const auto dirs = sphereDirections(32);
+
+    std::vector<BubbleClass> clsField, clsPlane;
+    std::vector<std::uint8_t> exField, exPlane;
+    classify(b, adj, &drop, dirs, s, clsField, exField, false);
+    const std::vector<Scalar> wField = s.surfaceWeight;
+    const std::size_t queries = drop.sphereQueries;
+    EXPECT_GT(queries, 0u);
+    classify(b, adj, &drop, dirs, s, clsPlane, exPlane, true);
+    EXPECT_EQ(drop.sphereQueries, queries); // none more
+    int surface = 0;
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        EXPECT_EQ(clsPlane[i], clsField[i]) << "bubble " << i;
+        EXPECT_NEAR(s.surfaceWeight[i], wField[i], 2 * r / drop.R) << "bubble " << i;
+        surface += clsPlane[i] == BubbleClass::surface;
+    }
+    EXPECT_GT(surface, 4);
+}

@@ -52,7 +52,8 @@ Scalar exposure(const Bubbles& b, const Adjacency& adj, std::size_t i, const Vec
 
 void classify(const Bubbles& b, const Adjacency& adj, const LiquidField* liquid,
               const std::vector<Vec3>& dirs, BubbleSamples& s,
-              std::vector<BubbleClass>& cls, std::vector<std::uint8_t>& exposed)
+              std::vector<BubbleClass>& cls, std::vector<std::uint8_t>& exposed,
+              bool tangentPlane)
 {
     const std::size_t n = b.size(), m = dirs.size();
     cls.assign(n, BubbleClass::air);
@@ -68,17 +69,24 @@ void classify(const Bubbles& b, const Adjacency& adj, const LiquidField* liquid,
     }
     if (cand.empty()) return;
 
-    // One batch of phi queries for all candidate spheres.
+    // One batch of phi queries for all candidate spheres, or the tangent
+    // planes (candidates are within r of the surface, where grad phi is set).
     std::vector<Vec3> pts(cand.size() * m);
-    std::vector<Hint> hints(cand.size() * m);
     std::vector<Scalar> phi(cand.size() * m);
     for (std::size_t c = 0; c < cand.size(); ++c)
         for (std::size_t k = 0; k < m; ++k)
         {
-            pts[c * m + k] = b.x[cand[c]] + b.r[cand[c]] * dirs[k];
-            hints[c * m + k] = b.hint[cand[c]];
+            const std::size_t i = cand[c];
+            pts[c * m + k] = b.x[i] + b.r[i] * dirs[k];
+            if (tangentPlane) phi[c * m + k] = s.phi[i] + b.r[i] * s.gradPhi[i].dot(dirs[k]);
         }
-    liquid->samplePhi(pts.size(), pts.data(), hints.data(), phi.data());
+    if (!tangentPlane)
+    {
+        std::vector<Hint> hints(cand.size() * m);
+        for (std::size_t c = 0; c < cand.size(); ++c)
+            for (std::size_t k = 0; k < m; ++k) hints[c * m + k] = b.hint[cand[c]];
+        liquid->samplePhi(pts.size(), pts.data(), hints.data(), phi.data());
+    }
 
     for (std::size_t c = 0; c < cand.size(); ++c)
     {

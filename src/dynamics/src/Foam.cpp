@@ -436,7 +436,8 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     const FieldNeeds need = needs();
     adj_.build(n, topo_, true);
     if (liquid && need.sphereSamples)
-        classify(b_, adj_, liquid, directions_, s_, b_.cls, exposed_);
+        classify(b_, adj_, liquid, directions_, s_, b_.cls, exposed_,
+                 p_.sphereSampling == SphereSampling::tangentPlane);
     else
     {
         // Centre rule only (no surface force configured: no sphere samples).

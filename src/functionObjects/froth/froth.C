@@ -250,6 +250,10 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             [&]{ return ::froth::Parameters::fromPhysics(q); }
         );
     }
+    // The mesh's alpha = 0.5 surface is flat within a cell, and bubbles are
+    // about a cell across: the tangent plane at the centre gives phi on the
+    // sphere as well as a search per sample would, for nothing.
+    defaults_.sphereSampling = ::froth::SphereSampling::tangentPlane;
     params_ = defaults_;
 
     // Forces: only those listed are evaluated.
@@ -330,8 +334,17 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     if (dict.found("classification"))
     {
         const dictionary& cd = dict.subDict("classification");
-        checkKeywords(cd, {"samples"}, " classification");
+        checkKeywords(cd, {"samples", "sphereSampling"}, " classification");
+        const Enum<::froth::SphereSampling> sphereSamplings
+        ({
+            {::froth::SphereSampling::tangentPlane, "tangentPlane"},
+            {::froth::SphereSampling::field, "field"}
+        });
         params_.sphereSamples = cd.getOrDefault<label>("samples", params_.sphereSamples);
+        params_.sphereSampling = sphereSamplings.getOrDefault
+        (
+            "sphereSampling", cd, params_.sphereSampling
+        );
     }
 
     try
@@ -1107,11 +1120,11 @@ bool Foam::functionObjects::froth::execute()
 
     // Where phi must be exact: around the bubbles.
     const ::froth::Bubbles& b = foam_->bubbles();
-    boundBox bubbles;
+    pointField bubbles(label(b.size()));
     scalar rMax = 0;
     for (std::size_t i = 0; i < b.size(); ++i)
     {
-        bubbles.add(toVector(b.x[i]));
+        bubbles[i] = toVector(b.x[i]);
         rMax = max(rMax, b.r[i]);
     }
     const scalar band =

@@ -87,7 +87,7 @@ Usage
         mass              | addedMass, filmMassFraction             | no       | preset
         volumeCorrection  | gamma, passes, solidFactor              | no       | preset
         bursting          | law (hazard, paper), rate, referenceStep, coalesce | no | preset
-        classification    | samples: sphere samples per bubble      | no       | preset (32)
+        classification    | samples, sphereSampling (classification of surface bubbles) | no | preset (32), tangentPlane
         seed              | Seed of all random numbers              | no       | 1
         injectors         | Injectors (bubbleInjector.H)            | no       | none
         maxBubbles        | Most bubbles alive; injection stops there | no     | 1000000
@@ -121,6 +121,7 @@ Usage
         bursting.referenceStep            | h at which hazard == paper [s] | preset
         bursting.coalesce                 | inner bubbles merge          | preset
         classification.samples            | sphere samples per bubble    | preset
+        classification.sphereSampling     | phi on the sphere: tangentPlane (from the centre's phi and grad phi) or field (a surface query per sample) | tangentPlane
         killZones.<name>.box              | (min max) of a kill zone [m] | required
     \endtable
 

@@ -18,12 +18,15 @@ std::vector<Vec3> sphereDirections(int n);
 bool coveredByNeighbour(const Bubbles& b, const Adjacency& adj, std::size_t i, const Vec3& p);
 
 /// Classifies every bubble and computes the surface weight (Forces.h).
-/// Only bubbles with |phi| <= r are sampled on their spheres, in one batch.
+/// Only bubbles with |phi| <= r are sampled on their spheres, in one batch
+/// of liquid queries, or from each centre's tangent plane (s.phi, s.gradPhi)
+/// when tangentPlane is set.
 /// exposedToAir[i]: a sample with phi > 0 is not covered (used by bursting;
 /// set for sampled bubbles only, see exposedToAir()).
 void classify(const Bubbles& b, const Adjacency& adj, const LiquidField* liquid,
               const std::vector<Vec3>& directions, BubbleSamples& s,
-              std::vector<BubbleClass>& cls, std::vector<std::uint8_t>& exposedToAir);
+              std::vector<BubbleClass>& cls, std::vector<std::uint8_t>& exposedToAir,
+              bool tangentPlane = false);
 
 /// Whether bubble i (not a liquid bubble) has an uncovered sample in the air:
 /// it is on the boundary of its cluster and bursts rather than coalesces.

@@ -26,6 +26,11 @@ struct PhysicalProperties
 enum class Preconditioner { jacobi, blockJacobi, incompleteCholesky };
 /// Bursting law (method.md §7).
 enum class BurstLaw { hazard, paper };
+/// Where classification gets phi on a bubble's sphere: from the liquid field
+/// at every sample, or from the tangent plane at the centre,
+/// phi(x + r d) = phi(x) + r grad phi(x).d, which is exact for a flat surface
+/// (error r^2 kappa / 2 for surface curvature kappa) and needs no query.
+enum class SphereSampling { field, tangentPlane };
 
 struct Parameters
 {
@@ -81,6 +86,7 @@ struct Parameters
     std::uint64_t seed = 1;
 
     int sphereSamples = 32;         ///< classification samples per sphere
+    SphereSampling sphereSampling = SphereSampling::field;
 
     /// Defaults from physics (doc/parameters.md).
     static Parameters fromPhysics(const PhysicalProperties& p = PhysicalProperties());
