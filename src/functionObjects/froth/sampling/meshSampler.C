@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "meshSampler.H"
-#include "isoSurfaceTopo.H"
 #include "volPointInterpolation.H"
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
@@ -106,7 +105,7 @@ void Foam::frothSampling::meshSampler::updateFields
 (
     const volScalarField* alpha,
     const volVectorField* U,
-    const boundBox& bubbles,
+    const UList<point>& bubbles,
     const scalar band
 )
 {
@@ -124,66 +123,64 @@ void Foam::frothSampling::meshSampler::updateFields
         return;
     }
 
-    // The iso-surface only where bubbles are (plus the band).
-    boundBox bounds(bubbles);
-    if (bounds.valid())
+    // The surface only in the cells cut by alpha = 0.5 whose centre lies
+    // within the band of a bubble: buckets of the band's size marked around
+    // every bubble, two deep so that a cell centre a cell's size beyond the
+    // band is still in.
+    const scalar bucket = max(band, SMALL);
+    HashSet<FixedList<label, 3>, FixedList<label, 3>::Hash<>> near;
+    auto key = [bucket](const point& p)
     {
-        bounds.inflate(0);   // no relative growth; widen by the band below
-        bounds.min() -= vector::uniform(band);
-        bounds.max() += vector::uniform(band);
+        FixedList<label, 3> k;
+        for (direction d = 0; d < 3; ++d)
+        {
+            k[d] = label(std::floor(p[d]/bucket));
+        }
+        return k;
+    };
+    for (const point& x : bubbles)
+    {
+        if (!localBounds_.overlaps(x, sqr(3*bucket)))
+        {
+            continue;
+        }
+        const FixedList<label, 3> k = key(x);
+        for (label dk = -2; dk <= 2; ++dk)
+        for (label dj = -2; dj <= 2; ++dj)
+        for (label di = -2; di <= 2; ++di)
+        {
+            near.insert(FixedList<label, 3>({k[0] + di, k[1] + dj, k[2] + dk}));
+        }
     }
 
-    pointField pts;
-    List<triFace> tris;
-    vectorField ns;
-    if (bounds.valid())
+    DynamicList<point> pts;
+    DynamicList<triFace> tris;
+    DynamicList<vector> ns;
+    if (near.size())
     {
         const volPointInterpolation& vpi = volPointInterpolation::New(mesh_);
         const tmp<pointScalarField> tpointAlpha = vpi.interpolate(*alpha);
-        isoSurfaceTopo iso
-        (
-            mesh_,
-            alpha->primitiveField(),
-            tpointAlpha().primitiveField(),
-            0.5,
-            isoSurfaceTopo::filterType::DIAGCELL,
-            bounds
-        );
-        // Triangles; faceMap: the original face (and so cell) of each.
-        const labelList originalCells(iso.meshCells());
-        labelList faceMap;
-        iso.triangulate(faceMap);
-
-        // Orient each triangle toward the gas: the centre of the cell it
-        // cuts lies on the liquid side if that cell is mostly liquid (no
-        // gradient over the whole mesh needed).
-        const vectorField& C = mesh_.C();
-        pts = iso.points();
-        tris.setSize(iso.size());
-        ns.setSize(iso.size());
-        forAll(iso, facei)
+        const scalarField& pointAlpha = tpointAlpha().primitiveField();
+        const scalarField& cellAlpha = alpha->primitiveField();
+        const vectorField& C = mesh_.cellCentres();
+        DynamicList<label> cells;
+        forAll(C, celli)
         {
-            const face& f = iso[facei];
-            tris[facei] = triFace(f[0], f[1], f[2]);
-            vector n = f.unitNormal(pts);
-            const label orig = faceMap.empty() ? facei : faceMap[facei];
-            const label celli =
-                (orig >= 0 && orig < originalCells.size())
-              ? originalCells[orig] : -1;
-            if (celli >= 0)
+            if
+            (
+                cutByIso(mesh_, celli, cellAlpha, pointAlpha, 0.5)
+             && near.found(key(C[celli]))
+            )
             {
-                const scalar toCentre = n & (C[celli] - f.centre(pts));
-                const scalar a = (*alpha)[celli] - 0.5;
-                // Liquid centre (a > 0) must be behind the normal.
-                if ((a > 0 && toCentre > 0) || (a < 0 && toCentre < 0))
-                {
-                    n = -n;
-                }
+                cells.append(celli);
             }
-            ns[facei] = n;
         }
+        interfaceSurface
+        (
+            mesh_, cellAlpha, pointAlpha, 0.5, cells, pts, tris, ns
+        );
     }
-    liquidSurface_.reset(pts, tris, ns);
+    liquidSurface_.reset(pointField(pts), tris, vectorField(ns));
 }
 
 

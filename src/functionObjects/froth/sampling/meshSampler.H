@@ -8,9 +8,9 @@ Description
       search as fallback (meshSearch), redone when the mesh moves;
     - u, the liquid velocity, by cellPoint interpolation;
     - phi, the signed distance to the alpha = 0.5 surface (negative in the
-      liquid) and its gradient: the iso-surface is extracted only in the box
-      around the bubbles widened by a band, gathered over processors, and
-      searched for the nearest point;
+      liquid) and its gradient: the surface is extracted only in the cells
+      within a band of some bubble (interfaceSurface.H), gathered over
+      processors, and searched for the nearest point;
     - psi, the signed distance to the solid wall patches (positive in the
       fluid) and its gradient;
     - the distance to the containing boundary (walls plus empty, wedge and
@@ -29,6 +29,7 @@ SourceFiles
 #include "meshSearch.H"
 #include "interpolationCellPoint.H"
 #include "surfaceDistance.H"
+#include "interfaceSurface.H"
 #include "HashSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -98,13 +99,13 @@ public:
         //- The mesh moved or changed: rebuild searches and wall surfaces
         void moveMesh();
 
-        //- New fluid fields. bubbles: the box of all bubbles (all
+        //- New fluid fields. bubbles: the centres of all bubbles (all
         //- processors); band: how far from the bubbles phi must be exact
         void updateFields
         (
             const volScalarField* alpha,
             const volVectorField* U,
-            const boundBox& bubbles,
+            const UList<point>& bubbles,
             const scalar band
         );
 

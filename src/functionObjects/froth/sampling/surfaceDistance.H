@@ -12,6 +12,12 @@ Description
     Used for phi (the alpha = 0.5 surface, positive in the gas) and psi (the
     wall patches, positive in the fluid).
 
+    Nearest triangles come from a uniform grid of buckets, searched in shells
+    of buckets around the sample until no nearer triangle can remain. The
+    liquid surface is rebuilt every fluid step: filling a grid is linear in
+    the triangles, where an octree (triSurfaceSearch) cost more to build
+    than all the queries of the step together.
+
 SourceFiles
     surfaceDistance.C
 
@@ -20,9 +26,10 @@ SourceFiles
 #ifndef frothSampling_surfaceDistance_H
 #define frothSampling_surfaceDistance_H
 
-#include "triSurface.H"
-#include "triSurfaceSearch.H"
-#include "autoPtr.H"
+#include "pointField.H"
+#include "triFaceList.H"
+#include "boundBox.H"
+#include "labelVector.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -39,12 +46,43 @@ class surfaceDistance
 {
     // Private Data
 
-        autoPtr<triSurface> surface_;
+        pointField points_;
 
-        autoPtr<triSurfaceSearch> search_;
+        List<triFace> triangles_;
 
         //- Unit normal of each triangle, pointing to the positive side
         vectorField normals_;
+
+        //- The grid: origin, bucket size, buckets per direction
+        point origin_;
+        scalar bucket_;
+        labelVector nBuckets_;
+
+        //- Triangles of bucket b: bucketTriangles_[bucketStart_[b] ..
+        //- bucketStart_[b+1])
+        labelList bucketStart_;
+        labelList bucketTriangles_;
+
+
+    // Private Member Functions
+
+        //- Bucket index of a (clamped) cell of the grid
+        label bucketIndex(const label i, const label j, const label k) const
+        {
+            return i + nBuckets_.x()*(j + nBuckets_.y()*k);
+        }
+
+        //- Fill the grid from the triangles
+        void buildGrid();
+
+        //- Nearest triangle within sqrt(maxDistSqr): its index (-1: none)
+        //- and the nearest point
+        label nearest
+        (
+            const point& p,
+            const scalar maxDistSqr,
+            point& nearestPoint
+        ) const;
 
 
 public:
@@ -52,7 +90,7 @@ public:
     // Constructors
 
         //- Construct empty
-        surfaceDistance() = default;
+        surfaceDistance();
 
 
     // Member Functions
@@ -69,7 +107,7 @@ public:
         //- Number of triangles (all processors)
         label size() const
         {
-            return surface_.valid() ? surface_->size() : 0;
+            return triangles_.size();
         }
 
         //- Signed distance and its gradient (the unit vector from the
