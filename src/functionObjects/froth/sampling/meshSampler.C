@@ -156,7 +156,9 @@ void Foam::frothSampling::meshSampler::updateFields
     DynamicList<point> pts;
     DynamicList<triFace> tris;
     DynamicList<vector> ns;
-    if (near.size())
+    // The point interpolation communicates: every processor, or none (the
+    // bubbles are the same everywhere).
+    if (bubbles.size())
     {
         const volPointInterpolation& vpi = volPointInterpolation::New(mesh_);
         const tmp<pointScalarField> tpointAlpha = vpi.interpolate(*alpha);
@@ -168,7 +170,8 @@ void Foam::frothSampling::meshSampler::updateFields
         {
             if
             (
-                cutByIso(mesh_, celli, cellAlpha, pointAlpha, 0.5)
+                near.size()
+             && cutByIso(mesh_, celli, cellAlpha, pointAlpha, 0.5)
              && near.found(key(C[celli]))
             )
             {
