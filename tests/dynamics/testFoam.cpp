@@ -281,6 +281,68 @@ TEST(Foam, NoCentreCrossesAWallEvenAtHighSpeed)
     }
 }
 
+namespace {
+// A box container whose walls are not solids, with a sphere obstacle that
+// is (a 2D slab's faces around a solid, say).
+struct BoxAroundObstacle : SolidField
+{
+    BoxContainer box{Vec3(0, 0, 0), Vec3(0.01, 0.01, 0.01)};
+    SphereObstacle obstacle{Vec3(0.005, 0.005, 0.002), 0.001};
+    mutable std::size_t solidQueries = 0;
+    void sample(std::size_t n, const Vec3* x, Hint*, Scalar* psi, Vec3* g) const override
+    {
+        solidQueries += n;
+        for (std::size_t k = 0; k < n; ++k) obstacle.psi(x[k], psi[k], g[k]);
+    }
+    bool containerIsSolid() const override { return false; }
+    void sampleContainer(std::size_t n, const Vec3* x, Hint*, Scalar* d, Vec3* g) const override
+    {
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            Scalar a, b; Vec3 ga, gb;
+            box.psi(x[k], a, ga);
+            obstacle.psi(x[k], b, gb);
+            d[k] = std::min(a, b);
+            g[k] = a < b ? ga : gb;
+        }
+    }
+};
+}
+
+TEST(Foam, ContainerWallsAreNotSolids)
+{
+    // Bubbles thrown at the box walls and at the obstacle: none crosses
+    // either, only those that met the obstacle count as having touched a
+    // solid, and solid adhesion pulls only toward the obstacle.
+    Parameters p = quiet();
+    p.gravity = p.buoyancy = false;
+    p.solidAdhesion = 5;
+    Foam foam(p);
+    const BoxAroundObstacle solids;
+    foam.inject(Vec3(0.0005, 0.005, 0.005), Vec3(-2, 0, 0), 3e-4);   // at a box wall
+    foam.inject(Vec3(0.005, 0.005, 0.0035), Vec3(0, 0, -2), 3e-4);   // above the obstacle
+    for (int s = 0; s < 20; ++s)
+    {
+        foam.advance(nullptr, &solids, 0.005);
+        for (const Vec3& x : foam.bubbles().x)
+        {
+            Scalar a, b; Vec3 g;
+            solids.box.psi(x, a, g);
+            solids.obstacle.psi(x, b, g);
+            ASSERT_GE(a, 0) << "step " << s;
+            ASSERT_GE(b, 0) << "step " << s;
+        }
+    }
+    EXPECT_GT(solids.solidQueries, 0u);
+    const Bubbles& b = foam.bubbles();
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_EQ(b.touchedSolid[0], 0) << "a container wall is not a solid";
+    EXPECT_EQ(b.touchedSolid[1], 1);
+    Scalar psi; Vec3 g;
+    solids.obstacle.psi(b.x[1], psi, g);
+    EXPECT_LT(psi, 2 * b.r[1]) << "adhesion holds it at the obstacle";
+}
+
 TEST(Foam, HiddenBubbleDoesNotBlowUp)
 {
     Parameters p = quiet();

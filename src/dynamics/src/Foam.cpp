@@ -160,6 +160,7 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
         a.resize(m);
     };
     squeeze(s_.phi); squeeze(s_.psi); squeeze(s_.gradPhi); squeeze(s_.gradPsi); squeeze(s_.u);
+    squeeze(s_.wall); squeeze(s_.gradWall);
     squeeze(s_.submerged); squeeze(s_.surfaceWeight); squeeze(exposed_);
     if (wallNormals_.size() == keep.size())
     {
@@ -267,17 +268,20 @@ void Foam::sampleCentres(const LiquidField* liquid, const SolidField* solid, Ste
                        s_.hasVelocity ? s_.u.data() : nullptr);
     s_.psi.assign(n, inf);
     s_.gradPsi.assign(n, Vec3::Zero());
+    s_.wall.assign(n, inf);
+    s_.gradWall.assign(n, Vec3::Zero());
     if (s_.hasSolid && n)
     {
-        solid->sample(n, b_.x.data(), b_.hint.data(), s_.psi.data(), s_.gradPsi.data());
-        // A centre inside a solid (injected there, or moved by the caller):
-        // project it out along grad psi, a few rounds for corners.
+        const bool same = solid->containerIsSolid();
+        solid->sampleContainer(n, b_.x.data(), b_.hint.data(), s_.wall.data(), s_.gradWall.data());
+        // A centre outside the container (injected there, or moved by the
+        // caller): project it in along the gradient, a few rounds for corners.
         if (p_.walls)
             for (int round = 0; round < 8; ++round)
             {
                 std::vector<std::int32_t> bad;
                 for (std::size_t i = 0; i < n; ++i)
-                    if (!(s_.psi[i] >= 0)) bad.push_back(i);
+                    if (!(s_.wall[i] >= 0)) bad.push_back(i);
                 if (bad.empty()) break;
                 std::vector<Vec3> x(bad.size());
                 std::vector<Hint> hh(bad.size());
@@ -286,22 +290,30 @@ void Foam::sampleCentres(const LiquidField* liquid, const SolidField* solid, Ste
                 for (std::size_t k = 0; k < bad.size(); ++k)
                 {
                     const auto i = bad[k];
-                    const Vec3 g = s_.gradPsi[i].norm() > 0 ? s_.gradPsi[i].normalized() : Vec3::UnitZ().eval();
-                    b_.x[i] -= (s_.psi[i] - 1e-6 * b_.r[i]) * g;
+                    const Vec3 g = s_.gradWall[i].norm() > 0 ? s_.gradWall[i].normalized() : Vec3::UnitZ().eval();
+                    b_.x[i] -= (s_.wall[i] - 1e-6 * b_.r[i]) * g;
                     const Scalar vn = b_.v[i].dot(g);
                     if (vn < 0) b_.v[i] -= vn * g;
                     x[k] = b_.x[i];
                     hh[k] = b_.hint[i];
                 }
-                solid->sample(bad.size(), x.data(), hh.data(), ps.data(), gp.data());
+                solid->sampleContainer(bad.size(), x.data(), hh.data(), ps.data(), gp.data());
                 for (std::size_t k = 0; k < bad.size(); ++k)
                 {
-                    s_.psi[bad[k]] = ps[k];
-                    s_.gradPsi[bad[k]] = gp[k];
+                    s_.wall[bad[k]] = ps[k];
+                    s_.gradWall[bad[k]] = gp[k];
                     b_.hint[bad[k]] = hh[k];
                 }
                 topoValid_ = false;
             }
+        // The solids themselves (adhesion, attraction, touchedSolid).
+        if (same)
+        {
+            s_.psi = s_.wall;
+            s_.gradPsi = s_.gradWall;
+        }
+        else
+            solid->sample(n, b_.x.data(), b_.hint.data(), s_.psi.data(), s_.gradPsi.data());
         for (std::size_t i = 0; i < n; ++i)
             if (s_.psi[i] < b_.r[i]) b_.touchedSolid[i] = 1;
     }
@@ -319,7 +331,7 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
     wallNormals_.resize(n);
     std::vector<std::int32_t> act;
     for (std::size_t i = 0; i < n; ++i)
-        if (!((b_.x[i] - x0[i]).norm() < s_.psi[i])) act.push_back(i);
+        if (!((b_.x[i] - x0[i]).norm() < s_.wall[i])) act.push_back(i);
         else wallNormals_[i].clear();
     if (act.empty()) return;
     std::vector<Vec3> p(act.size()), target(act.size()), normal(act.size(), Vec3::Zero());
@@ -334,7 +346,7 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
     auto query = [&](const std::vector<std::int32_t>& L, const std::vector<Vec3>& pts) {
         q.resize(L.size()); hh.resize(L.size()); ps.resize(L.size()); gp.resize(L.size());
         for (std::size_t m = 0; m < L.size(); ++m) { q[m] = pts[L[m]]; hh[m] = b_.hint[act[L[m]]]; }
-        solid.sample(L.size(), q.data(), hh.data(), ps.data(), gp.data());
+        solid.sampleContainer(L.size(), q.data(), hh.data(), ps.data(), gp.data());
     };
     for (int round = 0; round < 64 && !live.empty(); ++round)
     {
@@ -489,12 +501,12 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         wallNormals_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
         {
-            if (!(s_.psi[i] <= 2e-3 * b_.r[i]))
+            if (!(s_.wall[i] <= 2e-3 * b_.r[i]))
             {
                 wallNormals_[i].clear();
                 continue;
             }
-            if (s_.gradPsi[i].squaredNorm() > 0) wallNormals_[i].add(s_.gradPsi[i].normalized());
+            if (s_.gradWall[i].squaredNorm() > 0) wallNormals_[i].add(s_.gradWall[i].normalized());
             for (int k = 0; k < wallNormals_[i].count; ++k)
             {
                 const Vec3& nn = wallNormals_[i].n[k];

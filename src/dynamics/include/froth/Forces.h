@@ -19,6 +19,10 @@ struct BubbleSamples
 {
     std::vector<Scalar> phi, psi;
     std::vector<Vec3> gradPhi, gradPsi, u;
+    /// Distance to the container (walls; SolidField::sampleContainer) and
+    /// its gradient: psi itself unless the container has non-solid parts.
+    std::vector<Scalar> wall;
+    std::vector<Vec3> gradWall;
     /// Submerged fraction of the ball (cap below phi = 0), in [0, 1]: fades
     /// buoyancy, drag and added mass continuously across the surface.
     std::vector<Scalar> submerged;

@@ -39,6 +39,19 @@ public:
     /// psi and grad psi at n points; hint as in LiquidField::sample.
     virtual void sample(std::size_t n, const Vec3* x, Hint* hint,
                         Scalar* psi, Vec3* gradPsi) const = 0;
+
+    /// Whether the walls that contain the bubbles are the solids alone. A
+    /// 2D slab's faces or a symmetry plane contain the bubbles (no centre
+    /// crosses them) without being solids that bubbles stick to.
+    virtual bool containerIsSolid() const { return true; }
+
+    /// Signed distance to the container (positive inside) and its gradient,
+    /// when containerIsSolid() is false.
+    virtual void sampleContainer(std::size_t n, const Vec3* x, Hint* hint,
+                                 Scalar* dist, Vec3* grad) const
+    {
+        sample(n, x, hint, dist, grad);
+    }
 };
 
 /// Which fields a configured foam needs, so that a caller computes and

@@ -224,18 +224,44 @@ void Foam::frothSampling::meshSolid::sample
     ::froth::Vec3* gradPsi
 ) const
 {
+    sampleWith(&meshSampler::samplePsi, n, x, psi, gradPsi);
+}
+
+
+void Foam::frothSampling::meshSolid::sampleContainer
+(
+    std::size_t n,
+    const ::froth::Vec3* x,
+    ::froth::Hint*,
+    ::froth::Scalar* dist,
+    ::froth::Vec3* grad
+) const
+{
+    sampleWith(&meshSampler::sampleContainer, n, x, dist, grad);
+}
+
+
+void Foam::frothSampling::meshSolid::sampleWith
+(
+    distanceFunction distance,
+    std::size_t n,
+    const ::froth::Vec3* x,
+    ::froth::Scalar* dist,
+    ::froth::Vec3* grad
+) const
+{
     pointField pts(static_cast<label>(n));
     for (label i = 0; i < label(n); ++i)
     {
         pts[i] = toPoint(x[i]);
     }
-    scalarField ps;
-    vectorField gps;
-    sampler_.sampleContainer(pts, maxDistance_, ps, gps);
+    scalarField d;
+    vectorField g;
+    (sampler_.*distance)(pts, maxDistance_, d, g);
     for (label i = 0; i < label(n); ++i)
     {
-        psi[i] = ps[i];
-        gradPsi[i] = toVec3(gps[i]);
+        dist[i] = d[i];
+        grad[i] = toVec3(g[i]);
     }
 }
 

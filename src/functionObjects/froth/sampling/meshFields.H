@@ -116,6 +116,21 @@ class meshSolid
     //- Beyond this distance psi is reported as this distance [m]
     scalar maxDistance_;
 
+    typedef void (meshSampler::*distanceFunction)
+    (
+        const UList<point>&, const scalar, scalarField&, vectorField&
+    ) const;
+
+    //- Sample one of the sampler's wall distances
+    void sampleWith
+    (
+        distanceFunction distance,
+        std::size_t n,
+        const ::froth::Vec3* x,
+        ::froth::Scalar* dist,
+        ::froth::Vec3* grad
+    ) const;
+
 public:
 
     meshSolid(const meshSampler& sampler, const scalar maxDistance)
@@ -124,6 +139,7 @@ public:
         maxDistance_(maxDistance)
     {}
 
+    //- psi: the distance to the solid patches
     virtual void sample
     (
         std::size_t n,
@@ -131,6 +147,23 @@ public:
         ::froth::Hint* hint,
         ::froth::Scalar* psi,
         ::froth::Vec3* gradPsi
+    ) const;
+
+    //- Whether the containing patches are the solid patches
+    virtual bool containerIsSolid() const
+    {
+        return sampler_.containerIsSolid();
+    }
+
+    //- The distance to the containing patches (solids, other walls, empty,
+    //- wedge, symmetry)
+    virtual void sampleContainer
+    (
+        std::size_t n,
+        const ::froth::Vec3* x,
+        ::froth::Hint* hint,
+        ::froth::Scalar* dist,
+        ::froth::Vec3* grad
     ) const;
 };
 

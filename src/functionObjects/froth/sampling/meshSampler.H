@@ -169,6 +169,12 @@ public:
             vectorField& gradDist
         ) const;
 
+        //- Whether the containing patches are exactly the solid patches
+        bool containerIsSolid() const
+        {
+            return containingPatches_ == solidPatches_;
+        }
+
         //- Number of triangles of the liquid surface (all processors)
         label nSurfaceTriangles() const
         {
