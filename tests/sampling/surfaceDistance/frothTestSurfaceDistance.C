@@ -3,8 +3,8 @@ Application
     frothTestSurfaceDistance
 
 Description
-    The bucket-grid nearest search of froth's surfaceDistance against brute
-    force: wavy sheets of triangles with loose triangles scattered around,
+    The nearest searches of froth's surfaceDistance (bucket grid and
+    octree) against brute force: wavy sheets of triangles with loose triangles scattered around,
     random samples inside and far outside the grid, random search radii.
     Distances must agree to round-off and the found/not-found verdicts
     exactly. Exits non-zero on any mismatch.
@@ -69,7 +69,13 @@ int main(int argc, char* argv[])
         const pointField points(P);
         const List<triFace> triangles(T);
 
-        frothSampling::surfaceDistance surface;
+        const bool grid = trial % 2 == 0;
+        frothSampling::surfaceDistance surface
+        (
+            grid
+          ? frothSampling::surfaceDistance::searchType::grid
+          : frothSampling::surfaceDistance::searchType::octree
+        );
         surface.reset(points, triangles, vectorField(N));
 
         pointField samples(1000);
@@ -103,7 +109,8 @@ int main(int argc, char* argv[])
             {
                 if (++mismatches < 10)
                 {
-                    Info<< "mismatch: sample " << samples[i]
+                    Info<< "mismatch (" << (grid ? "grid" : "octree")
+                        << "): sample " << samples[i]
                         << " brute force " << best << " grid "
                         << (found[i] ? mag(distance[i]) : -1) << nl;
                 }

@@ -64,6 +64,9 @@ Foam::frothSampling::meshSampler::meshSampler
     solidPatches_(solidPatches),
     containingPatches_(solidPatches),
     search_(),
+    liquidSurface_(surfaceDistance::searchType::grid),
+    solids_(surfaceDistance::searchType::octree),
+    container_(surfaceDistance::searchType::octree),
     alphaPtr_(nullptr),
     band_(0)
 {

@@ -220,8 +220,9 @@ Foam::label Foam::frothSampling::surfaceDistance::nearest
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::frothSampling::surfaceDistance::surfaceDistance()
+Foam::frothSampling::surfaceDistance::surfaceDistance(const searchType type)
 :
+    type_(type),
     origin_(Zero),
     bucket_(1),
     nBuckets_(Zero)
@@ -283,7 +284,23 @@ void Foam::frothSampling::surfaceDistance::reset
             ++trii;
         }
     }
-    buildGrid();
+    search_.clear();
+    surface_.clear();
+    if (type_ == searchType::grid)
+    {
+        buildGrid();
+    }
+    else if (nTriangles)
+    {
+        List<labelledTri> tris(nTriangles);
+        forAll(triangles_, i)
+        {
+            const triFace& t = triangles_[i];
+            tris[i] = labelledTri(t[0], t[1], t[2], 0);
+        }
+        surface_.reset(new triSurface(tris, points_));
+        search_.reset(new triSurfaceSearch(surface_()));
+    }
 }
 
 
@@ -299,10 +316,29 @@ void Foam::frothSampling::surfaceDistance::sample
     found.setSize(samples.size());
     found = false;
     const scalar maxDistSqr = sqr(maxDistance);
+    List<pointIndexHit> hits;
+    if (search_.valid() && samples.size())
+    {
+        search_->findNearest
+        (
+            pointField(samples),
+            scalarField(samples.size(), maxDistSqr),
+            hits
+        );
+    }
     forAll(samples, i)
     {
         point hit;
-        const label trii = nearest(samples[i], maxDistSqr, hit);
+        label trii = -1;
+        if (type_ == searchType::grid)
+        {
+            trii = nearest(samples[i], maxDistSqr, hit);
+        }
+        else if (hits.size() && hits[i].hit())
+        {
+            trii = hits[i].index();
+            hit = hits[i].hitPoint();
+        }
         if (trii < 0)
         {
             continue;

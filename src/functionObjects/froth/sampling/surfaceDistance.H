@@ -12,11 +12,15 @@ Description
     Used for phi (the alpha = 0.5 surface, positive in the gas) and psi (the
     wall patches, positive in the fluid).
 
-    Nearest triangles come from a uniform grid of buckets, searched in shells
-    of buckets around the sample until no nearer triangle can remain. The
-    liquid surface is rebuilt every fluid step: filling a grid is linear in
-    the triangles, where an octree (triSurfaceSearch) cost more to build
-    than all the queries of the step together.
+    Nearest triangles come from one of two searches:
+    - grid: a uniform grid of buckets, searched in shells of buckets around
+      the sample until no nearer triangle can remain. For the liquid
+      surface, rebuilt every fluid step: filling a grid is linear in the
+      triangles, where an octree cost more to build than all the queries of
+      the step together.
+    - octree: OpenFOAM's triSurfaceSearch, for the walls: built once (each
+      step only if the mesh moves), and it skips the empty inside of a
+      container where a grid visits bucket after bucket.
 
 SourceFiles
     surfaceDistance.C
@@ -30,6 +34,8 @@ SourceFiles
 #include "triFaceList.H"
 #include "boundBox.H"
 #include "labelVector.H"
+#include "triSurfaceSearch.H"
+#include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,7 +50,17 @@ namespace frothSampling
 
 class surfaceDistance
 {
+public:
+
+    //- How nearest triangles are found
+    enum class searchType { grid, octree };
+
+
+private:
+
     // Private Data
+
+        searchType type_;
 
         pointField points_;
 
@@ -62,6 +78,10 @@ class surfaceDistance
         //- bucketStart_[b+1])
         labelList bucketStart_;
         labelList bucketTriangles_;
+
+        //- The octree search (searchType::octree)
+        autoPtr<triSurface> surface_;
+        autoPtr<triSurfaceSearch> search_;
 
 
     // Private Member Functions
@@ -89,8 +109,8 @@ public:
 
     // Constructors
 
-        //- Construct empty
-        surfaceDistance();
+        //- Construct empty, with the given search
+        explicit surfaceDistance(const searchType type = searchType::grid);
 
 
     // Member Functions
