@@ -229,6 +229,65 @@ TEST(Foam, BurstLawsAgreeAtTheReferenceStep)
     }
 }
 
+TEST(Foam, WallBurstFactorScalesTheHazardAndStaysStepIndependent)
+{
+    Parameters p;
+    p.burstRate = 0.5;
+    p.burstReferenceStep = 0.01;
+    EXPECT_EQ(burstFactor(p, 1e-3, 0.5e-3), 1.0);   // default: no wall effect
+    p.wallBurstFactor = 0.25;
+    EXPECT_EQ(burstFactor(p, 1e-3, 0.5e-3), 0.25);  // touching
+    EXPECT_EQ(burstFactor(p, 1e-3, 1.5e-3), 1.0);   // clear of it
+    p.wallBurstDistance = 1e-3;
+    EXPECT_EQ(burstFactor(p, 1e-3, 1.5e-3), 0.25);  // within the distance
+    EXPECT_EQ(burstFactor(p, 1e-3, INFINITY), 1.0); // no solid
+    EXPECT_EQ(burstFactor(p, 1e-3, NAN), 1.0);
+    // Survival at the wall is S^factor, at every h (hazard law).
+    for (Scalar h : {0.001, 0.004, 0.01, 0.03})
+    {
+        double S = 1;
+        const int n = int(std::lround(3.0 / h));
+        for (int k = 0; k < n; ++k) S *= 1 - burstProbability(p, 1e-3, k * h, h, 0.25);
+        EXPECT_NEAR(S, std::pow(hazardSurvival(p, 1e-3, 3.0), 0.25), 1e-9) << h;
+        EXPECT_NEAR(S, hazardSurvival(p, 1e-3, 3.0, 0.25), 1e-9) << h;
+    }
+    EXPECT_EQ(burstProbability(p, 1e-3, 1.0, 0.01, 0), 0.0); // factor 0: never at walls
+    Parameters bad = p;
+    bad.wallBurstFactor = -1;
+    try { bad.validate(); FAIL(); }
+    catch (const InvalidInput& e) { EXPECT_NE(std::string(e.what()).find("wallBurstFactor"), std::string::npos); }
+    bad = p;
+    bad.wallBurstDistance = INFINITY;
+    EXPECT_THROW(bad.validate(), InvalidInput);
+}
+
+TEST(Foam, FewerBurstsAtTheWalls)
+{
+    // Floating bubbles far apart, a row against the wall x = 0 and a row in
+    // the open: with wallBurstFactor 0.2 the wall row survives as S^0.2.
+    // Counted with the keyed draws, so the numbers are exact for the seed.
+    Parameters p = Parameters::fromPhysics();
+    p.burstRate = 40;
+    p.coalesce = false;
+    p.wallBurstFactor = 0.2;
+    const Scalar r = 1e-3;
+    Foam foam(p);
+    const int n = 150;
+    for (int k = 0; k < n; ++k) foam.inject(Vec3(0.5 * r, 5 * r * k, 0), Vec3::Zero(), r);      // at the wall
+    for (int k = 0; k < n; ++k) foam.inject(Vec3(0.05, 5 * r * k, 0), Vec3::Zero(), r);         // in the open
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    const BoxContainer box(Vec3(0, -0.01, -0.1), Vec3(0.1, 1, 0.1), true);
+    const Scalar T = 1.0;
+    foam.advance(&liquid, &box, T);
+    int wall = 0, open = 0;
+    for (std::size_t i = 0; i < foam.bubbles().size(); ++i) (foam.bubbles().x[i].x() < 0.025 ? wall : open)++;
+    const double S = hazardSurvival(p, r, T);
+    EXPECT_NEAR(double(open) / n, S, 0.12);
+    EXPECT_NEAR(double(wall) / n, std::pow(S, 0.2), 0.12);
+    EXPECT_GT(wall, open + n / 4);
+    EXPECT_TRUE(foam.balanced());
+}
+
 TEST(Foam, RestartReproducesTheRun)
 {
     Parameters p = Parameters::fromPhysics();

@@ -87,6 +87,111 @@ TEST(Forces, StrongInteractionFormulaAndJacobian)
     EXPECT_LT((sc.out.dfdxEdge[0] + sc.out.dfdx[0]).norm(), 1e-12 * J.norm());
 }
 
+TEST(Forces, WetnessVariesWithHeightAboveTheSurface)
+{
+    Parameters p;
+    p.wetness = 0.6;
+    p.dryWetness = 0.1;
+    EXPECT_EQ(p.wetnessAt(0.05), 0.6);          // drainageHeight 0: constant
+    EXPECT_FALSE(p.drainage());
+    p.drainageHeight = 0.02;
+    EXPECT_TRUE(p.drainage());
+    EXPECT_EQ(p.wetnessAt(-0.01), 0.6);         // in the liquid: wet
+    EXPECT_EQ(p.wetnessAt(0.0), 0.6);           // at the surface
+    EXPECT_NEAR(p.wetnessAt(0.01), 0.35, 1e-15); // half way: linear
+    EXPECT_EQ(p.wetnessAt(0.02), 0.1);          // drained
+    EXPECT_EQ(p.wetnessAt(1.0), 0.1);
+    EXPECT_EQ(p.wetnessAt(INFINITY), 0.1);      // no liquid at all
+    EXPECT_EQ(p.wetnessAt(NAN), 0.6);           // never NaN
+    EXPECT_NO_THROW(p.validate());
+    Parameters bad = p;
+    bad.dryWetness = 1.5;
+    try { bad.validate(); FAIL(); }
+    catch (const InvalidInput& e) { EXPECT_NE(std::string(e.what()).find("dryWetness"), std::string::npos); }
+    bad = p;
+    bad.drainageHeight = -1;
+    EXPECT_THROW(bad.validate(), InvalidInput);
+    bad.drainageHeight = NAN;
+    EXPECT_THROW(bad.validate(), InvalidInput);
+}
+
+TEST(Forces, DrainageRestLengthIsThePairMeanAndTheJacobianIsConsistent)
+{
+    // Two bubbles above the surface at different heights: l_ij uses the mean
+    // of their wetnesses; the assembled Jacobian is the exact derivative of
+    // the force with the wetness of the step held (phi sampled at the start),
+    // and the neglected part (the wetness following phi) is the predicted
+    // O(r / H) rank-one term.
+    Scene sc;
+    sc.p.stiffness = 4;
+    sc.p.wetness = 0.6;
+    sc.p.dryWetness = 0.1;
+    sc.p.drainageHeight = 0.01;
+    const Scalar ri = 1e-3, rj = 0.8e-3;
+    sc.add(Vec3(0, 0, 2e-3), ri);
+    sc.add(Vec3(1.5e-3, 0.3e-3, 4.5e-3), rj);
+    sc.t.contacts = {{0, 1}};
+    sc.fields(0);
+    sc.run();
+    const Scalar li = sc.p.wetnessAt(2e-3), lj = sc.p.wetnessAt(4.5e-3);
+    EXPECT_NEAR(li, 0.5, 1e-15);
+    EXPECT_NEAR(lj, 0.375, 1e-15);
+    const Vec3 d = sc.b.x[0] - sc.b.x[1];
+    const Scalar l = restLength(ri, rj, 0.5 * (li + lj));
+    const Vec3 f0 = -4 * (d.norm() - l) * d.normalized();
+    EXPECT_LT((sc.out.f[0] - f0).norm(), 1e-12 * f0.norm());
+    EXPECT_LT((sc.out.f[1] + f0).norm(), 1e-12 * f0.norm());
+    ASSERT_GT(d.norm(), l); // stretched: the full spring Jacobian applies
+    Mat3 Jheld, Jfull;
+    for (int a = 0; a < 3; ++a)
+    {
+        const Scalar e = 1e-9;
+        Scene p = sc, m = sc;
+        p.b.x[0][a] += e; m.b.x[0][a] -= e;
+        p.run(); m.run();             // samples held
+        Jheld.col(a) = (p.out.f[0] - m.out.f[0]) / (2 * e);
+        p.fields(0); m.fields(0);     // phi follows the bubble
+        p.run(); m.run();
+        Jfull.col(a) = (p.out.f[0] - m.out.f[0]) / (2 * e);
+    }
+    EXPECT_LT((Jheld - sc.out.dfdx[0]).norm(), 1e-5 * Jheld.norm());
+    EXPECT_LT((sc.out.dfdxEdge[0] + sc.out.dfdx[0]).norm(), 1e-12 * Jheld.norm());
+    // Neglected: k n (dl/dlambda_i) (dlambda_i/dphi) grad(phi)^T, with
+    // dl/dlambda_i = 3 ri rj / (4 l) (mean of two) and grad(phi) = z.
+    const Scalar dldphi = 3 * ri * rj / (4 * l) * (0.1 - 0.6) / 0.01;
+    const Mat3 neglected = 4 * d.normalized() * dldphi * Vec3::UnitZ().transpose();
+    EXPECT_LT((Jfull - Jheld - neglected).norm(), 1e-4 * neglected.norm());
+    EXPECT_LT(neglected.norm(), 0.1 * Jheld.norm()); // small next to the spring term
+    // Symmetric blocks: the solve's matrix stays SPD.
+    EXPECT_LT((sc.out.dfdx[0] - sc.out.dfdx[0].transpose()).norm(), 1e-12 * Jheld.norm());
+}
+
+TEST(Forces, ConstantWetnessIsUnchangedByTheDrainageKeywords)
+{
+    // drainageHeight = 0 (the default), or a dry wetness equal to the wet
+    // one: bit-identical forces whatever phi is.
+    Scene a;
+    a.p.stiffness = 4;
+    a.p.wetness = 0.4;
+    a.add(Vec3(0, 0, 3e-3), 1e-3);
+    a.add(Vec3(1.2e-3, 0.9e-3, 5e-3), 0.7e-3);
+    a.t.contacts = {{0, 1}};
+    a.fields(0);
+    a.run();
+    Scene b = a;
+    b.p.dryWetness = 0.1; // without drainageHeight: ignored
+    b.run();
+    Scene c = a;
+    c.p.drainageHeight = 0.01; c.p.dryWetness = 0.4;
+    c.run();
+    for (int k = 0; k < 2; ++k)
+    {
+        EXPECT_EQ(a.out.f[k], b.out.f[k]);
+        EXPECT_EQ(a.out.f[k], c.out.f[k]);
+        EXPECT_EQ(a.out.dfdx[k], b.out.dfdx[k]);
+    }
+}
+
 TEST(Forces, CompressedSpringJacobianIsNegativeSemidefinite)
 {
     Scene sc;

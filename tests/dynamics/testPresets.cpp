@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "froth/AnalyticFields.h"
+#include "froth/Bursting.h"
 #include "froth/Foam.h"
 
 using namespace froth;
@@ -61,6 +62,43 @@ TEST(Presets, SoapBubblesStickToWalls)
     free.inject(Vec3(0.5 * r, 0, 0), Vec3(0.02, 0, 0), r);
     free.advance(&liquid, &box, 2.0);
     EXPECT_GT(free.bubbles().x[0].x(), foam.bubbles().x[0].x());
+}
+
+TEST(Presets, CokeBubblesStayOnTheGlassBottom)
+{
+    // Nucleated on the bottom of the glass (one radius off it): the solid
+    // adhesion holds the bubble against its buoyancy; without it (the
+    // plastic-beads comparison) it rises away.
+    Parameters p = Parameters::preset("coke");
+    p.burstRate = 0;
+    const Scalar r = 0.4e-3;
+    const BoxContainer glass(Vec3(-0.02, -0.02, 0), Vec3(0.02, 0.02, 0.1), true);
+    const FlatLiquid liquid = FlatLiquid::still(0.08);
+    Foam stuck(p);
+    stuck.inject(Vec3(0, 0, 0.99 * r), Vec3::Zero(), r);
+    stuck.advance(&liquid, &glass, 1.0);
+    EXPECT_TRUE(stuck.bubbles().touchedSolid[0]);
+    EXPECT_LT(stuck.bubbles().x[0].z(), 1.1 * r);
+    Parameters q = p;
+    q.solidAdhesion = 0;
+    Foam bead(q);
+    bead.inject(Vec3(0, 0, 0.99 * r), Vec3::Zero(), r);
+    bead.advance(&liquid, &glass, 1.0);
+    EXPECT_GT(bead.bubbles().x[0].z(), 0.02);
+}
+
+TEST(Presets, SoapFoamIsDrierAtTheTopAndLastsAtTheWalls)
+{
+    const Parameters p = Parameters::preset("soap");
+    EXPECT_GT(p.wetnessAt(0), 0.4);
+    EXPECT_LT(p.wetnessAt(0.05), 0.1);   // ten layers of 5 mm up
+    const Scalar r = 3e-3;
+    // Contact rest length of two equal bubbles: spheres that nearly touch
+    // at the surface, a flat film high in the foam.
+    EXPECT_GT(restLength(r, r, p.wetnessAt(0)) / (2 * r), 0.75);
+    EXPECT_LT(restLength(r, r, p.wetnessAt(0.05)) / (2 * r), 0.56);
+    EXPECT_LT(p.wallBurstFactor, 0.5);
+    EXPECT_LT(hazardSurvival(p, r, 10.0), hazardSurvival(p, r, 10.0, p.wallBurstFactor));
 }
 
 TEST(Presets, SoapFoamPilesUp)

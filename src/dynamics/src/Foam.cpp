@@ -58,7 +58,8 @@ FieldNeeds Foam::needs() const
     n.liquid = true; // phi decides the class and the submerged fraction
     n.liquidVelocity = p_.dragCoefficient > 0;
     n.sphereSamples = p_.weakAttraction > 0 || p_.liquidAdhesion > 0 || p_.solidAttraction > 0 || p_.burstRate > 0;
-    n.solid = p_.walls || p_.solidAdhesion > 0 || p_.solidAttraction > 0;
+    n.solid = p_.walls || p_.solidAdhesion > 0 || p_.solidAttraction > 0
+           || (p_.burstRate > 0 && p_.wallBurstFactor != 1);
     return n;
 }
 
@@ -608,10 +609,13 @@ void Foam::topologyChanges(Scalar h, StepStats&)
     const std::size_t n = b_.size();
     // Draws keyed by (seed, id, step): independent of order and restarts.
     std::vector<std::int32_t> chosen;
+    const bool wallFactor = p_.wallBurstFactor != 1 && s_.hasSolid && s_.psi.size() == n;
     for (std::size_t i = 0; i < n; ++i)
     {
         if (b_.cls[i] == BubbleClass::liquid) continue;
-        const Scalar P = burstProbability(p_, b_.r[i], b_.age[i] - h, h);
+        // psi of the step's start (the walls kept the centre on the fluid side).
+        const Scalar f = wallFactor ? burstFactor(p_, b_.r[i], s_.psi[i]) : 1;
+        const Scalar P = burstProbability(p_, b_.r[i], b_.age[i] - h, h, f);
         if (uniform01(p_.seed, b_.id[i], step_) < P) chosen.push_back(i);
     }
     if (chosen.empty()) return;

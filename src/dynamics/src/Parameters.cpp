@@ -31,6 +31,14 @@ void nonNegative(const char* name, Scalar v)
 
 Scalar Parameters::dragFactor() const { return 0.5 * pi * dragCoefficient * rhoLiquid; }
 
+Scalar Parameters::wetnessAt(Scalar phi) const
+{
+    if (!drainage()) return wetness;
+    if (!(phi > 0)) return wetness;                 // in the liquid (NaN: wet, the default side)
+    if (!(phi < drainageHeight)) return dryWetness; // also phi = +inf
+    return wetness + (dryWetness - wetness) * (phi / drainageHeight);
+}
+
 Parameters Parameters::fromPhysics(const PhysicalProperties& q)
 {
     positive("sigma", q.sigma);
@@ -83,8 +91,12 @@ Parameters Parameters::preset(const std::string& name)
         // surface and pop within seconds.
         q.sigma = 0.07; q.rhoLiquid = 1040; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
         p = fromPhysics(q);
-        p.wetness = 0.4;
+        p.wetness = 0.4;        // one lambda for all: coke bubbles do not pile up (paper)
         p.weakAttraction *= 10; // visible clustering at animation time scales
+        // Bubbles nucleate on the glass and stay where the wall holds them
+        // against buoyancy (the bottom): the same meniscus scale as the
+        // liquid adhesion, 2 pi sigma.
+        p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
         p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
     }
     else if (name == "beer")
@@ -100,10 +112,19 @@ Parameters Parameters::preset(const std::string& name)
         // Dish-soap foam: large, dry bubbles that pile up and stick to walls.
         q.sigma = 0.03; q.rhoLiquid = 1000; q.bubbleRadius = 3e-3; q.liquidFraction = 0.01;
         p = fromPhysics(q);
-        p.wetness = 0.1;
+        // Wet at the liquid surface, drained higher up (doc/parameters.md):
+        // lambda 0.5 -> 0.05 over five bubble diameters.
+        p.wetness = 0.5;
+        p.dryWetness = 0.05;
+        p.drainageHeight = 10 * q.bubbleRadius;
         p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
         p.solidAttraction = p.weakAttraction * q.bubbleRadius;
         p.burstRate = 0.01;     // median lifetime ~20 s
+        // The wetting film on the wall feeds the films that touch it: a
+        // third of the rate within one radius of the wall (paper: "reduced
+        // tau, especially close to solid walls").
+        p.wallBurstFactor = 1.0 / 3.0;
+        p.wallBurstDistance = q.bubbleRadius;
     }
     else if (name == "pouringWater")
     {
@@ -134,6 +155,13 @@ void Parameters::validate() const
         s << "parameter wetness = " << wetness << ": must lie in [0, 1]";
         throw InvalidInput(s.str());
     }
+    if (!(dryWetness >= 0 && dryWetness <= 1))
+    {
+        std::ostringstream s;
+        s << "parameter dryWetness = " << dryWetness << ": must lie in [0, 1]";
+        throw InvalidInput(s.str());
+    }
+    nonNegative("drainageHeight", drainageHeight);
     nonNegative("stiffness", stiffness);
     nonNegative("weakAttraction", weakAttraction);
     nonNegative("dragCoefficient", dragCoefficient);
@@ -158,6 +186,8 @@ void Parameters::validate() const
     positive("solidVolumeFactor", solidVolumeFactor);
     nonNegative("burstRate", burstRate);
     positive("burstReferenceStep", burstReferenceStep);
+    nonNegative("wallBurstFactor", wallBurstFactor);
+    nonNegative("wallBurstDistance", wallBurstDistance);
     if (sphereSamples < 4 || sphereSamples > 4096) throw InvalidInput("parameter sphereSamples: must lie in [4, 4096]");
 }
 

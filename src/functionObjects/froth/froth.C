@@ -315,7 +315,12 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     if (dict.found("bursting"))
     {
         const dictionary& bd = dict.subDict("bursting");
-        checkKeywords(bd, {"law", "rate", "referenceStep", "coalesce"}, " bursting");
+        checkKeywords
+        (
+            bd,
+            {"law", "rate", "referenceStep", "coalesce", "wallFactor", "wallDistance"},
+            " bursting"
+        );
         const Enum<::froth::BurstLaw> laws
         ({
             {::froth::BurstLaw::hazard, "hazard"},
@@ -326,6 +331,10 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         params_.burstReferenceStep =
             bd.getOrDefault<scalar>("referenceStep", params_.burstReferenceStep);
         params_.coalesce = bd.getOrDefault<bool>("coalesce", params_.coalesce);
+        params_.wallBurstFactor =
+            bd.getOrDefault<scalar>("wallFactor", params_.wallBurstFactor);
+        params_.wallBurstDistance =
+            bd.getOrDefault<scalar>("wallDistance", params_.wallBurstDistance);
     }
     if (dict.found("classification"))
     {
@@ -346,6 +355,8 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             {"rhoLiquid", "physicalProperties.rhoLiquid"},
             {"rhoGas", "physicalProperties.rhoGas"},
             {"wetness", "forces.strongInteraction.wetness"},
+            {"dryWetness", "forces.strongInteraction.dryWetness"},
+            {"drainageHeight", "forces.strongInteraction.drainageHeight"},
             {"stiffness", "forces.strongInteraction.stiffness"},
             {"weakAttraction", "forces.weakInteraction.alpha"},
             {"dragCoefficient", "forces.drag.Cd"},
@@ -367,6 +378,8 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             {"solidVolumeFactor", "volumeCorrection.solidFactor"},
             {"burstReferenceStep", "bursting.referenceStep"},
             {"burstRate", "bursting.rate"},
+            {"wallBurstFactor", "bursting.wallFactor"},
+            {"wallBurstDistance", "bursting.wallDistance"},
             {"sphereSamples", "classification.samples"}
         };
         const std::string what(e.what());
@@ -1055,7 +1068,15 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
         << "    liquid phase fraction " << alphaName_ << ", velocity " << UName_
         << ", cloud " << cloudName_ << nl
         << "    models:";
-    if (params_.stiffness > 0) Log << " strongInteraction(k " << params_.stiffness << ", wetness " << params_.wetness << ")";
+    if (params_.stiffness > 0)
+    {
+        Log << " strongInteraction(k " << params_.stiffness << ", wetness " << params_.wetness;
+        if (params_.drainage())
+        {
+            Log << " to " << params_.dryWetness << " over " << params_.drainageHeight << " m";
+        }
+        Log << ")";
+    }
     if (params_.weakAttraction > 0) Log << " weakInteraction(alpha " << params_.weakAttraction << ")";
     if (params_.dragCoefficient > 0) Log << " drag(Cd " << params_.dragCoefficient << ")";
     if (params_.buoyancy) Log << " buoyancy";
@@ -1065,7 +1086,12 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
     if (params_.solidAttraction > 0) Log << " solidAttraction(" << params_.solidAttraction << ")";
     if (params_.viscousDamping > 0 || params_.laplacianDamping > 0) Log << " damping";
     if (params_.walls) Log << " walls";
-    if (params_.burstRate > 0) Log << " bursting(rate " << params_.burstRate << (params_.coalesce ? ", coalescing" : "") << ")";
+    if (params_.burstRate > 0)
+    {
+        Log << " bursting(rate " << params_.burstRate << (params_.coalesce ? ", coalescing" : "");
+        if (params_.wallBurstFactor != 1) Log << ", x" << params_.wallBurstFactor << " at walls";
+        Log << ")";
+    }
     Log << nl << "    sampled: phi" << (needs.liquidVelocity ? ", U" : "")
         << (needs.sphereSamples ? ", sphere samples" : "")
         << (needs.solid ? ", psi" : "") << nl

@@ -86,7 +86,7 @@ Usage
         solver            | preconditioner, tolerance, maxIterations, warmStart | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
         volumeCorrection  | gamma, passes, solidFactor              | no       | preset
-        bursting          | law (hazard, paper), rate, referenceStep, coalesce | no | preset
+        bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance | no | preset
         classification    | samples: sphere samples per bubble      | no       | preset (32)
         seed              | Seed of all random numbers              | no       | 1
         injectors         | Injectors (bubbleInjector.H)            | no       | none
@@ -120,6 +120,8 @@ Usage
         bursting.rate                     | tau [1/(m s)]; 0: no bursting | preset
         bursting.referenceStep            | h at which hazard == paper [s] | preset
         bursting.coalesce                 | inner bubbles merge          | preset
+        bursting.wallFactor               | rate factor near a solid (psi < r + wallDistance) | preset (1)
+        bursting.wallDistance             | reach of wallFactor beyond touching [m] | preset (0)
         classification.samples            | sphere samples per bubble    | preset
         killZones.<name>.box              | (min max) of a kill zone [m] | required
     \endtable

@@ -6,6 +6,10 @@
 // whose integral over a step gives
 //     P = 1 - exp(-tau r (e h + h^2 / 2 + h h_ref / 2) / h_ref),
 // the same survival as the paper's law at h = h_ref, for every h.
+//
+// Near a solid the rate is multiplied by wallBurstFactor (both laws): a
+// constant factor on the hazard keeps the survival independent of h
+// (S_wall = S^factor).
 #pragma once
 
 #include "froth/Parameters.h"
@@ -13,10 +17,14 @@
 namespace froth {
 
 /// Probability that a bubble of radius r and age e (at the start of the
-/// step) is removed during a step of length h.
-Scalar burstProbability(const Parameters& p, Scalar r, Scalar age, Scalar h);
+/// step) is removed during a step of length h; factor multiplies the rate.
+Scalar burstProbability(const Parameters& p, Scalar r, Scalar age, Scalar h, Scalar factor = 1);
 
-/// Survival S(t) of the hazard law (for tests): exp(-tau r (t^2 + t h_ref) / (2 h_ref)).
-Scalar hazardSurvival(const Parameters& p, Scalar r, Scalar t);
+/// Rate factor of a bubble of radius r whose centre is at distance psi from
+/// the solid: wallBurstFactor if psi < r + wallBurstDistance, else 1.
+Scalar burstFactor(const Parameters& p, Scalar r, Scalar psi);
+
+/// Survival S(t) of the hazard law (for tests): exp(-factor tau r (t^2 + t h_ref) / (2 h_ref)).
+Scalar hazardSurvival(const Parameters& p, Scalar r, Scalar t, Scalar factor = 1);
 
 } // namespace froth

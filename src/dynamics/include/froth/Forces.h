@@ -57,6 +57,10 @@ inline Scalar restLength(Scalar ri, Scalar rj, Scalar wetness)
     return std::sqrt(ri * ri + rj * rj + (3.0 * wetness - 1.0) * ri * rj);
 }
 
+/// Wetness of a contact from its bubbles' (drainage): the mean, so that
+/// l_ij is symmetric and lies between the rest lengths of either wetness.
+inline Scalar pairWetness(Scalar lambdaI, Scalar lambdaJ) { return 0.5 * (lambdaI + lambdaJ); }
+
 /// Submerged volume fraction of a ball of radius r whose centre is at signed
 /// distance phi from a plane surface (negative: below).
 Scalar submergedFraction(Scalar phi, Scalar r);

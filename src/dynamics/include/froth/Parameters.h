@@ -34,7 +34,13 @@ struct Parameters
     Vec3 g = Vec3(0, 0, -9.81);
 
     // §4 forces; a force with a zero coefficient is not evaluated.
-    Scalar wetness = 0.4;           ///< lambda, [0, 1]
+    Scalar wetness = 0.4;           ///< lambda, [0, 1]; at the liquid surface if drainageHeight > 0
+    /// Wetness varying with height (drainage): a bubble's lambda goes
+    /// linearly in phi from `wetness` at the liquid surface (phi <= 0) to
+    /// `dryWetness` at phi >= drainageHeight; a contact uses the mean of its
+    /// two bubbles'.  drainageHeight = 0: lambda = wetness everywhere.
+    Scalar dryWetness = 0.0;        ///< lambda high in the foam, [0, 1]
+    Scalar drainageHeight = 0;      ///< [m]; 0: constant wetness
     Scalar stiffness = 0.45;        ///< k [N/m]
     Scalar weakAttraction = 0;      ///< alpha [N]
     Scalar dragCoefficient = 0.5;   ///< C_D [-]; c_drag = pi/2 C_D rho_l
@@ -77,6 +83,10 @@ struct Parameters
     BurstLaw burstLaw = BurstLaw::hazard;
     Scalar burstRate = 0;           ///< tau [1/(m s)]; 0: no bursting
     Scalar burstReferenceStep = 0.01; ///< h at which hazard == paper [s]
+    /// Bubbles near a solid (psi < r + wallBurstDistance) burst at
+    /// wallBurstFactor times the rate (a wetted wall feeds their films).
+    Scalar wallBurstFactor = 1;     ///< [-], >= 0; 1: no wall effect
+    Scalar wallBurstDistance = 0;   ///< [m] beyond touching
     bool coalesce = true;
     std::uint64_t seed = 1;
 
@@ -92,6 +102,11 @@ struct Parameters
     void validate() const;
 
     Scalar dragFactor() const; ///< c_drag = pi/2 C_D rho_l [kg/m^3]
+    /// Wetness of a bubble whose centre is at signed distance phi from the
+    /// liquid surface (phi = +inf without a liquid: dry).
+    Scalar wetnessAt(Scalar phi) const;
+    /// Does the wetness vary with height?
+    bool drainage() const { return drainageHeight > 0 && dryWetness != wetness; }
 };
 
 } // namespace froth

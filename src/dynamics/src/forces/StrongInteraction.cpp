@@ -1,6 +1,13 @@
 // Strong interaction (method.md §4.1): a spring of rest length l_ij on every
 // contact, implicit in x.  Jacobian after Choi & Ko 2002: the geometric term
 // is dropped while the spring is compressed so that the system stays SPD.
+//
+// With drainage (wetness varying with height) the rest length uses the mean
+// wetness of the pair, evaluated from phi sampled at the start of the step
+// and held over it: the Jacobian below is then exact for the force being
+// integrated.  The neglected coupling dl/dx = dl/dlambda dlambda/dphi grad(phi)
+// is O(r / drainageHeight) of the spring term and would make the matrix
+// unsymmetric (n grad(phi)^T).
 #include "froth/Forces.h"
 
 namespace froth {
@@ -23,12 +30,19 @@ void addStrongInteraction(const ForceInput& in, ForceAccumulator& out)
     const Bubbles& b = in.b;
     const Scalar k = in.p.stiffness;
     const Mat3 I = Mat3::Identity();
+    const bool drainage = in.p.drainage() && in.s.phi.size() == b.size();
+    std::vector<Scalar> lambda;
+    if (drainage)
+    {
+        lambda.resize(b.size());
+        for (std::size_t i = 0; i < b.size(); ++i) lambda[i] = in.p.wetnessAt(in.s.phi[i]);
+    }
     for (std::size_t e = 0; e < in.topo.contacts.size(); ++e)
     {
         const auto [i, j] = in.topo.contacts[e];
         const Vec3 d = b.x[i] - b.x[j];
         Scalar len = d.norm();
-        const Scalar l = restLength(b.r[i], b.r[j], in.p.wetness);
+        const Scalar l = restLength(b.r[i], b.r[j], drainage ? pairWetness(lambda[i], lambda[j]) : in.p.wetness);
         Vec3 n;
         if (len > 1e-12 * l) n = d / len;
         else { n = fallbackDirection(b.id[i], b.id[j]); len = 0; }

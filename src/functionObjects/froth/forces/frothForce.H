@@ -13,6 +13,7 @@ Description
     forces
     {
         strongInteraction { stiffness 0.45; wetness 0.4; }
+        // or drier up the foam: { wetness 0.5; dryWetness 0.05; drainageHeight 0.03; }
         weakInteraction   { alpha 1e-6; }
         drag              { Cd 0.5; }
         buoyancy          {}
@@ -27,7 +28,9 @@ Description
     \table
         Model             | Keyword   | Meaning [unit]
         strongInteraction | stiffness | spring stiffness k [N/m]
-        strongInteraction | wetness   | wetness lambda in [0, 1]
+        strongInteraction | wetness   | wetness lambda in [0, 1] (at the liquid surface with drainage)
+        strongInteraction | dryWetness | lambda at drainageHeight above the surface and higher
+        strongInteraction | drainageHeight | height over which lambda goes from wetness to dryWetness [m]; 0: constant
         weakInteraction   | alpha     | weak attraction alpha [N]
         drag              | Cd        | drag coefficient C_D [-]
         liquidAdhesion    | sigma     | liquid adhesion sigma_lad [N/m]
@@ -37,6 +40,13 @@ Description
         damping           | viscous   | c_vis [kg/s]
         damping           | laplacian | c_lap [kg/s]
     \endtable
+
+    Wetness with height (drainage): with drainageHeight > 0 a bubble's
+    lambda goes linearly with phi (the signed distance of its centre to the
+    liquid surface) from wetness at the surface to dryWetness at
+    drainageHeight above it; a contact's rest length uses the mean of its
+    two bubbles' lambda. phi is exact within surfaceBand of the surface (froth.H)
+    and capped there, so keep drainageHeight below surfaceBand.
 
 SourceFiles
     frothForce.C

@@ -35,15 +35,23 @@
 
 // d: the defaults (preset or physical), p: the parameters being configured.
 
-FROTH_FORCE(strongInteraction, ({"stiffness", "wetness"}),
+FROTH_FORCE(strongInteraction,
+    ({"stiffness", "wetness", "dryWetness", "drainageHeight"}),
 {
     p.stiffness = coefficient("stiffness", d.stiffness);
     p.wetness = coefficient("wetness", d.wetness);
-    if (p.wetness > 1)
+    p.dryWetness = coefficient("dryWetness", d.dryWetness);
+    p.drainageHeight = coefficient("drainageHeight", d.drainageHeight);
+    for (const auto& w : {std::make_pair("wetness", p.wetness),
+                          std::make_pair("dryWetness", p.dryWetness)})
     {
-        FatalIOErrorInFunction(dict_)
-            << "froth force 'strongInteraction', keyword 'wetness': must be "
-            << "in [0, 1], not " << p.wetness << nl << exit(FatalIOError);
+        if (w.second > 1)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "froth force 'strongInteraction', keyword '" << w.first
+                << "': must be in [0, 1], not " << w.second << nl
+                << exit(FatalIOError);
+        }
     }
 })
 
