@@ -91,12 +91,12 @@ TEST(Presets, SoapFoamIsDrierAtTheTopAndLastsAtTheWalls)
 {
     const Parameters p = Parameters::preset("soap");
     EXPECT_GT(p.wetnessAt(0), 0.4);
-    EXPECT_LT(p.wetnessAt(0.05), 0.1);   // ten layers of 5 mm up
+    EXPECT_LT(p.wetnessAt(0.05), 0.25);  // ten layers of 5 mm up
     const Scalar r = 3e-3;
     // Contact rest length of two equal bubbles: spheres that nearly touch
     // at the surface, a flat film high in the foam.
     EXPECT_GT(restLength(r, r, p.wetnessAt(0)) / (2 * r), 0.75);
-    EXPECT_LT(restLength(r, r, p.wetnessAt(0.05)) / (2 * r), 0.56);
+    EXPECT_LT(restLength(r, r, p.wetnessAt(0.05)) / (2 * r), 0.65);
     EXPECT_LT(p.wallBurstFactor, 0.5);
     EXPECT_LT(hazardSurvival(p, r, 10.0), hazardSurvival(p, r, 10.0, p.wallBurstFactor));
 }
@@ -136,4 +136,41 @@ TEST(Presets, PouringWaterBurstsQuicklyBeerLasts)
     };
     EXPECT_GT(burstFraction("pouringWater", 1.0), 0.7);
     EXPECT_LT(burstFraction("beer", 1.0), 0.05);
+}
+
+TEST(Presets, TallDrySoapPileKeepsItsVolumes)
+{
+    // A pile of 6 x 6 x 8 polydisperse soap bubbles resting on the surface
+    // in a narrow box, its upper layers in the dry part (drainageHeight): the
+    // volumes stay corrected and each bubble keeps a foam's number of
+    // contacts (measured: 4.5 per bubble, mean volume error <= 6 %). With
+    // lambda = 0.1 throughout the same pile's mean volume error swings to
+    // 30-50 % (a taller one, the soapFoam tutorial's, collapses).
+    auto pile = [](Scalar dry) {
+        Parameters p = Parameters::preset("soap");
+        p.burstRate = 0;
+        p.wetness = std::max(p.wetness, dry);
+        p.dryWetness = dry;
+        Foam foam(p);
+        std::vector<Vec3> x;
+        std::vector<Scalar> r;
+        const Scalar R = 3e-3;
+        for (int k = 0; k < 8; ++k)
+            for (int i = 0; i < 6; ++i)
+                for (int j = 0; j < 6; ++j)
+                {
+                    x.push_back(Vec3((i + 0.5 + 0.2 * (k % 2)) * 2 * R, (j + 0.5) * 2 * R, k * 2 * R));
+                    r.push_back(R * (0.7 + 0.6 * ((i * 7 + j * 3 + k * 5) % 10) / 10.0));
+                }
+        foam.inject(x, std::vector<Vec3>(x.size(), Vec3::Zero()), r);
+        const BoxContainer box(Vec3(0, 0, -0.05), Vec3(12 * R, 12 * R, 0.2), true);
+        const FlatLiquid liquid = FlatLiquid::still(0);
+        StepStats st;
+        for (int s = 0; s < 20; ++s) st = foam.advance(&liquid, &box, 0.05);
+        return st;
+    };
+    const StepStats st = pile(0.2);
+    EXPECT_LT(st.meanVolumeError, 0.1);
+    EXPECT_LT(double(st.contacts) / st.alive, 10.0);
+    EXPECT_GT(st.air, 150u); // still piled
 }

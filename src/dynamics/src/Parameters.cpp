@@ -113,9 +113,12 @@ Parameters Parameters::preset(const std::string& name)
         q.sigma = 0.03; q.rhoLiquid = 1000; q.bubbleRadius = 3e-3; q.liquidFraction = 0.01;
         p = fromPhysics(q);
         // Wet at the liquid surface, drained higher up (doc/parameters.md):
-        // lambda 0.5 -> 0.05 over five bubble diameters.
+        // lambda 0.5 -> 0.2 over five bubble diameters.  Not drier: below
+        // ~0.2 the pull of a new contact, k (r_i + r_j - l), squeezes a tall
+        // pile faster than the volume correction restores it, radii inflate
+        // and the pile collapses (a constant 0.1 does it within a second).
         p.wetness = 0.5;
-        p.dryWetness = 0.05;
+        p.dryWetness = 0.2;
         p.drainageHeight = 10 * q.bubbleRadius;
         p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
         p.solidAttraction = p.weakAttraction * q.bubbleRadius;
