@@ -218,7 +218,11 @@ void Foam::bubbleInjectors::patchNucleation::inject
             reseed(s, n + 1);
             newBubble b;
             b.d = sampleDiameter();
-            b.x = sites_[s] + (0.5*b.d*(1 + 1e-3))*normals_[s];
+            // Sitting on the glass it grew on, a little into it (psi < r):
+            // the foam counts it as having touched a solid, so that solid
+            // adhesion, where configured, holds it there. The centre stays
+            // well inside the fluid.
+            b.x = sites_[s] + (0.5*b.d*0.95)*normals_[s];
             b.U = Zero;
             bubbles.append(b);
         }

@@ -6,7 +6,8 @@ Description
     Bubbles nucleating on wall patches (the glass of a carbonated drink).
     Nucleation sites are placed once, uniformly by area over the patches
     (siteDensity per square metre); each site emits bubbles at a steady
-    rate, one bubble radius off the wall. Sites are where real bubbles form:
+    rate, its centre 0.95 radius off the wall: it touches the wall it grew
+    on (touchedSolid), so that solid adhesion, where configured, holds it. Sites are where real bubbles form:
     fixed spots on the glass, emitting trains of bubbles.
 
     The patch faces of every processor are gathered and ordered by their
