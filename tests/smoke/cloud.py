@@ -4,7 +4,13 @@
 usage: cloud.py count DIR                      number of bubbles
        cloud.py compare DIR_A DIR_B TOL        same bubbles (by origId), fields within TOL
        cloud.py inside DIR XMIN YMIN ZMIN XMAX YMAX ZMAX
+       cloud.py stuck DIR XMIN YMIN ZMIN XMAX YMAX ZMAX
+                 bubbles that touched a solid and still touch a face of the
+                 box (all but its top): "N stuck (N on the floor, N on the sides)"
+       cloud.py clusters DIR                   surface bubbles in contact with another
+       cloud.py layers DIR LEVEL               layers of foam on a liquid surface at z = LEVEL
 """
+import math
 import re
 import sys
 from pathlib import Path
@@ -53,6 +59,9 @@ def cloud(d):
     fields = {"position": read_positions(d / "positions")}
     for name in ("d", "U", "age", "V0", "type"):
         fields[name] = read_field(d / name)
+    for name in ("nContacts", "touchedSolid"):   # written since the contacts/solid flags
+        if (d / name).exists():
+            fields[name] = read_field(d / name)
     out = {}
     for k, i in enumerate(ids):
         out[i] = {name: vals[k] for name, vals in fields.items()}
@@ -61,6 +70,26 @@ def cloud(d):
 
 def as_tuple(v):
     return v if isinstance(v, tuple) else (v,)
+
+
+def layers(c, level):
+    """Foam thickness over mean (volume-equivalent) diameter, of the bubbles at or above a
+    liquid surface at z = level: from the bottom of the floating layer
+    (level - mean radius) to the highest bubble top. Spheres stacked so
+    that they just touch give the number of layers; a dry foam packs its
+    layers closer, so this is a lower bound."""
+    foam = [b for b in c.values() if b["position"][2] + b["d"] / 2 > level]
+    if not foam:
+        print("0 layers (no bubble above the surface)")
+        return 0
+    # The bubble's size is its gas volume's (d is the sphere of the
+    # space-filling diagram, larger than that in a dry foam).
+    dm = sum((6 * b["V0"] / math.pi) ** (1 / 3) for b in foam) / len(foam)
+    top = max(b["position"][2] + b["d"] / 2 for b in foam)
+    n = (top - (level - dm / 2)) / dm
+    print(f"{n:.1f} layers: {len(foam)} bubbles at or above the surface, "
+          f"mean diameter {dm * 1e3:.2f} mm (of V0), foam {1e3 * (top - level + dm / 2):.1f} mm thick")
+    return 0
 
 
 def main(argv):
@@ -74,6 +103,28 @@ def main(argv):
                if any(not (lo[k] <= b["position"][k] <= hi[k]) for k in range(3))]
         print(f"{len(bad)} bubbles outside")
         return 1 if bad else 0
+    if argv[1] == "stuck":
+        lo = [float(x) for x in argv[3:6]]
+        hi = [float(x) for x in argv[6:9]]
+        floor = sides = 0
+        for b in cloud(argv[2]).values():
+            if not b.get("touchedSolid"):
+                continue
+            x, r = b["position"], b["d"] / 2
+            gap = 0.5 * r   # touching, with slack for the contact springs
+            if x[2] - lo[2] < r + gap:
+                floor += 1
+            elif min(x[0] - lo[0], hi[0] - x[0], x[1] - lo[1], hi[1] - x[1]) < r + gap:
+                sides += 1
+        print(f"{floor + sides} stuck ({floor} on the floor, {sides} on the sides)")
+        return 0
+    if argv[1] == "clusters":
+        c = cloud(argv[2])
+        n = sum(1 for b in c.values() if int(b["type"]) == 1 and b.get("nContacts", 0) > 0)
+        print(f"{n} surface bubbles in contact")
+        return 0
+    if argv[1] == "layers":
+        return layers(cloud(argv[2]), float(argv[3]))
     if argv[1] == "compare":
         a, b, tol = cloud(argv[2]), cloud(argv[3]), float(argv[4])
         if set(a) != set(b):

@@ -2,7 +2,12 @@
 # bubbles as spheres coloured by class (liquid, surface, air), the films if
 # written, the alpha = 0.5 surface translucent.
 #
-# usage: pvbatch render.py CASE_DIR OUTPUT.png [CLOUD]
+# usage: pvbatch render.py CASE_DIR OUTPUT.png [CLOUD] [--zoom F] [--focus X Y Z]
+#                          [--side X Y Z]
+#   --zoom F        move the camera F times closer (default 1: the whole domain)
+#   --focus X Y Z   look at this point [m] (default the domain's centre)
+#   --side X Y Z    direction from the focus to the camera, made
+#                   perpendicular to "up" (default 1 -1.6 0.7)
 import glob
 import json
 import os
@@ -10,9 +15,18 @@ import sys
 
 from paraview.simple import *  # noqa: F401,F403
 
-case = os.path.abspath(sys.argv[1])
-out = os.path.abspath(sys.argv[2])
-cloud = sys.argv[3] if len(sys.argv) > 3 else "froth"
+args, opts, k = [], {}, 1
+while k < len(sys.argv):
+    a = sys.argv[k]
+    if a == "--zoom":
+        opts["zoom"] = float(sys.argv[k + 1]); k += 2
+    elif a in ("--focus", "--side"):
+        opts[a[2:]] = [float(x) for x in sys.argv[k + 1:k + 4]]; k += 4
+    else:
+        args.append(a); k += 1
+case = os.path.abspath(args[0])
+out = os.path.abspath(args[1])
+cloud = args[2] if len(args) > 2 else "froth"
 vtk = os.path.join(case, "postProcessing", "froth", "VTK")
 
 with open(os.path.join(vtk, cloud + ".vtp.series")) as f:
@@ -93,15 +107,17 @@ b = fluid.GetDataInformation().GetBounds()
 c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
 d = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
 # A side direction perpendicular to up, with some of each other axis.
-side = [1.0, -1.6, 0.7]
+side = opts.get("side", [1.0, -1.6, 0.7])
 dot = sum(s_ * u for s_, u in zip(side, up))
 side = [s_ - dot * u for s_, u in zip(side, up)]
 ns = sum(x * x for x in side) ** 0.5
 side = [x / ns for x in side]
 if abs(up[2]) < 0.5:          # 2D cases in the x-y plane: look along z
     side = [0.25, 0.0, 1.0]
+c = opts.get("focus", c)
+dist = 1.6 * d / opts.get("zoom", 1.0)
 view.CameraFocalPoint = c
-view.CameraPosition = [c[k] + 1.6 * d * (side[k] + 0.35 * up[k]) for k in range(3)]
+view.CameraPosition = [c[k] + dist * (side[k] + 0.35 * up[k]) for k in range(3)]
 view.CameraViewUp = up
 view.CameraParallelProjection = 0
 text = Text(Text="t = %.2f s" % last_time)
