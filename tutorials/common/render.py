@@ -8,6 +8,7 @@
 #   --focus X Y Z   look at this point [m] (default the domain's centre)
 #   --side X Y Z    direction from the focus to the camera, made
 #                   perpendicular to "up" (default 1 -1.6 0.7)
+#   --size W H      picture size in pixels (default 1200 900)
 import glob
 import json
 import os
@@ -20,6 +21,8 @@ while k < len(sys.argv):
     a = sys.argv[k]
     if a == "--zoom":
         opts["zoom"] = float(sys.argv[k + 1]); k += 2
+    elif a == "--size":
+        opts["size"] = [int(sys.argv[k + 1]), int(sys.argv[k + 2])]; k += 3
     elif a in ("--focus", "--side"):
         opts[a[2:]] = [float(x) for x in sys.argv[k + 1:k + 4]]; k += 4
     else:
@@ -34,7 +37,8 @@ with open(os.path.join(vtk, cloud + ".vtp.series")) as f:
 last_time = last["time"]
 
 view = CreateView("RenderView")
-view.ViewSize = [1200, 900]
+size = opts.get("size", [1200, 900])
+view.ViewSize = size
 view.Background = [1, 1, 1]
 view.OrientationAxesVisibility = 0
 try:
@@ -124,5 +128,8 @@ text = Text(Text="t = %.2f s" % last_time)
 td = Show(text, view)
 td.Color = [0, 0, 0]
 td.WindowLocation = "Upper Left Corner"
-SaveScreenshot(out, view, ImageResolution=[1200, 900])
+try:    # smallest file (pictures are committed)
+    SaveScreenshot(out, view, ImageResolution=size, CompressionLevel="9")
+except (TypeError, AttributeError, ValueError):
+    SaveScreenshot(out, view, ImageResolution=size)
 print("rendered", out)
