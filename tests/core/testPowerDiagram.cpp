@@ -5,6 +5,8 @@
 #include <froth/BallGeometry.h>
 #include <froth/PowerDiagram.h>
 
+#include "../../src/core/src/DiskClip.h" // internal: the film clipping
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -279,4 +281,29 @@ TEST(PowerDiagram, RejectsInvalidInput)
     EXPECT_THROW(pd.build({Vector3d(0, 0, 0)}, {-1.0}), std::invalid_argument);
     EXPECT_THROW(pd.build({Vector3d(0, NAN, 0)}, {1.0}), std::invalid_argument);
     EXPECT_THROW(pd.build({Vector3d(0, 0, 0)}, {1.0, 2.0}), std::invalid_argument);
+}
+
+TEST(DiskClip, FarPolygonVerticesKeepTheFilmOnItsDisk)
+{
+    // The half-plane x < rho/2 as a quadrilateral whose far corners are 1e6
+    // radii away (a power face closed by a nearly flat cell's orthocentre):
+    // every point of the film stays on the disk, the area is the disk minus
+    // the cap beyond x = rho/2.
+    const double rho = 2e-3, c = 0.5 * rho;
+    for (double far : {10.0, 1e3, 1e6, 1e9})
+    {
+        const double F = far * rho;
+        std::vector<froth::Point2> poly{{-F, -F}, {c, -F}, {c, F}, {-F, F}};
+        double area = 0;
+        const auto film = froth::clipDisk(poly, rho, 1e-3 * rho, area);
+        ASSERT_GT(film.size(), 3u) << far;
+        for (const auto& q : film)
+        {
+            EXPECT_LE(std::hypot(q.x, q.y), rho * (1 + 1e-6)) << far; // round-off ~ far * eps
+            EXPECT_LE(q.x, c + 1e-6 * rho) << far;
+        }
+        const double theta = 2 * std::acos(c / rho);
+        const double cap = 0.5 * rho * rho * (theta - std::sin(theta));
+        EXPECT_NEAR(area, M_PI * rho * rho - cap, 1e-9 * rho * rho) << far;
+    }
 }

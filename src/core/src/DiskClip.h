@@ -65,15 +65,23 @@ inline std::vector<Point2> clipDisk(std::vector<Point2> poly, double rho, double
         const Point2 p = poly[k], q = poly[(k + 1) % n];
         const double dx = q.x - p.x, dy = q.y - p.y;
         if (p.x * dy - p.y * dx < 0.0) centreInside = false; // centre right of the edge
-        const double A = dx * dx + dy * dy, B = p.x * dx + p.y * dy, C = p.x * p.x + p.y * p.y - r2;
+        const double A = dx * dx + dy * dy;
         if (A == 0.0) continue;
-        const double disc = B * B - A * C;
-        if (disc <= 0.0) continue;
-        const double sq = std::sqrt(disc);
-        const double t0 = (-B - sq) / A, t1 = (-B + sq) / A;
+        // Through the foot m of the perpendicular from the centre, not the
+        // quadratic's B^2 - AC: the polygon's closing vertices can lie 1e6
+        // radii away (a nearly flat cell's orthocentre), where B^2 - AC
+        // cancels to noise and put film points metres off.
+        const double tm = -(p.x * dx + p.y * dy) / A;
+        const Point2 m{p.x + tm * dx, p.y + tm * dy};
+        const double h2 = r2 - (m.x * m.x + m.y * m.y);
+        if (h2 <= 0.0) continue;
+        const double s = std::sqrt(h2 / A);
+        const double t0 = tm - s, t1 = tm + s;
         const double lo = std::max(t0, 0.0), hi = std::min(t1, 1.0);
         if (!(lo < hi)) continue;
-        pieces.push_back({{p.x + lo * dx, p.y + lo * dy}, {p.x + hi * dx, p.y + hi * dy}, t0 > 0.0, t1 < 1.0});
+        const Point2 a = lo > 0.0 ? Point2{m.x + (lo - tm) * dx, m.y + (lo - tm) * dy} : p;
+        const Point2 b = hi < 1.0 ? Point2{m.x + (hi - tm) * dx, m.y + (hi - tm) * dy} : q;
+        pieces.push_back({a, b, t0 > 0.0, t1 < 1.0});
     }
     if (pieces.empty())
     {
