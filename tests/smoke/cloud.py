@@ -9,6 +9,12 @@ usage: cloud.py count DIR                      number of bubbles
                  box (all but its top): "N stuck (N on the floor, N on the sides)"
        cloud.py clusters DIR                   surface bubbles in contact with another
        cloud.py layers DIR LEVEL               layers of foam on a liquid surface at z = LEVEL
+       cloud.py dryness DIR LEVEL H            sphere inflation d / d(V0) low in the foam
+                 (0 to H/3 above the surface at z = LEVEL) and high (2H/3 to H)
+       cloud.py walls CASE XMIN YMIN XMAX YMAX DIST
+                 removals (bursts and merges) per bubble and second of the
+                 bubbles out of the liquid within DIST of touching a side wall
+                 (x, y faces) and of the others, from consecutive write times
 """
 import math
 import re
@@ -92,6 +98,54 @@ def layers(c, level):
     return 0
 
 
+def dryness(c, level, h):
+    """A drier contact has a shorter rest length: its bubbles are pulled
+    closer and their spheres grow to keep their volume, so d / d(V0) rises
+    where the foam is drier."""
+    low, high = [], []
+    for b in c.values():
+        z = b["position"][2] - level
+        ratio = b["d"] / (6 * b["V0"] / math.pi) ** (1 / 3)
+        if 0 <= z < h / 3:
+            low.append(ratio)
+        elif 2 * h / 3 <= z < h:
+            high.append(ratio)
+    if not low or not high:
+        print("no foam in one of the bands")
+        return 1
+    print(f"{sum(low) / len(low):.3f} {sum(high) / len(high):.3f}: d / d(V0) low in the foam "
+          f"({len(low)} bubbles), high ({len(high)} bubbles)")
+    return 0
+
+
+def walls(case, box, dist):
+    """Removal rates near the side walls and away from them."""
+    times = []
+    for t in case.iterdir():
+        try:
+            if (t / "lagrangian" / "froth" / "origId").exists():
+                times.append((float(t.name), t))
+        except ValueError:
+            pass
+    times.sort()
+    exposure = {"wall": 0.0, "open": 0.0}
+    removed = {"wall": 0, "open": 0}
+    for (t0, d0), (t1, d1) in zip(times, times[1:]):
+        a, b = cloud(d0 / "lagrangian" / "froth"), cloud(d1 / "lagrangian" / "froth")
+        for i, bub in a.items():
+            if int(bub["type"]) == 0:
+                continue
+            x, r = bub["position"], bub["d"] / 2
+            gap = min(x[0] - box[0], box[2] - x[0], x[1] - box[1], box[3] - x[1]) - r
+            k = "wall" if gap < dist else "open"
+            exposure[k] += t1 - t0
+            removed[k] += i not in b
+    for k in ("wall", "open"):
+        rate = removed[k] / exposure[k] if exposure[k] else 0
+        print(f"{k}: {removed[k]} removed over {exposure[k]:.1f} bubble-seconds, {rate:.4f} per bubble-second")
+    return 0
+
+
 def main(argv):
     if argv[1] == "count":
         print(len(cloud(argv[2])))
@@ -125,6 +179,10 @@ def main(argv):
         return 0
     if argv[1] == "layers":
         return layers(cloud(argv[2]), float(argv[3]))
+    if argv[1] == "dryness":
+        return dryness(cloud(argv[2]), float(argv[3]), float(argv[4]))
+    if argv[1] == "walls":
+        return walls(Path(argv[2]), [float(x) for x in argv[3:7]], float(argv[7]))
     if argv[1] == "compare":
         a, b, tol = cloud(argv[2]), cloud(argv[3]), float(argv[4])
         if set(a) != set(b):
