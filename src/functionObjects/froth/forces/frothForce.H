@@ -13,7 +13,7 @@ Description
     forces
     {
         strongInteraction { stiffness 0.45; wetness 0.4; }
-        // or drier up the foam: { wetness 0.5; dryWetness 0.05; drainageHeight 0.03; }
+        // or drier up the foam: { wetness 0.5; dryWetness 0.2; drainageHeight 0.03; }
         weakInteraction   { alpha 1e-6; }
         drag              { Cd 0.5; }
         buoyancy          {}
