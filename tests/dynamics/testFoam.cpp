@@ -229,6 +229,38 @@ TEST(Foam, BurstLawsAgreeAtTheReferenceStep)
     }
 }
 
+TEST(Foam, PairsSettleAtTheRestLengthOfTheirHeight)
+{
+    // Springs and damping only (method.md §9, two bubbles converge to
+    // |d| = l_12), with the wetness varying with height: a pair high above
+    // the surface settles at the dry rest length, one in the liquid at the
+    // wet one, a pair straddling the drainage height at the mean wetness.
+    Parameters p;
+    p.stiffness = 4;
+    p.wetness = 0.6;
+    p.dryWetness = 0.1;
+    p.drainageHeight = 0.01;
+    p.liquidAdhesion = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false;
+    p.weakAttraction = 0; p.volumeCorrection = 0; p.burstRate = 0;
+    p.viscousDamping = 2e-4; p.laplacianDamping = 0;
+    const Scalar r = 1e-3;
+    Foam foam(p);
+    const Scalar zDry = 0.05, zWet = -0.05, zMid = 0.005; // phi: dry, wet, half way
+    for (Scalar z : {zDry, zWet})
+    {
+        foam.inject(Vec3(0, 0, z), Vec3::Zero(), r);
+        foam.inject(Vec3(1.9 * r, 0, z), Vec3::Zero(), r);
+    }
+    foam.inject(Vec3(0.1, 0, zMid), Vec3::Zero(), r);   // a horizontal pair at phi = H/2
+    foam.inject(Vec3(0.1 + 1.9 * r, 0, zMid), Vec3::Zero(), r);
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    for (int s = 0; s < 100; ++s) foam.advance(&liquid, nullptr, 0.02);
+    const auto& x = foam.bubbles().x;
+    EXPECT_NEAR((x[0] - x[1]).norm(), restLength(r, r, 0.1), 1e-3 * r);
+    EXPECT_NEAR((x[2] - x[3]).norm(), restLength(r, r, 0.6), 1e-3 * r);
+    EXPECT_NEAR((x[4] - x[5]).norm(), restLength(r, r, 0.35), 1e-3 * r);
+}
+
 TEST(Foam, WallBurstFactorScalesTheHazardAndStaysStepIndependent)
 {
     Parameters p;
