@@ -229,6 +229,97 @@ TEST(Foam, BurstLawsAgreeAtTheReferenceStep)
     }
 }
 
+TEST(Foam, PairsSettleAtTheRestLengthOfTheirHeight)
+{
+    // Springs and damping only (method.md §9, two bubbles converge to
+    // |d| = l_12), with the wetness varying with height: a pair high above
+    // the surface settles at the dry rest length, one in the liquid at the
+    // wet one, a pair straddling the drainage height at the mean wetness.
+    Parameters p;
+    p.stiffness = 4;
+    p.wetness = 0.6;
+    p.dryWetness = 0.1;
+    p.drainageHeight = 0.01;
+    p.liquidAdhesion = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false;
+    p.weakAttraction = 0; p.volumeCorrection = 0; p.burstRate = 0;
+    p.viscousDamping = 2e-4; p.laplacianDamping = 0;
+    const Scalar r = 1e-3;
+    Foam foam(p);
+    const Scalar zDry = 0.05, zWet = -0.05, zMid = 0.005; // phi: dry, wet, half way
+    for (Scalar z : {zDry, zWet})
+    {
+        foam.inject(Vec3(0, 0, z), Vec3::Zero(), r);
+        foam.inject(Vec3(1.9 * r, 0, z), Vec3::Zero(), r);
+    }
+    foam.inject(Vec3(0.1, 0, zMid), Vec3::Zero(), r);   // a horizontal pair at phi = H/2
+    foam.inject(Vec3(0.1 + 1.9 * r, 0, zMid), Vec3::Zero(), r);
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    for (int s = 0; s < 100; ++s) foam.advance(&liquid, nullptr, 0.02);
+    const auto& x = foam.bubbles().x;
+    EXPECT_NEAR((x[0] - x[1]).norm(), restLength(r, r, 0.1), 1e-3 * r);
+    EXPECT_NEAR((x[2] - x[3]).norm(), restLength(r, r, 0.6), 1e-3 * r);
+    EXPECT_NEAR((x[4] - x[5]).norm(), restLength(r, r, 0.35), 1e-3 * r);
+}
+
+TEST(Foam, WallBurstFactorScalesTheHazardAndStaysStepIndependent)
+{
+    Parameters p;
+    p.burstRate = 0.5;
+    p.burstReferenceStep = 0.01;
+    EXPECT_EQ(burstFactor(p, 1e-3, 0.5e-3), 1.0);   // default: no wall effect
+    p.wallBurstFactor = 0.25;
+    EXPECT_EQ(burstFactor(p, 1e-3, 0.5e-3), 0.25);  // touching
+    EXPECT_EQ(burstFactor(p, 1e-3, 1.5e-3), 1.0);   // clear of it
+    p.wallBurstDistance = 1e-3;
+    EXPECT_EQ(burstFactor(p, 1e-3, 1.5e-3), 0.25);  // within the distance
+    EXPECT_EQ(burstFactor(p, 1e-3, INFINITY), 1.0); // no solid
+    EXPECT_EQ(burstFactor(p, 1e-3, NAN), 1.0);
+    // Survival at the wall is S^factor, at every h (hazard law).
+    for (Scalar h : {0.001, 0.004, 0.01, 0.03})
+    {
+        double S = 1;
+        const int n = int(std::lround(3.0 / h));
+        for (int k = 0; k < n; ++k) S *= 1 - burstProbability(p, 1e-3, k * h, h, 0.25);
+        EXPECT_NEAR(S, std::pow(hazardSurvival(p, 1e-3, 3.0), 0.25), 1e-9) << h;
+        EXPECT_NEAR(S, hazardSurvival(p, 1e-3, 3.0, 0.25), 1e-9) << h;
+    }
+    EXPECT_EQ(burstProbability(p, 1e-3, 1.0, 0.01, 0), 0.0); // factor 0: never at walls
+    Parameters bad = p;
+    bad.wallBurstFactor = -1;
+    try { bad.validate(); FAIL(); }
+    catch (const InvalidInput& e) { EXPECT_NE(std::string(e.what()).find("wallBurstFactor"), std::string::npos); }
+    bad = p;
+    bad.wallBurstDistance = INFINITY;
+    EXPECT_THROW(bad.validate(), InvalidInput);
+}
+
+TEST(Foam, FewerBurstsAtTheWalls)
+{
+    // Floating bubbles far apart, a row against the wall x = 0 and a row in
+    // the open: with wallBurstFactor 0.2 the wall row survives as S^0.2.
+    // Counted with the keyed draws, so the numbers are exact for the seed.
+    Parameters p = Parameters::fromPhysics();
+    p.burstRate = 40;
+    p.coalesce = false;
+    p.wallBurstFactor = 0.2;
+    const Scalar r = 1e-3;
+    Foam foam(p);
+    const int n = 150;
+    for (int k = 0; k < n; ++k) foam.inject(Vec3(0.5 * r, 5 * r * k, 0), Vec3::Zero(), r);      // at the wall
+    for (int k = 0; k < n; ++k) foam.inject(Vec3(0.05, 5 * r * k, 0), Vec3::Zero(), r);         // in the open
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    const BoxContainer box(Vec3(0, -0.01, -0.1), Vec3(0.1, 1, 0.1), true);
+    const Scalar T = 1.0;
+    foam.advance(&liquid, &box, T);
+    int wall = 0, open = 0;
+    for (std::size_t i = 0; i < foam.bubbles().size(); ++i) (foam.bubbles().x[i].x() < 0.025 ? wall : open)++;
+    const double S = hazardSurvival(p, r, T);
+    EXPECT_NEAR(double(open) / n, S, 0.12);
+    EXPECT_NEAR(double(wall) / n, std::pow(S, 0.2), 0.12);
+    EXPECT_GT(wall, open + n / 4);
+    EXPECT_TRUE(foam.balanced());
+}
+
 TEST(Foam, RestartReproducesTheRun)
 {
     Parameters p = Parameters::fromPhysics();

@@ -4,7 +4,19 @@
 usage: cloud.py count DIR                      number of bubbles
        cloud.py compare DIR_A DIR_B TOL        same bubbles (by origId), fields within TOL
        cloud.py inside DIR XMIN YMIN ZMIN XMAX YMAX ZMAX
+       cloud.py stuck DIR XMIN YMIN ZMIN XMAX YMAX ZMAX
+                 bubbles that touched a solid and still touch a face of the
+                 box (all but its top): "N stuck (N on the floor, N on the sides)"
+       cloud.py clusters DIR                   surface bubbles in contact with another
+       cloud.py layers DIR LEVEL               layers of foam on a liquid surface at z = LEVEL
+       cloud.py dryness DIR LEVEL H            sphere inflation d / d(V0) low in the foam
+                 (0 to H/3 above the surface at z = LEVEL) and high (2H/3 to H)
+       cloud.py walls CASE XMIN YMIN XMAX YMAX DIST
+                 removals (bursts and merges) per bubble and second of the
+                 bubbles out of the liquid within DIST of touching a side wall
+                 (x, y faces) and of the others, from consecutive write times
 """
+import math
 import re
 import sys
 from pathlib import Path
@@ -53,6 +65,9 @@ def cloud(d):
     fields = {"position": read_positions(d / "positions")}
     for name in ("d", "U", "age", "V0", "type"):
         fields[name] = read_field(d / name)
+    for name in ("nContacts", "touchedSolid"):   # written since the contacts/solid flags
+        if (d / name).exists():
+            fields[name] = read_field(d / name)
     out = {}
     for k, i in enumerate(ids):
         out[i] = {name: vals[k] for name, vals in fields.items()}
@@ -61,6 +76,74 @@ def cloud(d):
 
 def as_tuple(v):
     return v if isinstance(v, tuple) else (v,)
+
+
+def layers(c, level):
+    """Foam thickness over mean (volume-equivalent) diameter, of the bubbles at or above a
+    liquid surface at z = level: from the bottom of the floating layer
+    (level - mean radius) to the highest bubble top. Spheres stacked so
+    that they just touch give the number of layers; a dry foam packs its
+    layers closer, so this is a lower bound."""
+    foam = [b for b in c.values() if b["position"][2] + b["d"] / 2 > level]
+    if not foam:
+        print("0 layers (no bubble above the surface)")
+        return 0
+    # The bubble's size is its gas volume's (d is the sphere of the
+    # space-filling diagram, larger than that in a dry foam).
+    dm = sum((6 * b["V0"] / math.pi) ** (1 / 3) for b in foam) / len(foam)
+    top = max(b["position"][2] + b["d"] / 2 for b in foam)
+    n = (top - (level - dm / 2)) / dm
+    print(f"{n:.1f} layers: {len(foam)} bubbles at or above the surface, "
+          f"mean diameter {dm * 1e3:.2f} mm (of V0), foam {1e3 * (top - level + dm / 2):.1f} mm thick")
+    return 0
+
+
+def dryness(c, level, h):
+    """A drier contact has a shorter rest length: its bubbles are pulled
+    closer and their spheres grow to keep their volume, so d / d(V0) rises
+    where the foam is drier."""
+    low, high = [], []
+    for b in c.values():
+        z = b["position"][2] - level
+        ratio = b["d"] / (6 * b["V0"] / math.pi) ** (1 / 3)
+        if 0 <= z < h / 3:
+            low.append(ratio)
+        elif 2 * h / 3 <= z < h:
+            high.append(ratio)
+    if not low or not high:
+        print("no foam in one of the bands")
+        return 1
+    print(f"{sum(low) / len(low):.3f} {sum(high) / len(high):.3f}: d / d(V0) low in the foam "
+          f"({len(low)} bubbles), high ({len(high)} bubbles)")
+    return 0
+
+
+def walls(case, box, dist):
+    """Removal rates near the side walls and away from them."""
+    times = []
+    for t in case.iterdir():
+        try:
+            if (t / "lagrangian" / "froth" / "origId").exists():
+                times.append((float(t.name), t))
+        except ValueError:
+            pass
+    times.sort()
+    exposure = {"wall": 0.0, "open": 0.0}
+    removed = {"wall": 0, "open": 0}
+    for (t0, d0), (t1, d1) in zip(times, times[1:]):
+        a, b = cloud(d0 / "lagrangian" / "froth"), cloud(d1 / "lagrangian" / "froth")
+        for i, bub in a.items():
+            if int(bub["type"]) == 0:
+                continue
+            x, r = bub["position"], bub["d"] / 2
+            gap = min(x[0] - box[0], box[2] - x[0], x[1] - box[1], box[3] - x[1]) - r
+            k = "wall" if gap < dist else "open"
+            exposure[k] += t1 - t0
+            removed[k] += i not in b
+    for k in ("wall", "open"):
+        rate = removed[k] / exposure[k] if exposure[k] else 0
+        print(f"{k}: {removed[k]} removed over {exposure[k]:.1f} bubble-seconds, {rate:.4f} per bubble-second")
+    return 0
 
 
 def main(argv):
@@ -74,6 +157,32 @@ def main(argv):
                if any(not (lo[k] <= b["position"][k] <= hi[k]) for k in range(3))]
         print(f"{len(bad)} bubbles outside")
         return 1 if bad else 0
+    if argv[1] == "stuck":
+        lo = [float(x) for x in argv[3:6]]
+        hi = [float(x) for x in argv[6:9]]
+        floor = sides = 0
+        for b in cloud(argv[2]).values():
+            if not b.get("touchedSolid"):
+                continue
+            x, r = b["position"], b["d"] / 2
+            gap = 0.5 * r   # touching, with slack for the contact springs
+            if x[2] - lo[2] < r + gap:
+                floor += 1
+            elif min(x[0] - lo[0], hi[0] - x[0], x[1] - lo[1], hi[1] - x[1]) < r + gap:
+                sides += 1
+        print(f"{floor + sides} stuck ({floor} on the floor, {sides} on the sides)")
+        return 0
+    if argv[1] == "clusters":
+        c = cloud(argv[2])
+        n = sum(1 for b in c.values() if int(b["type"]) == 1 and b.get("nContacts", 0) > 0)
+        print(f"{n} surface bubbles in contact")
+        return 0
+    if argv[1] == "layers":
+        return layers(cloud(argv[2]), float(argv[3]))
+    if argv[1] == "dryness":
+        return dryness(cloud(argv[2]), float(argv[3]), float(argv[4]))
+    if argv[1] == "walls":
+        return walls(Path(argv[2]), [float(x) for x in argv[3:7]], float(argv[7]))
     if argv[1] == "compare":
         a, b, tol = cloud(argv[2]), cloud(argv[3]), float(argv[4])
         if set(a) != set(b):
