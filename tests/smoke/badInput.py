@@ -34,6 +34,7 @@ CASES = [
     ("unknown preconditioner", entry("alpha alpha.water; solver { preconditioner amg; }"), "amg"),
     ("unknown solver keyword", entry("alpha alpha.water; solver { tol 1e-6; }"), "tol"),
     ("unknown bursting law", entry("alpha alpha.water; bursting { law sometimes; }"), "sometimes"),
+    ("unknown sphere sampling", entry("alpha alpha.water; classification { sphereSampling plane; }"), "plane"),
     ("dry wetness above 1", entry("alpha alpha.water; forces { strongInteraction { dryWetness 2; drainageHeight 0.01; } }"), "dryWetness"),
     ("negative drainage height", entry("alpha alpha.water; forces { strongInteraction { drainageHeight -0.01; } }"), "drainageHeight"),
     ("negative wall burst factor", entry("alpha alpha.water; bursting { wallFactor -1; }"), "bursting.wallFactor"),
