@@ -44,6 +44,25 @@ sd.ColorArrayName = ["POINTS", ""]
 sd.DiffuseColor = [0.35, 0.6, 0.85]
 sd.Opacity = 0.35
 
+# A 2D slab (one cell thick: one extent far below the others) is seen face
+# on, where its alpha = 0.5 surface is only a line: show the liquid below it
+# as a translucent sheet too.
+b = fluid.GetDataInformation().GetBounds()
+extent = [b[1] - b[0], b[3] - b[2], b[5] - b[4]]
+thin = min(range(3), key=lambda k: extent[k])
+slab = extent[thin] < 0.1 * max(extent)
+if slab:
+    liquid = Clip(Input=points, ClipType="Scalar", Scalars=["POINTS", "alpha.water"], Value=0.5)
+    try:
+        liquid.Invert = 0      # keep alpha >= 0.5
+    except AttributeError:
+        liquid.InsideOut = 0
+    ld = Show(liquid, view)
+    ld.ColorArrayName = ["POINTS", ""]
+    ld.DiffuseColor = [0.6, 0.8, 0.95]
+    ld.Opacity = 0.25
+    sd.LineWidth = 2
+
 # The domain outline.
 od = Show(Outline(Input=fluid), view)
 od.ColorArrayName = ["POINTS", ""]
@@ -89,7 +108,6 @@ try:
         up = [-x / n for x in gv]
 except (OSError, AttributeError, ValueError):
     pass
-b = fluid.GetDataInformation().GetBounds()
 c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
 d = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
 # A side direction perpendicular to up, with some of each other axis.
@@ -98,12 +116,19 @@ dot = sum(s_ * u for s_, u in zip(side, up))
 side = [s_ - dot * u for s_, u in zip(side, up)]
 ns = sum(x * x for x in side) ** 0.5
 side = [x / ns for x in side]
-if abs(up[2]) < 0.5:          # 2D cases in the x-y plane: look along z
-    side = [0.25, 0.0, 1.0]
 view.CameraFocalPoint = c
 view.CameraPosition = [c[k] + 1.6 * d * (side[k] + 0.35 * up[k]) for k in range(3)]
 view.CameraViewUp = up
 view.CameraParallelProjection = 0
+if slab:
+    # Face the slab, straight along its thin axis, with a parallel
+    # projection that fits the domain.
+    normal = [1.0 if k == thin else 0.0 for k in range(3)]
+    view.CameraPosition = [c[k] + 2 * d * normal[k] for k in range(3)]
+    view.CameraViewUp = up
+    view.CameraParallelProjection = 1
+    view.ResetCamera()
+    view.CameraParallelScale = 0.55 * max(extent[k] for k in range(3) if k != thin)
 text = Text(Text="t = %.2f s" % last_time)
 td = Show(text, view)
 td.Color = [0, 0, 0]
