@@ -110,12 +110,25 @@ Foam::bubbleInjectors::entrainment::emissionRate
     scalarField vDiff(nCells, 0);
     scalarField kappa(nCells, 0);
 
-    // Contribution of neighbour j (value Uj, normal nj, centre xj) to i.
+    // Cells with alpha within this of 0 or 1 are bulk, not interface.
+    const scalar interfaceTol = 0.01;
+
+    // Contribution of neighbour j (value Uj, normal nj, centre xj, liquid
+    // fraction aj) to i. Ihmsen's neighbours are liquid particles only; on
+    // the mesh they include gas cells, so:
+    // - trapped air weighs each neighbour by its liquid fraction: the gas
+    //   beside a falling jet or a moving surface shears against the liquid
+    //   without trapping anything (unweighted, every interface cell of a
+    //   jet scored as trapped air along its whole length);
+    // - the wave crest counts only neighbours on the interface (with a
+    //   normal): a bulk cell has none, and n_i . 0 = 0 made every moving
+    //   flat surface score 1 per bulk neighbour, i.e. a crest.
     auto addPair = [&]
     (
         const label i,
         const vector& Ui, const vector& xi,
-        const vector& Uj, const vector& nj, const vector& xj
+        const vector& Uj, const vector& nj, const vector& xj,
+        const scalar aj
     )
     {
         const vector uij = Ui - Uj;
@@ -123,9 +136,13 @@ Foam::bubbleInjectors::entrainment::emissionRate
         const scalar mu = mag(uij), mx = mag(xij);
         if (mu > VSMALL && mx > VSMALL)
         {
-            vDiff[i] += mu*(1 - ((uij/mu) & (xij/mx)));
+            vDiff[i] += min(max(aj, 0), 1)*mu*(1 - ((uij/mu) & (xij/mx)));
         }
-        if (mx > VSMALL && ((xj - xi) & n[i]) < 0)
+        if
+        (
+            mx > VSMALL && ((xj - xi) & n[i]) < 0
+         && aj > interfaceTol && aj < 1 - interfaceTol
+        )
         {
             kappa[i] += 1 - (n[i] & nj);
         }
@@ -137,8 +154,8 @@ Foam::bubbleInjectors::entrainment::emissionRate
     forAll(nei, facei)
     {
         const label o = own[facei], e = nei[facei];
-        addPair(o, U[o], C[o], U[e], n[e], C[e]);
-        addPair(e, U[e], C[e], U[o], n[o], C[o]);
+        addPair(o, U[o], C[o], U[e], n[e], C[e], alpha[e]);
+        addPair(e, U[e], C[e], U[o], n[o], C[o], alpha[o]);
     }
     // Neighbours across processor (and cyclic) boundaries.
     forAll(mesh_.boundary(), patchi)
@@ -153,13 +170,17 @@ Foam::bubbleInjectors::entrainment::emissionRate
         (
             gradAlpha.boundaryField()[patchi].patchNeighbourField()
         );
+        const scalarField an
+        (
+            alpha.boundaryField()[patchi].patchNeighbourField()
+        );
         const vectorField Cn(fp.Cn() + fp.delta());
         const labelUList& fc = fp.faceCells();
         forAll(fc, k)
         {
             const scalar m = mag(gn[k]);
             const vector nn = (m > VSMALL) ? vector(-gn[k]/m) : vector(Zero);
-            addPair(fc[k], U[fc[k]], C[fc[k]], Un[k], nn, Cn[k]);
+            addPair(fc[k], U[fc[k]], C[fc[k]], Un[k], nn, Cn[k], an[k]);
         }
     }
 
@@ -263,10 +284,12 @@ void Foam::bubbleInjectors::entrainment::inject
             return a.x.z() < b.x.z();
         }
     );
+    // Over the cap: an evenly spread subset of the ordered list (the first
+    // maxPerStep would all come from the lowest x, one side of the scene).
     const label n = min(all.size(), maxPerStep_);
     for (label k = 0; k < n; ++k)
     {
-        bubbles.append(all[k]);
+        bubbles.append(all[label((scalar(k) + 0.5)*all.size()/n)]);
     }
 }
 

@@ -11,13 +11,18 @@ Description
     so that entrained bubbles start in the liquid) over face neighbours j of
     cell i:
 
-        trapped air  v_diff = sum_j |u_ij| (1 - u_ij/|u_ij| . x_ij/|x_ij|)
-        wave crest   kappa  = sum_j (1 - n_i . n_j)  for j behind i
+        trapped air  v_diff = sum_j alpha_j |u_ij| (1 - u_ij/|u_ij| . x_ij/|x_ij|)
+        wave crest   kappa  = sum_j (1 - n_i . n_j)  for interface cells j
+                              (0.01 < alpha_j < 0.99) behind i
                               (x_ji . n_i < 0), only where u_i/|u_i| . n_i
                               >= 0.6 (moving along the normal)
         energy       E_k    = |u_i|^2/2
 
-    with n = -grad(alpha)/|grad(alpha)| (towards the gas). Each potential is
+    with n = -grad(alpha)/|grad(alpha)| (towards the gas). Ihmsen's
+    neighbours are liquid particles only; the mesh also has gas cells, so
+    trapped air weighs a neighbour by its liquid fraction (gas shearing past
+    a jet traps nothing) and the wave crest skips bulk neighbours (they have
+    no normal). Each potential is
     clamped, Phi(I) = (min(I, max) - min(I, min))/(max - min), and cell i emits
     Phi(E_k) (trappedAirRate Phi(v_diff) + waveCrestRate Phi(kappa)) V_i
     bubbles per second, at random points of the cell, with the cell's
@@ -33,7 +38,7 @@ Usage
         trappedAirRate | Bubbles per volume and time [1/(m^3 s)] | yes    |
         waveCrestRate  | Bubbles per volume and time [1/(m^3 s)] | yes    |
         alphaRange     | (min max) alpha of emitting cells     | no       | (0.5 0.95)
-        maxPerStep     | Cap on bubbles per foam step          | no       | 100000
+        maxPerStep     | Cap on bubbles per step (an evenly spread subset) | no | 100000
         sizeDistribution | Diameters (distributionModel)       | yes      |
         start, end     | Active interval [s]                   | no       | 0, GREAT
     \endtable
