@@ -109,6 +109,9 @@ Foam::bubbleInjectors::entrainment::emissionRate
 
     scalarField vDiff(nCells, 0);
     scalarField kappa(nCells, 0);
+    // Liquid around each cell: the sum and number of face neighbours.
+    scalarField alphaSum(nCells, 0);
+    labelField nNeighbours(nCells, 0);
 
     // Cells with alpha within this of 0 or 1 are bulk, not interface.
     const scalar interfaceTol = 0.01;
@@ -131,6 +134,8 @@ Foam::bubbleInjectors::entrainment::emissionRate
         const scalar aj
     )
     {
+        alphaSum[i] += aj;
+        ++nNeighbours[i];
         const vector uij = Ui - Uj;
         const vector xij = xi - xj;
         const scalar mu = mag(uij), mx = mag(xij);
@@ -192,6 +197,15 @@ Foam::bubbleInjectors::entrainment::emissionRate
         {
             continue;
         }
+        // Only cells that are mostly surrounded by liquid: the analogue of
+        // Ihmsen's rule that a diffuse particle with few liquid neighbours
+        // is spray, not a bubble. A detached sheet or droplet of an
+        // under-resolved splash (its neighbours gas) would give bubbles
+        // that are in the air from their first step.
+        if (alphaSum[i] < 0.5*nNeighbours[i])
+        {
+            continue;
+        }
         const scalar magU = mag(U[i]);
         const bool alongNormal =
             magU > VSMALL && ((U[i]/magU) & n[i]) >= 0.6;
@@ -230,6 +244,9 @@ void Foam::bubbleInjectors::entrainment::inject
 
     const scalarField rate(emissionRate(*alpha, *U));
     const vectorField& C = mesh_.C();
+    // Interface normals (towards the gas), to start the bubbles on the
+    // liquid side of their cell.
+    const volVectorField gradAlpha(fvc::grad(*alpha));
     DynamicList<newBubble> local;
     forAll(rate, i)
     {
@@ -259,6 +276,31 @@ void Foam::bubbleInjectors::entrainment::inject
                 2*rnd_.sample01<vector>() - vector::one,
                 0.5*cellBox.span()
             );
+            // A random point of an interface cell lies in the gas as often
+            // as not: mirror it into the liquid across the cell's planar
+            // interface, at (alpha - 1/2) Delta along n from the centre
+            // (Delta: the cell's extent along n). Born in the gas, a
+            // bubble would start as an air bubble in the spray.
+            const scalar mg = mag(gradAlpha[i]);
+            if (mg > VSMALL)
+            {
+                const vector ni = -gradAlpha[i]/mg;
+                const vector span = cellBox.span();
+                const scalar Delta =
+                    mag(ni.x())*span.x() + mag(ni.y())*span.y()
+                  + mag(ni.z())*span.z();
+                const scalar sI = ((*alpha)[i] - 0.5)*Delta;
+                const scalar sx = (b.x - C[i]) & ni;
+                if (sx > sI)
+                {
+                    // Mirrored, kept within the cell's box (as it was).
+                    b.x = max
+                    (
+                        min(b.x - 2*(sx - sI)*ni, cellBox.max()),
+                        cellBox.min()
+                    );
+                }
+            }
             b.U = (*U)[i];
             local.append(b);
         }

@@ -22,11 +22,14 @@ Description
     neighbours are liquid particles only; the mesh also has gas cells, so
     trapped air weighs a neighbour by its liquid fraction (gas shearing past
     a jet traps nothing) and the wave crest skips bulk neighbours (they have
-    no normal). Each potential is
+    no normal). Cells whose face neighbours hold less than half liquid on
+    average emit nothing: as Ihmsen's particles with few liquid neighbours
+    are spray, they are detached sheets and droplets. Each potential is
     clamped, Phi(I) = (min(I, max) - min(I, min))/(max - min), and cell i emits
     Phi(E_k) (trappedAirRate Phi(v_diff) + waveCrestRate Phi(kappa)) V_i
-    bubbles per second, at random points of the cell, with the cell's
-    velocity.
+    bubbles per second, at random points of the cell on its liquid side
+    (a point beyond the cell's planar interface, (alpha - 1/2) Delta along
+    n from the centre, is mirrored across it), with the cell's velocity.
 
 Usage
     \table
