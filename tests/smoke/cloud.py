@@ -3,7 +3,9 @@
 
 usage: cloud.py count DIR                      number of bubbles
        cloud.py compare DIR_A DIR_B TOL        same bubbles (by origId), fields within TOL
-       cloud.py inside DIR XMIN YMIN ZMIN XMAX YMAX ZMAX
+       cloud.py inside DIR XMIN YMIN ZMIN XMAX YMAX ZMAX [--not-in XMIN .. ZMAX]...
+                                                 every bubble in the box, none
+                                                 in a --not-in box (an obstacle)
 """
 import re
 import sys
@@ -70,9 +72,26 @@ def main(argv):
     if argv[1] == "inside":
         lo = [float(x) for x in argv[3:6]]
         hi = [float(x) for x in argv[6:9]]
-        bad = [i for i, b in cloud(argv[2]).items()
-               if any(not (lo[k] <= b["position"][k] <= hi[k]) for k in range(3))]
-        print(f"{len(bad)} bubbles outside")
+        holes = []
+        rest = argv[9:]
+        while rest:
+            if rest[0] != "--not-in" or len(rest) < 7:
+                print(__doc__)
+                return 2
+            holes.append(([float(x) for x in rest[1:4]], [float(x) for x in rest[4:7]]))
+            rest = rest[7:]
+
+        def within(x, a, b):
+            return all(a[k] <= x[k] <= b[k] for k in range(3))
+
+        def strictly(x, a, b):
+            return all(a[k] < x[k] < b[k] for k in range(3))
+
+        bubbles = cloud(argv[2])
+        bad = [i for i, b in bubbles.items()
+               if not within(b["position"], lo, hi)
+               or any(strictly(b["position"], a, c) for a, c in holes)]
+        print(f"{len(bad)} of {len(bubbles)} bubbles outside")
         return 1 if bad else 0
     if argv[1] == "compare":
         a, b, tol = cloud(argv[2]), cloud(argv[3]), float(argv[4])
