@@ -63,8 +63,16 @@ if slab:
     ld.Opacity = 0.25
     sd.LineWidth = 2
 
-# The domain outline.
-od = Show(Outline(Input=fluid), view)
+# The domain outline; of a slab, the outline of its mid-plane (the box's
+# front and back edges showed as two offset frames face on).
+if slab:
+    mid = Slice(Input=fluid)
+    mid.SliceType = "Plane"
+    mid.SliceType.Origin = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    mid.SliceType.Normal = [1.0 if k == thin else 0.0 for k in range(3)]
+    od = Show(Outline(Input=mid), view)
+else:
+    od = Show(Outline(Input=fluid), view)
 od.ColorArrayName = ["POINTS", ""]
 od.DiffuseColor = [0.3, 0.3, 0.3]
 
@@ -117,18 +125,18 @@ side = [s_ - dot * u for s_, u in zip(side, up)]
 ns = sum(x * x for x in side) ** 0.5
 side = [x / ns for x in side]
 view.CameraFocalPoint = c
-view.CameraPosition = [c[k] + 1.6 * d * (side[k] + 0.35 * up[k]) for k in range(3)]
 view.CameraViewUp = up
-view.CameraParallelProjection = 0
 if slab:
     # Face the slab, straight along its thin axis, with a parallel
-    # projection that fits the domain.
+    # projection that fits the domain (no ResetCamera: it acted on the
+    # camera before these settings reached it and kept the oblique view).
     normal = [1.0 if k == thin else 0.0 for k in range(3)]
     view.CameraPosition = [c[k] + 2 * d * normal[k] for k in range(3)]
-    view.CameraViewUp = up
     view.CameraParallelProjection = 1
-    view.ResetCamera()
     view.CameraParallelScale = 0.55 * max(extent[k] for k in range(3) if k != thin)
+else:
+    view.CameraPosition = [c[k] + 1.6 * d * (side[k] + 0.35 * up[k]) for k in range(3)]
+    view.CameraParallelProjection = 0
 text = Text(Text="t = %.2f s" % last_time)
 td = Show(text, view)
 td.Color = [0, 0, 0]
