@@ -113,19 +113,17 @@ Foam::bubbleInjectors::entrainment::emissionRate
     scalarField alphaSum(nCells, 0);
     labelField nNeighbours(nCells, 0);
 
-    // Cells with alpha within this of 0 or 1 are bulk, not interface.
-    const scalar interfaceTol = 0.01;
 
     // Contribution of neighbour j (value Uj, normal nj, centre xj, liquid
     // fraction aj) to i. Ihmsen's neighbours are liquid particles only; on
     // the mesh they include gas cells, so:
     // - trapped air weighs each neighbour by its liquid fraction: the gas
     //   beside a falling jet or a moving surface shears against the liquid
-    //   without trapping anything (unweighted, every interface cell of a
-    //   jet scored as trapped air along its whole length);
-    // - the wave crest counts only neighbours on the interface (with a
-    //   normal): a bulk cell has none, and n_i . 0 = 0 made every moving
-    //   flat surface score 1 per bulk neighbour, i.e. a crest.
+    //   without trapping anything (unweighted, an interface cell of a jet
+    //   beside still air scores v_diff = |u|, all along the jet);
+    // - the wave crest counts only neighbours with a normal: where
+    //   grad(alpha) = 0 there is none, and 1 - n_i . 0 = 1 would count
+    //   such a neighbour as a sharp crest.
     auto addPair = [&]
     (
         const label i,
@@ -143,11 +141,7 @@ Foam::bubbleInjectors::entrainment::emissionRate
         {
             vDiff[i] += min(max(aj, 0), 1)*mu*(1 - ((uij/mu) & (xij/mx)));
         }
-        if
-        (
-            mx > VSMALL && ((xj - xi) & n[i]) < 0
-         && aj > interfaceTol && aj < 1 - interfaceTol
-        )
+        if (mx > VSMALL && ((xj - xi) & n[i]) < 0 && magSqr(nj) > 0.5)
         {
             kappa[i] += 1 - (n[i] & nj);
         }

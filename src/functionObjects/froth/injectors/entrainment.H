@@ -12,8 +12,8 @@ Description
     cell i:
 
         trapped air  v_diff = sum_j alpha_j |u_ij| (1 - u_ij/|u_ij| . x_ij/|x_ij|)
-        wave crest   kappa  = sum_j (1 - n_i . n_j)  for interface cells j
-                              (0.01 < alpha_j < 0.99) behind i
+        wave crest   kappa  = sum_j (1 - n_i . n_j)  for j with a normal
+                              (grad(alpha_j) != 0) behind i
                               (x_ji . n_i < 0), only where u_i/|u_i| . n_i
                               >= 0.6 (moving along the normal)
         energy       E_k    = |u_i|^2/2
@@ -21,11 +21,11 @@ Description
     with n = -grad(alpha)/|grad(alpha)| (towards the gas). Ihmsen's
     neighbours are liquid particles only; the mesh also has gas cells, so
     trapped air weighs a neighbour by its liquid fraction (gas shearing past
-    a jet traps nothing) and the wave crest skips bulk neighbours (they have
-    no normal). Cells whose face neighbours hold less than half liquid on
-    average emit nothing: as Ihmsen's particles with few liquid neighbours
-    are spray, they are detached sheets and droplets. Each potential is
-    clamped, Phi(I) = (min(I, max) - min(I, min))/(max - min), and cell i emits
+    a jet traps nothing) and the wave crest skips neighbours without a
+    normal (1 - n_i . 0 = 1 would make a crest of them). Cells whose face
+    neighbours hold less than half liquid on average emit nothing: as
+    Ihmsen's particles with few liquid neighbours are spray, they are
+    detached sheets and droplets. Each potential is clamped, Phi(I) = (min(I, max) - min(I, min))/(max - min), and cell i emits
     Phi(E_k) (trappedAirRate Phi(v_diff) + waveCrestRate Phi(kappa)) V_i
     bubbles per second, at random points of the cell on its liquid side
     (a point beyond the cell's planar interface, (alpha - 1/2) Delta along
