@@ -62,8 +62,35 @@ sd.ColorArrayName = ["POINTS", ""]
 sd.DiffuseColor = [0.35, 0.6, 0.85]
 sd.Opacity = 0.35
 
-# The domain outline.
-od = Show(Outline(Input=fluid), view)
+# A 2D slab (one cell thick: one extent far below the others) is seen face
+# on, where its alpha = 0.5 surface is only a line: show the liquid below it
+# as a translucent sheet too.
+b = fluid.GetDataInformation().GetBounds()
+extent = [b[1] - b[0], b[3] - b[2], b[5] - b[4]]
+thin = min(range(3), key=lambda k: extent[k])
+slab = extent[thin] < 0.1 * max(extent)
+if slab:
+    liquid = Clip(Input=points, ClipType="Scalar", Scalars=["POINTS", "alpha.water"], Value=0.5)
+    try:
+        liquid.Invert = 0      # keep alpha >= 0.5
+    except AttributeError:
+        liquid.InsideOut = 0
+    ld = Show(liquid, view)
+    ld.ColorArrayName = ["POINTS", ""]
+    ld.DiffuseColor = [0.6, 0.8, 0.95]
+    ld.Opacity = 0.25
+    sd.LineWidth = 2
+
+# The domain outline; of a slab, the outline of its mid-plane (the box's
+# front and back edges showed as two offset frames face on).
+if slab:
+    mid = Slice(Input=fluid)
+    mid.SliceType = "Plane"
+    mid.SliceType.Origin = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    mid.SliceType.Normal = [1.0 if k == thin else 0.0 for k in range(3)]
+    od = Show(Outline(Input=mid), view)
+else:
+    od = Show(Outline(Input=fluid), view)
 od.ColorArrayName = ["POINTS", ""]
 od.DiffuseColor = [0.3, 0.3, 0.3]
 
@@ -107,7 +134,6 @@ try:
         up = [-x / n for x in gv]
 except (OSError, AttributeError, ValueError):
     pass
-b = fluid.GetDataInformation().GetBounds()
 c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
 d = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
 # A side direction perpendicular to up, with some of each other axis.
@@ -116,14 +142,21 @@ dot = sum(s_ * u for s_, u in zip(side, up))
 side = [s_ - dot * u for s_, u in zip(side, up)]
 ns = sum(x * x for x in side) ** 0.5
 side = [x / ns for x in side]
-if abs(up[2]) < 0.5:          # 2D cases in the x-y plane: look along z
-    side = [0.25, 0.0, 1.0]
 c = opts.get("focus", c)
 dist = 1.6 * d / opts.get("zoom", 1.0)
 view.CameraFocalPoint = c
-view.CameraPosition = [c[k] + dist * (side[k] + 0.35 * up[k]) for k in range(3)]
 view.CameraViewUp = up
-view.CameraParallelProjection = 0
+if slab:
+    # Face the slab, straight along its thin axis, with a parallel
+    # projection that fits the domain (no ResetCamera: it acted on the
+    # camera before these settings reached it and kept the oblique view).
+    normal = [1.0 if k == thin else 0.0 for k in range(3)]
+    view.CameraPosition = [c[k] + 2 * d * normal[k] for k in range(3)]
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = 0.55 * max(extent[k] for k in range(3) if k != thin)
+else:
+    view.CameraPosition = [c[k] + dist * (side[k] + 0.35 * up[k]) for k in range(3)]
+    view.CameraParallelProjection = 0
 text = Text(Text="t = %.2f s" % last_time)
 td = Show(text, view)
 td.Color = [0, 0, 0]

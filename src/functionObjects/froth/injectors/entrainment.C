@@ -109,23 +109,39 @@ Foam::bubbleInjectors::entrainment::emissionRate
 
     scalarField vDiff(nCells, 0);
     scalarField kappa(nCells, 0);
+    // Liquid around each cell: the sum and number of face neighbours.
+    scalarField alphaSum(nCells, 0);
+    labelField nNeighbours(nCells, 0);
 
-    // Contribution of neighbour j (value Uj, normal nj, centre xj) to i.
+
+    // Contribution of neighbour j (value Uj, normal nj, centre xj, liquid
+    // fraction aj) to i. Ihmsen's neighbours are liquid particles only; on
+    // the mesh they include gas cells, so:
+    // - trapped air weighs each neighbour by its liquid fraction: the gas
+    //   beside a falling jet or a moving surface shears against the liquid
+    //   without trapping anything (unweighted, an interface cell of a jet
+    //   beside still air scores v_diff = |u|, all along the jet);
+    // - the wave crest counts only neighbours with a normal: where
+    //   grad(alpha) = 0 there is none, and 1 - n_i . 0 = 1 would count
+    //   such a neighbour as a sharp crest.
     auto addPair = [&]
     (
         const label i,
         const vector& Ui, const vector& xi,
-        const vector& Uj, const vector& nj, const vector& xj
+        const vector& Uj, const vector& nj, const vector& xj,
+        const scalar aj
     )
     {
+        alphaSum[i] += aj;
+        ++nNeighbours[i];
         const vector uij = Ui - Uj;
         const vector xij = xi - xj;
         const scalar mu = mag(uij), mx = mag(xij);
         if (mu > VSMALL && mx > VSMALL)
         {
-            vDiff[i] += mu*(1 - ((uij/mu) & (xij/mx)));
+            vDiff[i] += min(max(aj, 0), 1)*mu*(1 - ((uij/mu) & (xij/mx)));
         }
-        if (mx > VSMALL && ((xj - xi) & n[i]) < 0)
+        if (mx > VSMALL && ((xj - xi) & n[i]) < 0 && magSqr(nj) > 0.5)
         {
             kappa[i] += 1 - (n[i] & nj);
         }
@@ -137,8 +153,8 @@ Foam::bubbleInjectors::entrainment::emissionRate
     forAll(nei, facei)
     {
         const label o = own[facei], e = nei[facei];
-        addPair(o, U[o], C[o], U[e], n[e], C[e]);
-        addPair(e, U[e], C[e], U[o], n[o], C[o]);
+        addPair(o, U[o], C[o], U[e], n[e], C[e], alpha[e]);
+        addPair(e, U[e], C[e], U[o], n[o], C[o], alpha[o]);
     }
     // Neighbours across processor (and cyclic) boundaries.
     forAll(mesh_.boundary(), patchi)
@@ -153,13 +169,17 @@ Foam::bubbleInjectors::entrainment::emissionRate
         (
             gradAlpha.boundaryField()[patchi].patchNeighbourField()
         );
+        const scalarField an
+        (
+            alpha.boundaryField()[patchi].patchNeighbourField()
+        );
         const vectorField Cn(fp.Cn() + fp.delta());
         const labelUList& fc = fp.faceCells();
         forAll(fc, k)
         {
             const scalar m = mag(gn[k]);
             const vector nn = (m > VSMALL) ? vector(-gn[k]/m) : vector(Zero);
-            addPair(fc[k], U[fc[k]], C[fc[k]], Un[k], nn, Cn[k]);
+            addPair(fc[k], U[fc[k]], C[fc[k]], Un[k], nn, Cn[k], an[k]);
         }
     }
 
@@ -168,6 +188,15 @@ Foam::bubbleInjectors::entrainment::emissionRate
     forAll(rate, i)
     {
         if (alpha[i] < alphaRange_.first() || alpha[i] > alphaRange_.second())
+        {
+            continue;
+        }
+        // Only cells that are mostly surrounded by liquid: the analogue of
+        // Ihmsen's rule that a diffuse particle with few liquid neighbours
+        // is spray, not a bubble. A detached sheet or droplet of an
+        // under-resolved splash (its neighbours gas) would give bubbles
+        // that are in the air from their first step.
+        if (alphaSum[i] < 0.5*nNeighbours[i])
         {
             continue;
         }
@@ -209,6 +238,9 @@ void Foam::bubbleInjectors::entrainment::inject
 
     const scalarField rate(emissionRate(*alpha, *U));
     const vectorField& C = mesh_.C();
+    // Interface normals (towards the gas), to start the bubbles on the
+    // liquid side of their cell.
+    const volVectorField gradAlpha(fvc::grad(*alpha));
     DynamicList<newBubble> local;
     forAll(rate, i)
     {
@@ -238,6 +270,31 @@ void Foam::bubbleInjectors::entrainment::inject
                 2*rnd_.sample01<vector>() - vector::one,
                 0.5*cellBox.span()
             );
+            // A random point of an interface cell lies in the gas as often
+            // as not: mirror it into the liquid across the cell's planar
+            // interface, at (alpha - 1/2) Delta along n from the centre
+            // (Delta: the cell's extent along n). Born in the gas, a
+            // bubble would start as an air bubble in the spray.
+            const scalar mg = mag(gradAlpha[i]);
+            if (mg > VSMALL)
+            {
+                const vector ni = -gradAlpha[i]/mg;
+                const vector span = cellBox.span();
+                const scalar Delta =
+                    mag(ni.x())*span.x() + mag(ni.y())*span.y()
+                  + mag(ni.z())*span.z();
+                const scalar sI = ((*alpha)[i] - 0.5)*Delta;
+                const scalar sx = (b.x - C[i]) & ni;
+                if (sx > sI)
+                {
+                    // Mirrored, kept within the cell's box (as it was).
+                    b.x = max
+                    (
+                        min(b.x - 2*(sx - sI)*ni, cellBox.max()),
+                        cellBox.min()
+                    );
+                }
+            }
             b.U = (*U)[i];
             local.append(b);
         }
@@ -263,10 +320,12 @@ void Foam::bubbleInjectors::entrainment::inject
             return a.x.z() < b.x.z();
         }
     );
+    // Over the cap: an evenly spread subset of the ordered list (the first
+    // maxPerStep would all come from the lowest x, one side of the scene).
     const label n = min(all.size(), maxPerStep_);
     for (label k = 0; k < n; ++k)
     {
-        bubbles.append(all[k]);
+        bubbles.append(all[label((scalar(k) + 0.5)*all.size()/n)]);
     }
 }
 

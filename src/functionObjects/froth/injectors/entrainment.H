@@ -11,17 +11,25 @@ Description
     so that entrained bubbles start in the liquid) over face neighbours j of
     cell i:
 
-        trapped air  v_diff = sum_j |u_ij| (1 - u_ij/|u_ij| . x_ij/|x_ij|)
-        wave crest   kappa  = sum_j (1 - n_i . n_j)  for j behind i
+        trapped air  v_diff = sum_j alpha_j |u_ij| (1 - u_ij/|u_ij| . x_ij/|x_ij|)
+        wave crest   kappa  = sum_j (1 - n_i . n_j)  for j with a normal
+                              (grad(alpha_j) != 0) behind i
                               (x_ji . n_i < 0), only where u_i/|u_i| . n_i
                               >= 0.6 (moving along the normal)
         energy       E_k    = |u_i|^2/2
 
-    with n = -grad(alpha)/|grad(alpha)| (towards the gas). Each potential is
-    clamped, Phi(I) = (min(I, max) - min(I, min))/(max - min), and cell i emits
+    with n = -grad(alpha)/|grad(alpha)| (towards the gas). Ihmsen's
+    neighbours are liquid particles only; the mesh also has gas cells, so
+    trapped air weighs a neighbour by its liquid fraction (gas shearing past
+    a jet traps nothing) and the wave crest skips neighbours without a
+    normal (1 - n_i . 0 = 1 would make a crest of them). Cells whose face
+    neighbours hold less than half liquid on average emit nothing: as
+    Ihmsen's particles with few liquid neighbours are spray, they are
+    detached sheets and droplets. Each potential is clamped, Phi(I) = (min(I, max) - min(I, min))/(max - min), and cell i emits
     Phi(E_k) (trappedAirRate Phi(v_diff) + waveCrestRate Phi(kappa)) V_i
-    bubbles per second, at random points of the cell, with the cell's
-    velocity.
+    bubbles per second, at random points of the cell on its liquid side
+    (a point beyond the cell's planar interface, (alpha - 1/2) Delta along
+    n from the centre, is mirrored across it), with the cell's velocity.
 
 Usage
     \table
@@ -33,7 +41,7 @@ Usage
         trappedAirRate | Bubbles per volume and time [1/(m^3 s)] | yes    |
         waveCrestRate  | Bubbles per volume and time [1/(m^3 s)] | yes    |
         alphaRange     | (min max) alpha of emitting cells     | no       | (0.5 0.95)
-        maxPerStep     | Cap on bubbles per foam step          | no       | 100000
+        maxPerStep     | Cap on bubbles per step (an evenly spread subset) | no | 100000
         sizeDistribution | Diameters (distributionModel)       | yes      |
         start, end     | Active interval [s]                   | no       | 0, GREAT
     \endtable
