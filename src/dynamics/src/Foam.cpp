@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "froth/Bursting.h"
@@ -18,6 +19,39 @@ constexpr Scalar pi = 3.14159265358979323846;
 constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
 typedef std::chrono::steady_clock Clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Stability limit of symplectic Euler on the linearised system
+// M dv/dt = K x + C v (K = ∂f/∂x, C = ∂f/∂v).  A mode with
+// omega^2 = -K/m and rate gamma = -C/m is stable while
+// h^2 omega^2 + 2 h gamma < 4; omega^2 and gamma are bounded above by the
+// Gershgorin row sums of M^-1/2 K M^-1/2 and M^-1/2 C M^-1/2 (Frobenius
+// norms of the blocks), so the bound is conservative.  inf: no implicit
+// term, any h is stable.
+Scalar explicitStableStep(const ForceAccumulator& f, const Topology& t, const std::vector<Scalar>& m)
+{
+    const std::size_t n = m.size();
+    std::vector<Scalar> lk(n), lc(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        lk[i] = f.dfdx[i].norm() / m[i];
+        lc[i] = f.dfdv[i].norm() / m[i];
+    }
+    for (std::size_t e = 0; e < t.contacts.size(); ++e)
+    {
+        const auto [i, j] = t.contacts[e];
+        const Scalar s = 1 / std::sqrt(m[i] * m[j]);
+        const Scalar k = f.dfdxEdge[e].norm() * s, c = std::abs(f.dfdvEdge[e]) * std::sqrt(3.0) * s;
+        lk[i] += k; lk[j] += k;
+        lc[i] += c; lc[j] += c;
+    }
+    Scalar h = inf;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (lk[i] > 0) h = std::min(h, (-lc[i] + std::sqrt(lc[i] * lc[i] + 4 * lk[i])) / lk[i]);
+        else if (lc[i] > 0) h = std::min(h, 2 / lc[i]);
+    }
+    return h;
+}
 } // namespace
 
 void WallNormals::add(const Vec3& nn)
@@ -503,32 +537,72 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     }
     SolveReport rep;
     int retries = 0;
-    for (;;)
+    if (p_.integrator == Integrator::symplecticEuler)
     {
+        // Explicit in v, then x with the new v: no solve, but the step is
+        // capped at the stability limit of the stiffest bubble (the
+        // Jacobians the implicit step would use tell it).
         t0 = Clock::now();
-        system_.assemble(b_, topo_, forces_, mass, h);
-        if (!wallP.empty()) system_.constrain(b_, wallP, mass);
-        T.assembly += since(t0);
-        t0 = Clock::now();
-        rep = system_.solve(p_, guess * (h / std::max(h, lastAccepted_)), dv);
+        const Scalar hs = p_.explicitSafety * explicitStableStep(forces_, topo_, mass);
+        if (hs < p_.minStep)
+        {
+            std::ostringstream s;
+            s << "integrator symplecticEuler: the stable step " << hs << " s is below minStep = " << p_.minStep
+              << " s (stiffness or damping too high for an explicit step); use implicitEuler";
+            throw std::runtime_error(s.str());
+        }
+        h = std::min(h, hs);
+        dv.resize(3 * n);
+        for (;;)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                Vec3 d = (h / mass[i]) * forces_.f[i];
+                // Walls as in the implicit filter: no velocity into them.
+                if (!wallP.empty()) d = d - wallP[i] * d - wallP[i] * b_.v[i];
+                dv.segment<3>(3 * i) = d;
+            }
+            bool ok = true;
+            if (std::isfinite(p_.maxDisplacement))
+                for (std::size_t i = 0; i < n && ok; ++i)
+                    if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) ok = false;
+            if (ok || h * 0.5 < p_.minStep) break;
+            h *= 0.5;
+            ++st.retries;
+            ++retries;
+        }
+        rep.converged = true;
         T.solve += since(t0);
-        st.pcgIterations += rep.iterations;
-        st.pcgMaxIterations = std::max(st.pcgMaxIterations, rep.iterations);
-        st.preconditionerFailed |= rep.preconditionerFailed;
-        bool ok = rep.converged;
-        if (ok && std::isfinite(p_.maxDisplacement))
-            for (std::size_t i = 0; i < n && ok; ++i)
-                if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) ok = false;
-        if (ok || h * 0.5 < p_.minStep) break;
-        h *= 0.5;
-        ++st.retries;
-        ++retries;
+    }
+    else
+    {
+        for (;;)
+        {
+            t0 = Clock::now();
+            system_.assemble(b_, topo_, forces_, mass, h);
+            if (!wallP.empty()) system_.constrain(b_, wallP, mass);
+            T.assembly += since(t0);
+            t0 = Clock::now();
+            rep = system_.solve(p_, guess * (h / std::max(h, lastAccepted_)), dv);
+            T.solve += since(t0);
+            st.pcgIterations += rep.iterations;
+            st.pcgMaxIterations = std::max(st.pcgMaxIterations, rep.iterations);
+            st.preconditionerFailed |= rep.preconditionerFailed;
+            bool ok = rep.converged;
+            if (ok && std::isfinite(p_.maxDisplacement))
+                for (std::size_t i = 0; i < n && ok; ++i)
+                    if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) ok = false;
+            if (ok || h * 0.5 < p_.minStep) break;
+            h *= 0.5;
+            ++st.retries;
+            ++retries;
+        }
     }
     st.pcgConverged &= rep.converged;
     lastH_ = h;
     lastAccepted_ = h;
 
-    // Velocities and positions (backward Euler).
+    // Velocities and positions (both integrators: x moves with the new v).
     std::vector<Vec3> x0;
     if (s_.hasSolid && p_.walls) x0 = b_.x;
     for (std::size_t i = 0; i < n; ++i)

@@ -151,6 +151,12 @@ void Parameters::validate() const
     positive("minStep", minStep);
     if (minStep > maxStep) throw InvalidInput("parameter minStep: must not exceed maxStep");
     if (!(maxDisplacement > 0)) throw InvalidInput("parameter maxDisplacement: must be positive (inf allowed)");
+    if (!(explicitSafety > 0 && explicitSafety <= 1))
+    {
+        std::ostringstream s;
+        s << "parameter explicitSafety = " << explicitSafety << ": must lie in (0, 1]";
+        throw InvalidInput(s.str());
+    }
     positive("pcgTolerance", pcgTolerance);
     if (pcgMaxIterations < 1) throw InvalidInput("parameter pcgMaxIterations: must be >= 1");
     nonNegative("volumeCorrection", volumeCorrection);

@@ -24,6 +24,10 @@ struct PhysicalProperties
 };
 
 enum class Preconditioner { jacobi, blockJacobi, incompleteCholesky };
+/// Time integrator (method.md §5): backward Euler linearised once per step
+/// (Baraff–Witkin, the default), or symplectic (semi-implicit) Euler as an
+/// explicit baseline: no linear solve, sub-stepped to its stability limit.
+enum class Integrator { implicitEuler, symplecticEuler };
 /// Bursting law (method.md §7).
 enum class BurstLaw { hazard, paper };
 
@@ -55,6 +59,10 @@ struct Parameters
     bool walls = true;
 
     // §5 integration.
+    Integrator integrator = Integrator::implicitEuler;
+    /// symplecticEuler: fraction (0, 1] of the estimated stability limit a
+    /// sub-step may use.
+    Scalar explicitSafety = 0.9;
     Scalar maxStep = 0.02;          ///< [s]
     Scalar minStep = 1e-6;          ///< retries stop here [s]
     Scalar maxDisplacement = 0.5;   ///< per step, in radii
