@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -32,12 +34,33 @@ double median(std::vector<double> v)
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
+// A field of /proc/self/status in bytes ("VmHWM:" peak, "VmRSS:" current), 0 if unavailable.
+double statusBytes(const char* field)
+{
+    std::ifstream f("/proc/self/status");
+    const std::string key(field);
+    std::string line;
+    while (std::getline(f, line))
+        if (line.compare(0, key.size(), key) == 0) return 1024.0 * std::atof(line.c_str() + key.size());
+    return 0.0;
+}
+
+// Starts a fresh peak: freed heap goes back to the system first, then the
+// kernel resets VmHWM to the current RSS (Linux >= 4.0; else the peak keeps
+// the generator's and the result is an upper bound).
+double resetPeak()
+{
+    malloc_trim(0);
+    std::ofstream("/proc/self/clear_refs") << "5";
+    return statusBytes("VmRSS:");
+}
+
 int usage(const std::string& why)
 {
     std::fprintf(stderr, "frothBench --phase step: %s\n"
                          "usage: frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]\n"
                          "       [--preconditioner jacobi|blockJacobi|incompleteCholesky] [--passes P] [--measure 0|1] [--h S]\n"
-                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII]\n",
+                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII] [--frame]\n",
                  why.c_str());
     return 2;
 }
@@ -49,10 +72,12 @@ int runStepBenchmark(int argc, char** argv)
     long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0;
     double h = 0.01, tol = 1e-6, maxDisp = 0.5;
     std::string pc = "blockJacobi";
+    bool frame = false;
     for (int k = 1; k < argc; ++k)
     {
         const std::string a = argv[k];
         if (a == "--phase") { ++k; continue; }
+        if (a == "--frame") { frame = true; continue; }
         if (k + 1 >= argc) return usage("missing value after " + a);
         const char* v = argv[++k];
         char* end = nullptr;
@@ -72,6 +97,9 @@ int runStepBenchmark(int argc, char** argv)
     if (n < 1) return usage("--bubbles must be >= 1");
     if (repeat < 1 || warmup < 0) return usage("--repeat must be >= 1 and --warmup >= 0");
     if (!(h > 0)) return usage("--h must be positive");
+    // One 30 Hz frame per advance: the sub-steps (maxStep) it takes are the
+    // cost of a frame, as the paper reports it.
+    if (frame) h = 1.0 / 30;
 
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 0.1;
@@ -89,6 +117,9 @@ int runStepBenchmark(int argc, char** argv)
     std::vector<Vec3> x(n);
     std::vector<Scalar> r(rf.r);
     for (long i = 0; i < n; ++i) x[i] = Vec3(rf.x[i], rf.y[i], rf.z[i]);
+    // Memory: the peak from here on (the foam, its geometry, system and
+    // solver, through the timed steps) over the generated input.
+    const double rssBase = resetPeak();
     Foam foam(p);
     foam.inject(x, std::vector<Vec3>(n, Vec3::Zero()), r);
     // At rest in volume: the generated packing is the foam's volume state
@@ -135,6 +166,7 @@ int runStepBenchmark(int argc, char** argv)
                     (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged, st.maxSpeed);
         std::fflush(stdout);
     }
+    const double bytesPerBubble = (statusBytes("VmHWM:") - rssBase) / double(n);
     // Floor: a bare CGAL build of the same weighted points, same run.
     {
         const Bubbles& b = foam.bubbles();
@@ -156,10 +188,10 @@ int runStepBenchmark(int argc, char** argv)
                 "\"passes\": %ld, \"measure\": %ld, \"tolerance\": %g, \"max_displacement\": %s, \"floor_s\": %.4f, \"step_s\": %.4f, \"ratio\": %.3f, "
                 "\"geometry_s\": %.4f, \"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, "
                 "\"assembly_s\": %.4f, \"solve_s\": %.4f, \"walls_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, "
-                "\"pcg_iterations\": %.0f, \"substeps\": %.0f, \"advance_s\": %.4f}\n",
+                "\"pcg_iterations\": %.0f, \"substeps\": %.0f, \"advance_s\": %.4f, \"frame\": %s, \"peak_bytes_per_bubble\": %.0f}\n",
                 n, foam.bubbles().size(), repeat, h, pc.c_str(), passes, measure, tol, maxDispText.c_str(), f, s, f > 0 ? s / f : 0.0,
                 median(geo), median(samp), median(cls), median(frc), median(asmb), median(solve), median(walls),
-                median(vol), median(topo), median(pcg), median(subs), median(adv));
+                median(vol), median(topo), median(pcg), median(subs), median(adv), frame ? "true" : "false", bytesPerBubble);
     return 0;
 }
 

@@ -4,6 +4,7 @@
 //              [--preconditioner jacobi|blockJacobi|incompleteCholesky]
 //              [--passes P] [--measure 0|1] [--h SECONDS]
 //              [--tolerance PCG_RELATIVE_RESIDUAL (1e-6)] [--max-displacement RADII (0.5)]
+//              [--frame]
 //
 // A dense foam (froth::makeRandomFoam(N, S), radii 0.1-1.2 mm) at rest in
 // an open box half filled with still liquid, under gravity, with every
@@ -14,7 +15,10 @@
 // Prints one JSON object per step, then a summary whose last line has
 // bubbles, floor_s, step_s (median time of one step of the algorithm: an
 // advance(h) that sub-stepped counts as that many steps), ratio, per-phase
-// medians, pcg_iterations, and advance_s (median time of advance(h)).
+// medians, pcg_iterations, advance_s (median time of advance(h)) and
+// peak_bytes_per_bubble (peak RSS over the generated input, from building
+// the foam through the timed steps, / N).  --frame sets h = 1/30 s: advance_s
+// is then the time of one 30 Hz frame (its sub-steps at maxStep 0.02 s).
 #pragma once
 
 namespace froth {
