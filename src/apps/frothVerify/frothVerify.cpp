@@ -3,6 +3,18 @@
 // target, pass, and details); exits non-zero if any case fails.
 //
 //   frothVerify [--case NAME] [--full]
+//
+// --sweep: the same cases over step size, integrator, preconditioner and
+// volume-correction passes (the data of doc/speed-vs-error.md).  One JSON
+// object per configuration: sweep (case), metric, integrator,
+// preconditioner, h (requested step), h_mean (mean sub-step taken), passes,
+// error, wall_s, substeps, pcg_iterations (and failed: why, if it could
+// not run).  Nothing is asserted.
+//
+//   frothVerify --sweep [--case NAME] [--quick] [--dt H[,H...]]
+//               [--integrator implicitEuler|symplecticEuler|all]
+//               [--preconditioner jacobi|blockJacobi|incompleteCholesky|all]
+//               [--passes P[,P...]]
 #include <froth/AnalyticFields.h>
 #include <froth/Bursting.h>
 #include <froth/Foam.h>
@@ -171,11 +183,27 @@ void surfaceEquilibrium()
 // relative volume error of the state the step hands out, with correction
 // (gamma h = 1, two passes) and without; the error after the move and
 // before correction is reported beside it.
-struct SqueezeResult { double maxErr = 0, meanErr = 0, before = 0, maxOverlap = 0; int pcgMax = 0; };
+struct SqueezeResult
+{
+    double maxErr = 0, meanErr = 0, before = 0, maxOverlap = 0;
+    int pcgMax = 0;
+    long substeps = 0, pcg = 0;
+};
 
-SqueezeResult squeeze(bool correct, int passes, int side)
+/// What the sweep varies; the defaults are those of the verification.
+struct Config
+{
+    Integrator integrator = Integrator::implicitEuler;
+    Preconditioner preconditioner = Preconditioner::blockJacobi;
+    void apply(Parameters& p) const { p.integrator = integrator; p.preconditioner = preconditioner; }
+};
+
+SqueezeResult squeeze(bool correct, int passes, int side, const Config& cfg = Config(), Scalar maxStep = 0,
+                      int frames = 100)
 {
     Parameters p = Parameters::fromPhysics();
+    cfg.apply(p);
+    if (maxStep > 0) p.maxStep = maxStep;
     p.wetness = 1.0;
     p.weakAttraction = 0; p.liquidAdhesion = 0; p.solidAttraction = 0; p.solidAdhesion = 0;
     p.burstRate = 0;
@@ -198,9 +226,11 @@ SqueezeResult squeeze(bool correct, int passes, int side)
             }
     foam.inject(x, v, rad);
     SqueezeResult res;
-    for (int frame = 0; frame < 100; ++frame)
+    for (int frame = 0; frame < frames; ++frame)
     {
         const StepStats st = foam.advance(&liquid, &box, 1.0 / 30);
+        res.substeps += st.substeps;
+        res.pcg += st.pcgIterations;
         res.maxErr = std::max(res.maxErr, st.maxVolumeError);
         res.meanErr = std::max(res.meanErr, st.meanVolumeError);
         res.before = std::max(res.before, st.maxVolumeErrorBeforeCorrection);
@@ -301,20 +331,382 @@ void burstLifetimeDt()
            "\"h\": [0.005, 0.01, 0.02], \"median_s\": [" + pp + "]");
 }
 
+
+// --- sweeps (--sweep) ---------------------------------------------------------
+// Each case run over a grid of configurations: its error (against the
+// analytic solution where there is one, else against a run at a 16x finer
+// step than the finest of the grid, same integrator) and the wall time of
+// the run.  Unstable explicit steps are not an error: the integrator
+// sub-steps to its limit (substeps and h_mean say by how much).
+
+typedef std::chrono::steady_clock Clock;
+
+struct SweepOptions
+{
+    bool quick = false;
+    std::vector<Integrator> integrators{Integrator::implicitEuler, Integrator::symplecticEuler};
+    std::vector<Preconditioner> preconditioners{Preconditioner::jacobi, Preconditioner::blockJacobi,
+                                                Preconditioner::incompleteCholesky};
+    std::vector<double> dt;    ///< overrides each case's step grid
+    std::vector<int> passes;   ///< overrides the squeeze's pass grid (0: no correction)
+};
+
+const char* name(Integrator i) { return i == Integrator::implicitEuler ? "implicitEuler" : "symplecticEuler"; }
+const char* name(Preconditioner p)
+{
+    return p == Preconditioner::jacobi ? "jacobi" : p == Preconditioner::blockJacobi ? "blockJacobi" : "incompleteCholesky";
+}
+
+struct Run
+{
+    double value = 0, wall = 0;
+    long substeps = 0, pcg = 0;
+    std::string failed;
+};
+
+std::string jsonEscape(const std::string& t)
+{
+    std::string o;
+    for (char c : t) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    return o;
+}
+
+void sweepRow(const char* kase, const char* metric, const Config& c, double h, double duration, int passes,
+              double error, const Run& r, const std::string& extra = "")
+{
+    std::printf("{\"sweep\": \"%s\", \"metric\": \"%s\", \"integrator\": \"%s\", \"preconditioner\": \"%s\", "
+                "\"h\": %.6g, \"h_mean\": %.6g, \"passes\": %d, ",
+                kase, metric, name(c.integrator), name(c.preconditioner), h,
+                r.substeps > 0 ? duration / double(r.substeps) : h, passes);
+    if (r.failed.empty()) std::printf("\"error\": %.6g, ", error);
+    else std::printf("\"error\": null, \"failed\": \"%s\", ", jsonEscape(r.failed).c_str());
+    std::printf("\"wall_s\": %.6g, \"substeps\": %ld, \"pcg_iterations\": %ld%s%s}\n", r.wall, r.substeps, r.pcg,
+                extra.empty() ? "" : ", ", extra.c_str());
+    std::fflush(stdout);
+}
+
+/// N steps of T/N on a fresh foam made by make(foam); observe(foam) is the
+/// result.  Short runs are repeated until 20 ms have passed: wall is the
+/// mean time of one run.
+template <class Make, class Observe>
+Run runSteps(Parameters p, const Config& c, Make make, Observe observe, const LiquidField* liquid,
+             const SolidField* solid, Scalar T, int N)
+{
+    Run r;
+    const Scalar h = T / N;
+    c.apply(p);
+    p.maxStep = h;
+    p.minStep = std::min(p.minStep, h);
+    int reps = 0;
+    const auto t0 = Clock::now();
+    try
+    {
+        do
+        {
+            Foam foam(p);
+            make(foam);
+            r.substeps = r.pcg = 0;
+            for (int k = 0; k < N; ++k)
+            {
+                const StepStats st = foam.advance(liquid, solid, h);
+                r.substeps += st.substeps;
+                r.pcg += st.pcgIterations;
+            }
+            r.value = observe(foam);
+            ++reps;
+        } while (std::chrono::duration<double>(Clock::now() - t0).count() < 0.02);
+    }
+    catch (const std::exception& e)
+    {
+        r.failed = e.what();
+        reps = std::max(reps, 1);
+    }
+    r.wall = std::chrono::duration<double>(Clock::now() - t0).count() / reps;
+    return r;
+}
+
+std::vector<int> stepCounts(const SweepOptions& o, Scalar T, std::vector<int> grid)
+{
+    if (o.dt.empty()) return grid;
+    std::vector<int> N;
+    for (double h : o.dt) N.push_back(std::max(1, int(std::lround(T / h))));
+    return N;
+}
+
+/// The preconditioners to run: one for the explicit step (it solves nothing).
+std::vector<Config> configs(const SweepOptions& o, bool preconditioners = true)
+{
+    std::vector<Config> out;
+    for (Integrator i : o.integrators)
+    {
+        if (i == Integrator::symplecticEuler || !preconditioners)
+        {
+            Config c;
+            c.integrator = i;
+            if (!preconditioners && o.preconditioners.size() == 1) c.preconditioner = o.preconditioners[0];
+            out.push_back(c);
+            continue;
+        }
+        for (Preconditioner pc : o.preconditioners) out.push_back(Config{i, pc});
+    }
+    return out;
+}
+
+// Quadratic drag from rest: v(T) against v_t tanh(T/tau), T = 2 tau.
+void sweepTerminalVelocity(const SweepOptions& o)
+{
+    const Scalar r = 1e-3, V = 4.0 / 3.0 * pi * r * r * r;
+    Parameters p = bare();
+    p.dragCoefficient = 0.5; p.buoyancy = true; p.gravity = true;
+    p.maxDisplacement = INFINITY;
+    const Scalar c = p.dragFactor() * r * r, F = (p.rhoLiquid - p.rhoGas) * V * 9.81;
+    const Scalar vq = std::sqrt(F / c), tau = inertialMass(p, V, 1.0) / (c * vq), T = 2 * tau;
+    const Scalar exact = vq * std::tanh(T / tau);
+    const FlatLiquid liquid = FlatLiquid::still(10.0);
+    auto make = [&](Foam& f) { f.inject(Vec3(0, 0, 0), Vec3::Zero(), r); };
+    auto observe = [&](const Foam& f) { return std::abs(f.bubbles().v[0].z() - exact) / exact; };
+    const auto N = stepCounts(o, T, o.quick ? std::vector<int>{2, 5, 20, 80} : std::vector<int>{2, 5, 10, 20, 40, 80, 160, 320, 640});
+    // One bubble: the preconditioner is exact (block-Jacobi) or nearly so.
+    for (const Config& cfg : configs(o, false))
+        for (int n : N)
+        {
+            const Run run = runSteps(p, cfg, make, observe, &liquid, nullptr, T, n);
+            sweepRow("terminal_velocity", "relative_velocity_error_at_2tau", cfg, T / n, T, 0, run.value, run, kv("tau", tau));
+        }
+}
+
+// A generic case without a closed form: observable at time T against the
+// same integrator at a 16x finer step than the finest of the grid.
+template <class Make, class Observe>
+void sweepAgainstFine(const SweepOptions& o, const char* kase, const char* metric, const Parameters& p, Make make,
+                      Observe observe, const LiquidField* liquid, Scalar T, const std::vector<int>& grid)
+{
+    const auto N = stepCounts(o, T, grid);
+    const int fine = 16 * *std::max_element(N.begin(), N.end());
+    for (const Config& cfg : configs(o))
+    {
+        const Run ref = runSteps(p, cfg, make, observe, liquid, nullptr, T, fine);
+        for (int n : N)
+        {
+            const Run run = runSteps(p, cfg, make, observe, liquid, nullptr, T, n);
+            Run shown = run;
+            if (!ref.failed.empty() && run.failed.empty()) shown.failed = "reference: " + ref.failed;
+            sweepRow(kase, metric, cfg, T / n, T, 0, std::abs(run.value - ref.value), shown,
+                     kv("reference_h", T / fine) + ", " + kv("value", run.value));
+        }
+    }
+}
+
+// Two bubbles, spring and damping, released apart and moving: separation at
+// T = 2 ms (about three periods of the pair), relative to l_12.
+void sweepTwoBubble(const SweepOptions& o)
+{
+    Parameters p = bare();
+    p.stiffness = 4; p.wetness = 0.4;
+    const Scalar r1 = 1e-3, r2 = 0.6e-3;
+    const Scalar m = inertialMass(p, 4.0 / 3.0 * pi * r2 * r2 * r2, 0);
+    p.laplacianDamping = 2 * std::sqrt(p.stiffness * m);
+    p.viscousDamping = 0.1 * p.laplacianDamping;
+    const Scalar l = restLength(r1, r2, p.wetness);
+    auto make = [&](Foam& f) {
+        f.inject(Vec3(0, 0, 0), Vec3(0.01, 0, 0), r1);
+        f.inject(Vec3(1.5e-3, 0.1e-3, 0), Vec3(-0.02, 0.01, 0), r2);
+    };
+    auto observe = [&](const Foam& f) { return (f.bubbles().x[0] - f.bubbles().x[1]).norm() / l; };
+    sweepAgainstFine(o, "two_bubble_plateau", "separation_error_at_2ms_in_l12", p, make, observe, nullptr, 2e-3,
+                     o.quick ? std::vector<int>{4, 16, 64} : std::vector<int>{2, 4, 8, 16, 32, 64, 128, 256});
+}
+
+// A bubble released at phi = -r/2 rises to the float position: phi at
+// T = 20 ms (about 1.5 periods of the meniscus spring), in radii.
+void sweepSurface(const SweepOptions& o)
+{
+    const Scalar r = 1e-3;
+    Parameters p = Parameters::fromPhysics();
+    p.stiffness = 0; p.weakAttraction = 0; p.solidAdhesion = 0; p.solidAttraction = 0;
+    p.volumeCorrection = 0; p.burstRate = 0; p.measureVolumes = false;
+    p.viscousDamping = 1e-3;
+    const FlatLiquid liquid = FlatLiquid::still(0.0);
+    auto make = [&](Foam& f) { f.inject(Vec3(0, 0, -0.5 * r), Vec3::Zero(), r); };
+    auto observe = [&](const Foam& f) { return f.bubbles().x[0].z() / r; };
+    sweepAgainstFine(o, "surface_equilibrium", "phi_error_at_20ms_in_r", p, make, observe, &liquid, 0.02,
+                     o.quick ? std::vector<int>{2, 8, 32} : std::vector<int>{1, 2, 4, 8, 16, 32, 64, 128});
+}
+
+// The squeezed cluster: maximum volume error over the frames against the
+// correction passes (0: none), the sub-step and the preconditioner.
+void sweepSqueeze(const SweepOptions& o)
+{
+    const int side = o.quick ? 4 : 8, frames = o.quick ? 20 : 100;
+    const std::vector<int> passes = !o.passes.empty() ? o.passes : std::vector<int>{0, 1, 2, 3, 4};
+    const std::vector<double> steps = !o.dt.empty() ? o.dt : std::vector<double>{1.0 / 30, 1.0 / 60, 1.0 / 120};
+    auto one = [&](const Config& cfg, int np, double h, int nframes) {
+        Run run;
+        SqueezeResult s;
+        const auto t0 = Clock::now();
+        try
+        {
+            s = squeeze(np > 0, np, side, cfg, h, nframes);
+        }
+        catch (const std::exception& e)
+        {
+            run.failed = e.what();
+        }
+        run.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+        run.substeps = s.substeps;
+        run.pcg = s.pcg;
+        sweepRow("volume_squeezed_cluster", "max_relative_volume_error", cfg, h, nframes / 30.0, np, s.maxErr, run,
+                 kv("bubbles", side * side * side) + ", " + kv("frames", nframes) + ", " + kv("mean", s.meanErr) + ", " +
+                     kv("before_correction", s.before) + ", " + kv("max_overlap_in_r", s.maxOverlap));
+    };
+    const double h0 = steps.size() > 1 ? steps[1] : steps[0];
+    auto has = [&](int np) { return std::find(passes.begin(), passes.end(), np) != passes.end(); };
+    // The explicit step needs ~30x the sub-steps here (over 6 minutes for
+    // the 100 frames on a busy 2-core machine): it runs the first tenth of
+    // the frames, and the default implicit solver runs them too to compare.
+    const int shortFrames = std::max(1, frames / 10);
+    bool explicitToo = false;
+    for (const Config& cfg : configs(o))
+    {
+        if (cfg.integrator == Integrator::implicitEuler && cfg.preconditioner == Preconditioner::blockJacobi)
+        {
+            // The default solver: every pass count at the middle step, and
+            // the other steps at two passes (the verification's).
+            for (int np : passes) one(cfg, np, h0, frames);
+            for (double h : steps)
+                if (h != h0) one(cfg, 2, h, frames);
+        }
+        else if (cfg.integrator == Integrator::implicitEuler)
+        {
+            // The other preconditioners: what they cost without and with correction.
+            for (int np : {0, 2})
+                if (has(np)) one(cfg, np, h0, frames);
+        }
+        else
+        {
+            explicitToo = true;
+            for (int np : {0, 2})
+                if (has(np)) one(cfg, np, h0, shortFrames);
+        }
+    }
+    if (explicitToo && shortFrames < frames)
+        for (int np : {0, 2})
+            if (has(np)) one(Config(), np, h0, shortFrames);
+}
+
+// Burst lifetimes: median against the analytic median of the hazard law,
+// over h, for both laws (the integrator does not matter: bubbles at rest).
+void sweepBurst(const SweepOptions& o)
+{
+    // 2000 bubbles: the median's sampling error is about 2 % (sd), and the
+    // sweep stays within a minute; the verification uses 4000.
+    const int n = o.quick ? 1000 : 2000;
+    const std::vector<double> steps = !o.dt.empty() ? o.dt : o.quick ? std::vector<double>{0.01, 0.04}
+                                                                      : std::vector<double>{0.005, 0.01, 0.02, 0.04};
+    Config cfg;
+    if (!o.preconditioners.empty()) cfg.preconditioner = o.preconditioners[0];
+    for (BurstLaw law : {BurstLaw::hazard, BurstLaw::paper})
+        for (double h : steps)
+        {
+            Run run;
+            double analytic = 0, m = 0;
+            const auto t0 = Clock::now();
+            try
+            {
+                m = medianLifetime(law, h, n, analytic);
+            }
+            catch (const std::exception& e)
+            {
+                run.failed = e.what();
+            }
+            run.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+            sweepRow("burst_lifetime_dt", law == BurstLaw::hazard ? "median_lifetime_error_hazard_law" : "median_lifetime_error_paper_law",
+                     cfg, h, h, 0, std::abs(m - analytic) / analytic, run,
+                     kv("bubbles", n) + ", " + kv("median_s", m) + ", " + kv("analytic_median_s", analytic));
+        }
+}
+
+template <class T> std::vector<T> parseList(const std::string& text, T (*one)(const std::string&))
+{
+    std::vector<T> out;
+    std::size_t a = 0;
+    while (a <= text.size())
+    {
+        const std::size_t b = std::min(text.find(',', a), text.size());
+        out.push_back(one(text.substr(a, b - a)));
+        a = b + 1;
+    }
+    return out;
+}
+
+double positiveNumber(const std::string& t)
+{
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (t.empty() || *end || !(v > 0) || !std::isfinite(v)) throw InvalidInput("--dt: '" + t + "' is not a positive step");
+    return v;
+}
+
+int passCount(const std::string& t)
+{
+    char* end = nullptr;
+    const long v = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || *end || v < 0 || v > 100) throw InvalidInput("--passes: '" + t + "' is not an integer in [0, 100]");
+    return int(v);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     std::string only;
-    for (int k = 1; k < argc; ++k)
+    bool sweep = false;
+    SweepOptions so;
+    const char* usage = "usage: frothVerify [--case NAME] [--full]\n"
+                        "       frothVerify --sweep [--case NAME] [--quick] [--dt H[,H...]]\n"
+                        "                   [--integrator implicitEuler|symplecticEuler|all]\n"
+                        "                   [--preconditioner jacobi|blockJacobi|incompleteCholesky|all]\n"
+                        "                   [--passes P[,P...]]\n";
+    try
     {
-        if (!std::strcmp(argv[k], "--full")) full = true;
-        else if (!std::strcmp(argv[k], "--case") && k + 1 < argc) only = argv[++k];
-        else
+        for (int k = 1; k < argc; ++k)
         {
-            std::fprintf(stderr, "usage: frothVerify [--case NAME] [--full]\n");
-            return 2;
+            const std::string a = argv[k];
+            if (a == "--full") full = true;
+            else if (a == "--sweep") sweep = true;
+            else if (a == "--quick") so.quick = true;
+            else if (a == "-h" || a == "--help") { std::printf("%s", usage); return 0; }
+            else if (k + 1 >= argc) throw InvalidInput("missing value after " + a);
+            else if (a == "--case") only = argv[++k];
+            else if (a == "--dt") so.dt = parseList<double>(argv[++k], positiveNumber);
+            else if (a == "--passes") so.passes = parseList<int>(argv[++k], passCount);
+            else if (a == "--integrator")
+            {
+                const std::string v = argv[++k];
+                if (v == "all") so.integrators = {Integrator::implicitEuler, Integrator::symplecticEuler};
+                else if (v == "implicitEuler") so.integrators = {Integrator::implicitEuler};
+                else if (v == "symplecticEuler") so.integrators = {Integrator::symplecticEuler};
+                else throw InvalidInput("--integrator: unknown '" + v + "' (implicitEuler, symplecticEuler, all)");
+            }
+            else if (a == "--preconditioner")
+            {
+                const std::string v = argv[++k];
+                if (v == "all") so.preconditioners = {Preconditioner::jacobi, Preconditioner::blockJacobi, Preconditioner::incompleteCholesky};
+                else if (v == "jacobi") so.preconditioners = {Preconditioner::jacobi};
+                else if (v == "blockJacobi") so.preconditioners = {Preconditioner::blockJacobi};
+                else if (v == "incompleteCholesky") so.preconditioners = {Preconditioner::incompleteCholesky};
+                else throw InvalidInput("--preconditioner: unknown '" + v + "' (jacobi, blockJacobi, incompleteCholesky, all)");
+            }
+            else throw InvalidInput("unknown option '" + a + "'");
         }
+        if (!sweep && (so.quick || !so.dt.empty() || !so.passes.empty() || so.integrators.size() != 2 || so.preconditioners.size() != 3))
+            throw InvalidInput("--quick, --dt, --integrator, --preconditioner and --passes need --sweep");
+        if (sweep && full) throw InvalidInput("--full is for the verification, not --sweep");
+    }
+    catch (const InvalidInput& e)
+    {
+        std::fprintf(stderr, "frothVerify: %s\n%s", e.what(), usage);
+        return 2;
     }
     const std::vector<std::pair<std::string, std::function<void()>>> cases = {
         {"terminal_velocity", terminalVelocity},
@@ -323,9 +715,24 @@ int main(int argc, char** argv)
         {"volume_squeezed_cluster", volumeSqueezedCluster},
         {"burst_lifetime_dt", burstLifetimeDt},
     };
+    const std::vector<std::pair<std::string, std::function<void()>>> sweeps = {
+        {"terminal_velocity", [&] { sweepTerminalVelocity(so); }},
+        {"two_bubble_plateau", [&] { sweepTwoBubble(so); }},
+        {"surface_equilibrium", [&] { sweepSurface(so); }},
+        {"volume_squeezed_cluster", [&] { sweepSqueeze(so); }},
+        {"burst_lifetime_dt", [&] { sweepBurst(so); }},
+    };
+    const auto& run = sweep ? sweeps : cases;
+    if (!only.empty() && std::none_of(run.begin(), run.end(), [&](const auto& c) { return c.first == only; }))
+    {
+        std::string known;
+        for (const auto& c : run) known += " " + c.first;
+        std::fprintf(stderr, "frothVerify: unknown case '%s' (known:%s)\n", only.c_str(), known.c_str());
+        return 2;
+    }
     try
     {
-        for (const auto& [name, fn] : cases)
+        for (const auto& [name, fn] : run)
             if (only.empty() || only == name) fn();
     }
     catch (const std::exception& e)
