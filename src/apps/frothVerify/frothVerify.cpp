@@ -676,6 +676,8 @@ int main(int argc, char** argv)
             else if (a == "--sweep") sweep = true;
             else if (a == "--quick") so.quick = true;
             else if (a == "-h" || a == "--help") { std::printf("%s", usage); return 0; }
+            else if (a != "--case" && a != "--dt" && a != "--passes" && a != "--integrator" && a != "--preconditioner")
+                throw InvalidInput("unknown option '" + a + "'");
             else if (k + 1 >= argc) throw InvalidInput("missing value after " + a);
             else if (a == "--case") only = argv[++k];
             else if (a == "--dt") so.dt = parseList<double>(argv[++k], positiveNumber);
@@ -697,7 +699,6 @@ int main(int argc, char** argv)
                 else if (v == "incompleteCholesky") so.preconditioners = {Preconditioner::incompleteCholesky};
                 else throw InvalidInput("--preconditioner: unknown '" + v + "' (jacobi, blockJacobi, incompleteCholesky, all)");
             }
-            else throw InvalidInput("unknown option '" + a + "'");
         }
         if (!sweep && (so.quick || !so.dt.empty() || !so.passes.empty() || so.integrators.size() != 2 || so.preconditioners.size() != 3))
             throw InvalidInput("--quick, --dt, --integrator, --preconditioner and --passes need --sweep");
