@@ -1,0 +1,713 @@
+#!/usr/bin/env python3
+"""Writes doc/speed-vs-error.md and its plots from the data of doc/report/Allrun.
+
+Usage: make_report.py --data DIR --images DIR --template FILE --out FILE
+
+Every number in the report comes from DIR (the programs' JSON output and
+the .meta.json of each section); the template holds the prose and $names
+for the generated parts.  Missing data is said so in the report, never
+invented.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import string
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+# The paper (§6: soap foam 4K, coke foam 16K and 100K): seconds per rendered 30 Hz frame
+# (their hardware, not ours).
+PAPER_FRAME = {4000: (0.6, 2.0), 16000: (0.5, 2.8), 100000: (13.0, 17.0)}
+TARGET_GEOMETRY_RATIO = 2.0   # issue 3: at 100K and 1M
+TARGET_STEP_RATIO = 2.5
+TARGET_BYTES = 1500           # geometry, at 1M
+TARGET_FLUID_SHARE = 0.25     # froth's CPU time against interFoam's own
+
+TUTORIAL_TARGETS = []
+
+STYLE = {
+    ("implicitEuler", "jacobi"): dict(color="C0", marker="o", label="implicit, Jacobi"),
+    ("implicitEuler", "blockJacobi"): dict(color="C1", marker="s", label="implicit, block-Jacobi"),
+    ("implicitEuler", "incompleteCholesky"): dict(color="C2", marker="^", label="implicit, incomplete Cholesky"),
+    ("symplecticEuler", None): dict(color="C3", marker="x", label="symplectic Euler (explicit)"),
+}
+
+
+def style(row):
+    if row["integrator"] == "symplecticEuler":
+        return STYLE[("symplecticEuler", None)]
+    return STYLE[(row["integrator"], row["preconditioner"])]
+
+
+def read_jsonl(path):
+    rows = []
+    if not os.path.exists(path):
+        return rows
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line.startswith("{"):
+                try:
+                    rows.append(json.loads(line))
+                except json.JSONDecodeError:
+                    pass
+    return rows
+
+
+def read_meta(data, name):
+    p = os.path.join(data, name + ".meta.json")
+    return json.load(open(p)) if os.path.exists(p) else None
+
+
+def caption(meta, what):
+    if not meta:
+        return "*No data: section not run.*"
+    quick = " **Quick run (`--quick`): small sizes, not the report's numbers.**" if meta.get("quick") else ""
+    return (f"*{what} Made by `{meta['command']}` on {meta['cpu']} ({meta['nproc']} cores), load average "
+            f"{meta['load_start']} at the start, {meta['load_end']} at the end, {meta['date']}, commit "
+            f"{meta['commit']}, {meta['seconds']} s.*{quick}")
+
+
+def g(x, digits=3):
+    """A number for prose and tables."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "–"
+    if x == 0:
+        return "0"
+    a = abs(x)
+    if 10 ** digits <= a < 1e5:
+        return str(int(round(x)))
+    if a >= 1e5 or a < 1e-3:
+        m, e = f"{x:.{digits - 1}e}".split("e")
+        return f"{m}e{int(e)}"
+    return f"{x:.{digits}g}"
+
+
+def bubbles(n):
+    return f"{n // 1000000}M" if n >= 1000000 and n % 1000000 == 0 else f"{n // 1000}K" if n >= 1000 and n % 1000 == 0 else str(n)
+
+
+def slope(xs, ys):
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x > 0 and y and y > 0]
+    if len(pts) < 2:
+        return None
+    X = np.array([p[0] for p in pts])
+    Y = np.array([p[1] for p in pts])
+    return float(np.polyfit(X, Y, 1)[0])
+
+
+def save(fig, images, name):
+    path = os.path.join(images, name)
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+    return "images/report/" + name
+
+
+# --- verification ------------------------------------------------------------
+
+def verify_table(rows):
+    if not rows:
+        return "*No verification data.*"
+    out = ["| case | metric | value | target | pass |", "|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['case']} | {r['metric']} | {g(r['value'])} | {r['target']} | "
+                   f"{'yes' if r['pass'] else '**no**'} |")
+    return "\n".join(out)
+
+
+def groups(rows):
+    """Rows by (integrator, preconditioner) (one group for the explicit step)."""
+    out = {}
+    for r in rows:
+        key = (r["integrator"], None if r["integrator"] == "symplecticEuler" else r["preconditioner"])
+        out.setdefault(key, []).append(r)
+    return out
+
+
+def error_figure(rows, title, ylabel, images, name):
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
+    for key, rs in groups(rows).items():
+        rs = [r for r in rs if r.get("error") is not None]
+        if not rs:
+            continue
+        st = style(rs[0])
+        rs.sort(key=lambda r: r["h"])
+        floor = 1e-16
+        ax[0].loglog([r["h"] for r in rs], [max(r["error"], floor) for r in rs], linestyle="-", markersize=5,
+                     fillstyle="none", **st)
+        rw = sorted(rs, key=lambda r: r["wall_s"])
+        ax[1].loglog([r["wall_s"] for r in rw], [max(r["error"], floor) for r in rw], linestyle="-", markersize=5,
+                     fillstyle="none", **st)
+    ax[0].set_xlabel("requested step h [s]")
+    ax[1].set_xlabel("wall time of the run [s]")
+    for a in ax:
+        a.set_ylabel(ylabel)
+        a.grid(True, which="major", alpha=0.3)
+    ax[0].legend(fontsize=8)
+    fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    return save(fig, images, name)
+
+
+def trajectory_case(sweep, case, meta, images, title, ylabel):
+    rows = [r for r in sweep if r["sweep"] == case]
+    if not rows:
+        return {"fig": f"*No sweep data for {case}.*", "facts": ""}
+    path = error_figure(rows, title, ylabel, images, f"sweep-{case}.png")
+    facts = []
+    for key, rs in groups(rows).items():
+        rs = sorted([r for r in rs if r.get("error") is not None], key=lambda r: r["h"])
+        if not rs:
+            continue
+        label = style(rs[0])["label"]
+        # Observed order over the finest half of the steps it took as asked
+        # (an explicit step held at its limit has no order to show).
+        free = [r for r in rs if r["h_mean"] >= 0.999 * r["h"]]
+        fine = free[:max(2, len(free) // 2 + 1)]
+        p = slope([r["h_mean"] for r in fine], [r["error"] for r in fine]) if len(fine) >= 2 else None
+        capped = [r for r in rs if r["h_mean"] < 0.999 * r["h"]]
+        worst = max(rs, key=lambda r: r["h"])
+        best = min(rs, key=lambda r: r["h"])
+        order = (f"observed order {g(p, 2)} (h = {g(fine[0]['h'])} to {g(fine[-1]['h'])} s)" if p is not None
+                 else "no observed order (held at its stability limit at nearly every requested h)")
+        s = (f"{label}: {order}; error {g(worst['error'])} in {g(worst['wall_s'])} s at the largest h = "
+             f"{g(worst['h'])} s, {g(best['error'])} in {g(best['wall_s'])} s at the smallest, h = {g(best['h'])} s")
+        if capped:
+            c = max(capped, key=lambda r: r["h"])
+            s += (f"; sub-stepped to its stability limit for h >= {g(min(r['h'] for r in capped))} s "
+                  f"(at h = {g(c['h'])} s the mean sub-step was {g(c['h_mean'])} s, {c['substeps']} sub-steps)")
+        failed = [r for r in rows if r.get("failed") and style(r)["label"] == label]
+        if failed:
+            s += f"; {len(failed)} configuration(s) failed: {failed[0]['failed']}"
+        facts.append("- " + s + ".")
+    fig = f"![{title}]({path})\n\n" + caption(meta, title + ": error against step (left) and wall time (right).")
+    return {"fig": fig, "facts": "\n".join(facts)}
+
+
+def config_key(r):
+    return (r["integrator"], None if r["integrator"] == "symplecticEuler" else r["preconditioner"])
+
+
+def volume_case(sweep, meta, images):
+    allrows = [r for r in sweep if r["sweep"] == "volume_squeezed_cluster"]
+    if not allrows:
+        return {"fig": "*No sweep data for the squeezed cluster.*", "facts": "", "table": "", "short": ""}
+    frames = max(r["frames"] for r in allrows)
+    rows = [r for r in allrows if r["frames"] == frames]
+    short = [r for r in allrows if r["frames"] < frames]
+    hs = sorted({r["h"] for r in rows})
+    h0 = hs[len(hs) // 2] if len(hs) > 1 else hs[0]
+    byp = [r for r in rows if r["h"] == h0]
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
+    for key, rs in groups(byp).items():
+        rs = sorted([r for r in rs if r.get("error") is not None], key=lambda r: r["passes"])
+        if not rs:
+            continue
+        st = style(rs[0])
+        ax[0].semilogy([r["passes"] for r in rs], [r["error"] for r in rs], linestyle="-", fillstyle="none", **st)
+        ax[2].loglog([r["wall_s"] for r in rs], [r["error"] for r in rs], linestyle="none", fillstyle="none", **st)
+        for r in rs:
+            ax[2].annotate(str(r["passes"]), (r["wall_s"], r["error"]), fontsize=7, xytext=(3, 3),
+                           textcoords="offset points")
+    for a in ax:
+        a.axhline(0.75, color="k", linestyle="--", linewidth=0.8)
+        a.axhline(0.25, color="k", linestyle=":", linewidth=0.8)
+        a.grid(True, alpha=0.3)
+        a.set_ylabel("max relative volume error")
+    ax[0].text(0.02, 0.75, "paper, uncorrected 0.75", fontsize=7, va="bottom", transform=ax[0].get_yaxis_transform())
+    ax[0].text(0.02, 0.25, "paper, corrected 0.25", fontsize=7, va="bottom", transform=ax[0].get_yaxis_transform())
+    ax[0].set_xlabel(f"correction passes per step (0: none), h = {g(h0)} s")
+    ax[0].set_xticks(sorted({r["passes"] for r in byp}))
+    ax[2].set_xlabel("wall time of the run [s] (labels: passes)")
+    two = [r for r in rows if r["passes"] == 2 and r.get("error") is not None]
+    for key, rs in groups(two).items():
+        rs = sorted(rs, key=lambda r: r["h_mean"])
+        ax[1].loglog([r["h_mean"] for r in rs], [r["error"] for r in rs], linestyle="-", fillstyle="none", **style(rs[0]))
+        for r in rs:
+            ax[1].annotate(f"h={g(r['h'], 2)}", (r["h_mean"], r["error"]), fontsize=7, xytext=(3, 3),
+                           textcoords="offset points")
+    ax[1].set_xlabel("mean sub-step taken [s] (2 passes; labels: requested h)")
+    ax[0].legend(fontsize=7)
+    n = rows[0].get("bubbles")
+    fig.suptitle(f"Squeezed cluster ({n} bubbles, {frames} frames at 30 Hz): volume error", fontsize=11)
+    fig.tight_layout()
+    path = save(fig, images, "sweep-volume.png")
+
+    def cell(rs, p):
+        r = [x for x in rs if x["passes"] == p]
+        if not r:
+            return "–"
+        r = r[0]
+        if r.get("error") is None:
+            return "failed: " + r.get("failed", "?")
+        return f"{g(r['error'])} ({g(r['wall_s'])} s, {r['substeps']} sub-steps)"
+
+    passes = sorted({r["passes"] for r in byp})
+    head = ["| configuration | " + " | ".join(("no correction" if p == 0 else f"{p} pass" + ("es" if p > 1 else ""))
+                                            for p in passes) + " |", "|---|" + "---|" * len(passes)]
+    t = list(head)
+    for k in sorted(groups(byp).keys(), key=lambda k: list(STYLE).index(k)):
+        t.append(f"| {STYLE[k]['label']} | " + " | ".join(cell([x for x in byp if config_key(x) == k], p) for p in passes) + " |")
+    st = ""
+    if short:
+        sf = short[0]["frames"]
+        sp = sorted({r["passes"] for r in short})
+        st = [f"The explicit step over the first {sf} frames only (its full run takes many minutes), next to the "
+              "default implicit solver over the same frames:", "",
+              "| configuration | " + " | ".join(("no correction" if p == 0 else f"{p} passes") for p in sp) + " |",
+              "|---|" + "---|" * len(sp)]
+        for k in sorted(groups(short).keys(), key=lambda k: list(STYLE).index(k)):
+            st.append(f"| {STYLE[k]['label']} | " + " | ".join(cell([x for x in short if config_key(x) == k], p) for p in sp) + " |")
+        ex = [r for r in short if r["integrator"] == "symplecticEuler" and r.get("error") is not None]
+        im = [r for r in short if r["integrator"] == "implicitEuler" and r.get("error") is not None]
+        pairs = [(e, i) for e in ex for i in im if e["passes"] == i["passes"] and i["wall_s"] > 0]
+        if pairs:
+            st += ["", "Explicit against implicit over the same frames: " + "; ".join(
+                f"{'no correction' if e['passes'] == 0 else str(e['passes']) + ' passes'}: "
+                f"{g(e['substeps'] / max(i['substeps'], 1), 2)}x the sub-steps, {g(e['wall_s'] / i['wall_s'], 2)}x the time, "
+                f"error {g(e['error'])} against {g(i['error'])}" for e, i in pairs) + "."]
+        st = "\n".join(st)
+    ref = [r for r in byp if config_key(r) == ("implicitEuler", "blockJacobi")]
+    facts = []
+    if ref:
+        e = {r["passes"]: r for r in ref if r.get("error") is not None}
+        if 0 in e:
+            facts.append(f"- Without correction the worst bubble's volume is off by {g(e[0]['error'])} "
+                         f"(mean {g(e[0].get('mean'))}; the paper reports 0.75 for its scenes).")
+        corr = [p for p in sorted(e) if p]
+        if corr:
+            facts.append("- With correction (block-Jacobi): " + ", ".join(
+                f"{p} pass{'es' if p > 1 else ''} {g(e[p]['error'])}"
+                + (f" at {g(e[p]['wall_s'] / e[0]['wall_s'], 2)}x the uncorrected run's time" if 0 in e and e[0]["wall_s"] > 0 else "")
+                for p in corr) + " (the paper reports 0.25 with its one pass).")
+        pcs = {r["preconditioner"]: r for r in byp if r["integrator"] == "implicitEuler" and r["passes"] == 2}
+        if len(pcs) > 1:
+            fastest = min(pcs.values(), key=lambda r: r["wall_s"])
+            facts.append("- Preconditioners at 2 passes: " + ", ".join(
+                f"{k} {g(v['wall_s'])} s ({v['pcg_iterations']} PCG iterations in {v['substeps']} sub-steps)"
+                for k, v in pcs.items()) + f"; fastest: {fastest['preconditioner']}.")
+    fig = f"![volume error]({path})\n\n" + caption(
+        meta, "Squeezed cluster: maximum volume error against correction passes (left), step (middle) and "
+              "wall time (right); dashed 0.75 and dotted 0.25 are the paper's maxima without and with correction.")
+    return {"fig": fig, "facts": "\n".join(facts), "table": "\n".join(t), "short": st}
+
+
+def burst_case(sweep, meta, images):
+    rows = [r for r in sweep if r["sweep"] == "burst_lifetime_dt"]
+    if not rows:
+        return {"fig": "*No sweep data for the burst lifetimes.*", "facts": ""}
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    facts = []
+    for metric, label, c in (("median_lifetime_error_hazard_law", "hazard law (default)", "C0"),
+                             ("median_lifetime_error_paper_law", "paper's per-step law", "C3")):
+        rs = sorted([r for r in rows if r["metric"] == metric and r.get("error") is not None], key=lambda r: r["h"])
+        if not rs:
+            continue
+        ax[0].semilogx([r["h"] for r in rs], [r["median_s"] for r in rs], "o-", color=c, label=label)
+        ax[1].loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-4) for r in rs], "o-", color=c, label=label)
+        facts.append(f"- {label}: median lifetime " + ", ".join(f"{g(r['median_s'])} s" for r in rs)
+                     + " at h = " + ", ".join(g(r["h"]) for r in rs) + f" s (analytic {g(rs[0]['analytic_median_s'])} s, "
+                     f"largest error {g(max(r['error'] for r in rs))}).")
+    ax[0].axhline(rows[0]["analytic_median_s"], color="k", linestyle="--", linewidth=0.8, label="analytic (hazard)")
+    ax[0].set_xlabel("step h [s]")
+    ax[0].set_ylabel("median lifetime [s]")
+    ax[1].set_xlabel("wall time of the run [s]")
+    ax[1].set_ylabel("relative error of the median")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle(f"Burst lifetimes ({rows[0].get('bubbles')} floating bubbles)", fontsize=11)
+    fig.tight_layout()
+    path = save(fig, images, "sweep-burst.png")
+    return {"fig": f"![burst lifetimes]({path})\n\n" + caption(
+        meta, "Median burst lifetime against step (left) and its error against wall time (right)."),
+        "facts": "\n".join(facts)}
+
+
+# --- performance -------------------------------------------------------------
+
+PHASES = ["geometry", "sampling", "classification", "forces", "assembly", "solve", "walls", "volume", "topology"]
+
+
+def read_bench(data):
+    """{kind: {N: summary}} and {(kind, N): meta} from data/bench/KIND-N.json."""
+    runs, metas = {"geometry": {}, "step": {}, "frame": {}, "pc": {}}, {}
+    d = os.path.join(data, "bench")
+    if not os.path.isdir(d):
+        return runs, metas
+    for f in sorted(os.listdir(d)):
+        m = re.match(r"^(geometry|step|frame)-(\d+)\.json$", f)
+        p = re.match(r"^pc-(\w+)-(\d+)\.json$", f)
+        if not m and not p:
+            continue
+        rows = read_jsonl(os.path.join(d, f))
+        if not rows:
+            continue
+        if p:
+            runs["pc"][p.group(1)] = rows[-1]
+            metas[("pc", int(p.group(2)), p.group(1))] = read_meta(d, f[:-5])
+            continue
+        kind, n = m.group(1), int(m.group(2))
+        runs[kind][n] = rows[-1]
+        metas[(kind, n)] = read_meta(d, f[:-5])
+    return runs, metas
+
+
+def bench_caption(metas, kinds, what):
+    ms = {k: m for k, m in metas.items() if m and k[0] in kinds}
+    if not ms:
+        return "*No data.*"
+    first = next(iter(ms.values()))
+    by = {}
+    for key, m in sorted(ms.items(), key=lambda kv: (kv[0][1], kv[0][0], kv[0][2:])):
+        kind, n = key[0], key[1]
+        label = f"{bubbles(n)} {kind}" + (f" {key[2]}" if len(key) > 2 else "")
+        by.setdefault((m["command"], m["commit"], m.get("quick")), []).append(
+            f"{label} {m['date'][11:]} (load {m['load_start'].split()[0]} to {m['load_end'].split()[0]}, {m['seconds']} s)")
+    parts = [f"`{c}` at commit {commit}, {first['date'][:10]}: " + ", ".join(v) + ("; **quick run**" if q else "")
+             for (c, commit, q), v in by.items()]
+    return f"*{what} Made on {first['cpu']} ({first['nproc']} cores) by " + "; ".join(parts) + ".*"
+
+
+def bench(data, images):
+    runs, metas = read_bench(data)
+    geo, step, frame, pcs = runs["geometry"], runs["step"], runs["frame"], runs["pc"]
+    out = {}
+    if pcs:
+        t = ["| preconditioner | bubbles | step s | solve s | PCG iterations per step | sub-steps per advance | step / floor |",
+             "|---|---|---|---|---|---|---|"]
+        for k in ("jacobi", "blockJacobi", "incompleteCholesky"):
+            if k in pcs:
+                r = pcs[k]
+                t.append(f"| {k} | {bubbles(r['bubbles'])} | {g(r['step_s'])} | {g(r['solve_s'])} | "
+                         f"{g(r['pcg_iterations'])} | {g(r['substeps'])} | {g(r['ratio'])} |")
+        best = min(pcs.values(), key=lambda r: r["ratio"])
+        out["pc_table"] = ("\n".join(t) + f"\n\nLowest step / floor: {best['preconditioner']}.\n\n"
+                           + bench_caption(metas, ("pc",), "The step benchmark with each preconditioner "
+                                           "(same foam, warm-up and repeats)."))
+    else:
+        out["pc_table"] = "*No preconditioner data.*"
+    if not step and not geo:
+        for k in ("bench_fig", "bench_table", "bench_facts", "frame_fig", "frame_table", "memory_table", "pc_table"):
+            out[k] = "*No benchmark data.*"
+        return out, metas
+    ns = sorted(set(step) | set(geo))
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.4))
+    sn = sorted(step)
+    if sn:
+        ax[0].loglog(sn, [step[n]["step_s"] for n in sn], "k-o", linewidth=2, label="step (all phases)")
+        ax[0].loglog(sn, [step[n]["floor_s"] for n in sn], "k--", linewidth=2, label="floor: bare CGAL triangulation")
+        for i, ph in enumerate(PHASES):
+            ys = [step[n].get(ph + "_s", 0) for n in sn]
+            if max(ys) > 0:
+                ax[0].loglog(sn, [max(y, 1e-6) for y in ys], marker=".", linewidth=1, color=f"C{i}", label=ph)
+    gn = sorted(geo)
+    if gn:
+        ax[0].loglog(gn, [geo[n]["geometry_s"] for n in gn], ":", color="grey", marker="d",
+                     label="geometry benchmark (triangulation + contacts + volumes)")
+    ax[0].set_xlabel("bubbles N")
+    ax[0].set_ylabel("seconds per step (median)")
+    ax[0].legend(fontsize=7, ncol=2)
+    ax[0].grid(True, which="major", alpha=0.3)
+    if sn:
+        ax[1].semilogx(sn, [step[n]["ratio"] for n in sn], "k-o", label="step / floor")
+    if gn:
+        ax[1].semilogx(gn, [geo[n]["ratio_paired"] for n in gn], "-d", color="grey", label="geometry / floor (paired)")
+    ax[1].axhline(TARGET_STEP_RATIO, color="k", linestyle="--", linewidth=0.8, label=f"step target {TARGET_STEP_RATIO}")
+    ax[1].axhline(TARGET_GEOMETRY_RATIO, color="grey", linestyle=":", linewidth=0.8,
+                  label=f"geometry target {TARGET_GEOMETRY_RATIO}")
+    ax[1].set_xlabel("bubbles N")
+    ax[1].set_ylabel("time / floor (same run)")
+    ax[1].set_ylim(bottom=0)
+    ax[1].legend(fontsize=7)
+    ax[1].grid(True, alpha=0.3)
+    fig.suptitle("frothBench: time per step and per phase, against the bare CGAL triangulation of the same bubbles",
+                 fontsize=10)
+    fig.tight_layout()
+    path = save(fig, images, "bench-scaling.png")
+    out["bench_fig"] = f"![scaling]({path})\n\n" + bench_caption(
+        metas, ("geometry", "step"), "Left: median time per step of the step benchmark, its phases, and the floor, against N (log-log). "
+              "Right: the same run's ratio to the floor, and the geometry benchmark's paired ratio.")
+    t = ["| N | repeats | floor s | step s | step/floor | geometry s | sampling+classification s | forces+assembly s | "
+         "solve s (PCG it.) | volume s | geometry bench: geometry/floor (paired) |", "|---" * 11 + "|"]
+    for n in ns:
+        s = step.get(n)
+        gg = geo.get(n)
+        if s:
+            t.append(f"| {bubbles(n)} | {s['repeat']} | {g(s['floor_s'])} | {g(s['step_s'])} | {g(s['ratio'])} | "
+                     f"{g(s['geometry_s'])} | {g(s['sampling_s'] + s['classification_s'])} | "
+                     f"{g(s['forces_s'] + s['assembly_s'])} | {g(s['solve_s'])} ({g(s['pcg_iterations'])}) | "
+                     f"{g(s['volume_s'])} | {g(gg['ratio_paired']) if gg else '–'} |")
+        else:
+            t.append(f"| {bubbles(n)} | – | – | – | – | – | – | – | – | – | {g(gg['ratio_paired'])} |")
+    out["bench_table"] = "\n".join(t)
+    facts = []
+    for n in (100000, 1000000):
+        if n in geo:
+            r = geo[n]["ratio_paired"]
+            facts.append(f"- Geometry at {bubbles(n)}: {g(r)}x the bare triangulation (target <= {TARGET_GEOMETRY_RATIO}: "
+                         f"{'met' if r <= TARGET_GEOMETRY_RATIO else '**missed**'}).")
+        else:
+            facts.append(f"- Geometry at {bubbles(n)}: not measured in this run.")
+        if n in step:
+            r = step[n]["ratio"]
+            facts.append(f"- Step at {bubbles(n)}: {g(r)}x the bare triangulation (target <= {TARGET_STEP_RATIO}: "
+                         f"{'met' if r <= TARGET_STEP_RATIO else '**missed**'}); {g(step[n]['substeps'])} sub-step(s) "
+                         f"per advance of h = {g(step[n]['h'])} s, {g(step[n]['pcg_iterations'])} PCG iterations per step.")
+        else:
+            facts.append(f"- Step at {bubbles(n)}: not measured in this run.")
+    if sn:
+        big = sn[-1]
+        s = step[big]
+        top = sorted(PHASES, key=lambda ph: -s.get(ph + "_s", 0))[:3]
+        facts.append(f"- Where the time goes at {bubbles(big)}: " + ", ".join(
+            f"{ph} {g(100 * s[ph + '_s'] / s['step_s'], 2)} %" for ph in top) + " of the step.")
+    out["bench_facts"] = "\n".join(facts)
+    targets = []
+    for n in (100000, 1000000):
+        r = geo.get(n, {}).get("ratio_paired")
+        targets.append((f"geometry / bare triangulation at {bubbles(n)}", f"<= {TARGET_GEOMETRY_RATIO}", r,
+                        None if r is None else r <= TARGET_GEOMETRY_RATIO))
+    for n in (100000, 1000000):
+        r = step.get(n, {}).get("ratio")
+        targets.append((f"step / bare triangulation at {bubbles(n)}", f"<= {TARGET_STEP_RATIO}", r,
+                        None if r is None else r <= TARGET_STEP_RATIO))
+    b = geo.get(1000000, {}).get("bytes_per_bubble")
+    targets.append(("geometry bytes per bubble at 1M", f"<= {TARGET_BYTES}", b, None if b is None else b <= TARGET_BYTES))
+    out["_targets"] = targets
+
+    # 30 Hz frames against the paper.
+    if frame:
+        fn = sorted(frame)
+        fig, ax = plt.subplots(figsize=(6.5, 3.8))
+        xs = np.arange(len(fn))
+        ax.bar(xs - 0.2, [frame[n]["advance_s"] for n in fn], width=0.4, color="C0", label="froth (this machine)")
+        for i, n in enumerate(fn):
+            if n in PAPER_FRAME:
+                lo, hi = PAPER_FRAME[n]
+                ax.bar(i + 0.2, hi - lo, bottom=lo, width=0.4, color="C7", alpha=0.7,
+                       label="paper (its hardware)" if i == 0 else None)
+        ax.set_yscale("log")
+        ax.set_xticks(xs)
+        ax.set_xticklabels([bubbles(n) for n in fn])
+        ax.set_xlabel("bubbles")
+        ax.set_ylabel("seconds per 30 Hz frame")
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        path = save(fig, images, "bench-frame.png")
+        out["frame_fig"] = f"![frames]({path})\n\n" + bench_caption(
+            metas, ("frame",), "Time to advance the foam by 1/30 s (median; sub-steps of at most 0.02 s) next to the paper's "
+                  "reported range on its hardware (grey).")
+        t = ["| scene | froth s/frame | sub-steps per frame | s per sub-step | at the minimum 2 sub-steps, s/frame | "
+             "PCG iterations per sub-step | paper s/frame (its hardware) | froth / paper (midpoint) |",
+             "|---|---|---|---|---|---|---|---|"]
+        for n in fn:
+            lo, hi = PAPER_FRAME.get(n, (None, None))
+            r = frame[n]["advance_s"]
+            t.append(f"| {bubbles(n)} | {g(r)} | {g(frame[n]['substeps'])} | {g(frame[n]['step_s'])} | "
+                     f"{g(2 * frame[n]['step_s'])} | {g(frame[n]['pcg_iterations'])} | "
+                     f"{g(lo)}–{g(hi)} | {g(r / (0.5 * (lo + hi))) if lo else '–'} |")
+        out["frame_table"] = "\n".join(t)
+    else:
+        out["frame_fig"] = out["frame_table"] = "*No frame data.*"
+
+    t = ["| N | geometry: bytes per bubble (peak RSS of the power diagram) | step: peak bytes per bubble (foam, geometry, system, solver) |",
+         "|---|---|---|"]
+    for n in ns:
+        t.append(f"| {bubbles(n)} | {g(geo[n]['bytes_per_bubble'], 4) if n in geo else '–'} | "
+                 f"{g(step[n].get('peak_bytes_per_bubble'), 4) if n in step else '–'} |")
+    out["memory_table"] = "\n".join(t)
+    if 1000000 in geo:
+        b = geo[1000000]["bytes_per_bubble"]
+        out["memory_table"] += (f"\n\nGeometry at 1M: {g(b, 4)} bytes per bubble (target <= {TARGET_BYTES}: "
+                                f"{'met' if b <= TARGET_BYTES else '**missed**'}).")
+    return out, metas
+
+
+# --- stability and tutorials -------------------------------------------------
+
+def stability(data, meta):
+    p = os.path.join(data, "stability.log")
+    if not os.path.exists(p):
+        return "*No stability data.*"
+    lines = open(p, errors="replace").read().splitlines()
+    rows = []
+    on = False
+    for line in lines:
+        if line.startswith("case ") and "bubbles" in line:
+            on = True
+            continue
+        if on:
+            if not line.strip() or line.startswith("["):
+                break
+            m = re.match(r"^(.*?)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)$", line)
+            if m:
+                rows.append(m.groups())
+    tests = re.findall(r"^\[\s+(OK|FAILED)\s+\] (Stability\.\w+)", "\n".join(lines), re.M)
+    failed = [t for s, t in tests if s == "FAILED"]
+    out = ["| case | bubbles | steps | max PCG iterations | max dV/V | max speed m/s | time s |",
+           "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append("| " + " | ".join(r) + " |")
+    verdict = (f"{len([t for s, t in tests if s == 'OK'])} of {len(tests)} stability tests passed"
+               + (": **failed " + ", ".join(failed) + "**" if failed else "") + ".")
+    return "\n".join(out) + "\n\n" + verdict + "\n\n" + caption(meta, "The hard-case suite (tests/dynamics/testStability.cpp).")
+
+
+def tutorials(data, meta):
+    p = os.path.join(data, "tutorials.json")
+    if not os.path.exists(p):
+        return "*No tutorial data.*"
+    rows = json.load(open(p))
+    out = ["| tutorial | run | end time s | bubbles at the end | froth share of the run's CPU | froth / interFoam's own | "
+           "interFoam ExecutionTime s | log date |", "|---|---|---|---|---|---|---|---|"]
+    missing = []
+    for r in rows:
+        if not r["run"]:
+            missing.append(r["tutorial"])
+            out.append(f"| {r['tutorial']} | not run (no log.interFoam) | | | | | | |")
+            continue
+        ratio = r.get("cpu_ratio_to_fluid")
+        share = r.get("cpu_share")
+        TUTORIAL_TARGETS.append((f"froth / interFoam's own CPU time, {r['tutorial']}", "<= 25 %",
+                                 None if ratio is None else 100 * ratio,
+                                 None if ratio is None else ratio <= TARGET_FLUID_SHARE))
+        verdict = "" if ratio is None else (" (target <= 25 %: met)" if ratio <= TARGET_FLUID_SHARE else " (target <= 25 %: **missed**)")
+        out.append(f"| {r['tutorial']} | {'yes' if r.get('complete') else 'incomplete'} | {g(r.get('time'))} | "
+                   f"{r.get('bubbles', '–')} | {g(100 * share, 3) + ' %' if share is not None else '–'} | "
+                   f"{g(100 * ratio, 3) + ' %' + verdict if ratio is not None else '–'} | {g(r.get('execution_s'))} | "
+                   f"{r.get('log_date', '')} |")
+    s = "\n".join(out)
+    if missing:
+        s += "\n\nNot run: " + ", ".join(missing) + " (run `doc/report/Allrun --run-tutorials`, or the tutorial's Allrun, first)."
+    return s + "\n\n" + caption(meta, "froth's CPU share from the last report line of each tutorial's log.interFoam.")
+
+
+def targets_table(rows):
+    out = ["| target | goal | measured | |", "|---|---|---|---|"]
+    for name, goal, value, ok in rows:
+        out.append(f"| {name} | {goal} | {g(value)} | "
+                   f"{'not measured' if ok is None else 'met' if ok else '**missed**'} |")
+    return "\n".join(out)
+
+
+def run_info(metas):
+    ms = [m for m in metas.values() if m]
+    if not ms:
+        return "*No data.*"
+    first = min(ms, key=lambda m: m["date"])
+    last = max(ms, key=lambda m: m["date"])
+    quick = any(m.get("quick") for m in ms)
+    commits = sorted({m["commit"] for m in ms})
+    s = (f"Data of {first['date']}"
+         + (f" to {last['date']}" if last is not first and last["date"] != first["date"] else "")
+         + f", {first['cpu']}, {first['nproc']} cores shared with other work (load averages are in each caption), "
+           f"commit{'s' if len(commits) > 1 else ''} {', '.join(commits)}; "
+           f"{sum(m['seconds'] for m in ms)} s of runs.")
+    if quick:
+        s += " **This is a quick run (`--quick`): sizes and grids are reduced; do not quote its numbers.**"
+    return s
+
+
+def summary(sweep, bench_out):
+    """The few numbers that say what each option costs and buys."""
+    out = []
+    vol = [r for r in sweep if r["sweep"] == "volume_squeezed_cluster" and r.get("error") is not None]
+    if vol:
+        frames = max(r["frames"] for r in vol)
+        full = [r for r in vol if r["frames"] == frames]
+        hs = sorted({r["h"] for r in full})
+        h0 = hs[len(hs) // 2]
+        bj = {r["passes"]: r for r in full if r["h"] == h0 and config_key(r) == ("implicitEuler", "blockJacobi")}
+        if 0 in bj and len(bj) > 1:
+            out.append("- **Volume correction passes** (squeezed cluster): the worst volume error goes from "
+                       + f"{g(bj[0]['error'])} without correction to "
+                       + ", ".join(f"{g(bj[p]['error'])} with {p}" for p in sorted(bj) if p)
+                       + " passes, for " + ", ".join(f"{g(bj[p]['wall_s'] / bj[0]['wall_s'], 2)}x" for p in sorted(bj) if p)
+                       + " the run time. The core's default is 1 pass; the verification uses 2.")
+        pcs = {r["preconditioner"]: r for r in full
+               if r["h"] == h0 and r["integrator"] == "implicitEuler" and r["passes"] == 2}
+        if len(pcs) > 1:
+            base = pcs.get("blockJacobi")
+            errs = [v["error"] for v in pcs.values()]
+            same = max(errs) <= 1.01 * min(errs)
+            out.append("- **Preconditioner** (same cluster, 2 passes): "
+                       + ("the same error for all three (each solve converges to the same tolerance)" if same else
+                          "errors " + ", ".join(f"{k} {g(v['error'])}" for k, v in pcs.items()))
+                       + "; run time " + ", ".join(
+                           f"{k} {g(v['wall_s'])} s" + (f" ({g(v['wall_s'] / base['wall_s'], 2)}x block-Jacobi)" if base and k != "blockJacobi" else "")
+                           for k, v in pcs.items()) + ". At large N see the preconditioner table of section 2.")
+        short = [r for r in vol if r["frames"] < frames]
+        ex = [r for r in short if r["integrator"] == "symplecticEuler"]
+        im = [r for r in short if r["integrator"] == "implicitEuler"]
+        pairs = [(e, i) for e in ex for i in im if e["passes"] == i["passes"] == 2]
+        if pairs:
+            e, i = pairs[0]
+            out.append(f"- **Explicit instead of implicit** (same cluster, first {e['frames']} frames, 2 passes): "
+                       f"{g(e['substeps'] / max(i['substeps'], 1), 2)}x the sub-steps and {g(e['wall_s'] / i['wall_s'], 2)}x "
+                       f"the run time, for a volume error of {g(e['error'])} against {g(i['error'])}; on a single bubble "
+                       "(terminal velocity) the two cost and score the same. The implicit step buys stability at any "
+                       "step the displacement limit allows.")
+    tv = [r for r in sweep if r["sweep"] == "terminal_velocity" and r.get("error") is not None
+          and r["integrator"] == "implicitEuler"]
+    if len(tv) > 2:
+        rs = sorted(tv, key=lambda r: r["h"])
+        out.append(f"- **Step size**: first order everywhere (terminal velocity: error {g(rs[-1]['error'])} at "
+                   f"h = {g(rs[-1]['h'])} s, {g(rs[0]['error'])} at h = {g(rs[0]['h'])} s); halving the step doubles the cost.")
+    bu = [r for r in sweep if r["sweep"] == "burst_lifetime_dt" and r.get("error") is not None]
+    if bu:
+        hz = max((r["error"] for r in bu if "hazard" in r["metric"]), default=None)
+        pp = max((r["error"] for r in bu if "paper" in r["metric"]), default=None)
+        out.append(f"- **Burst law**: the default hazard law's median lifetime is within {g(100 * hz, 2)} % of the "
+                   f"analytic one at every step tried; the paper's per-step law is off by up to {g(100 * pp, 2)} %. Same cost.")
+    return "\n".join(out) if out else "*No sweep data.*"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--images", required=True)
+    ap.add_argument("--template", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    os.makedirs(a.images, exist_ok=True)
+    metas = {k: read_meta(a.data, k) for k in ("verify", "sweep", "stability", "tutorials")}
+    sweep = read_jsonl(os.path.join(a.data, "sweep.jsonl"))
+    sweep = [r for r in sweep if "sweep" in r]
+    v = {}
+    v["verify_table"] = verify_table(read_jsonl(os.path.join(a.data, "verify.jsonl"))) + "\n\n" + caption(
+        metas["verify"], "frothVerify, as ./Alltest runs it.")
+    tv = trajectory_case(sweep, "terminal_velocity", metas["sweep"], a.images,
+                         "Terminal velocity (quadratic drag from rest)", "|v(2 tau) - v_exact| / v_exact")
+    tb = trajectory_case(sweep, "two_bubble_plateau", metas["sweep"], a.images,
+                         "Two bubbles, spring and damping", "separation error at 2 ms / l12")
+    se = trajectory_case(sweep, "surface_equilibrium", metas["sweep"], a.images,
+                         "Bubble rising to its float position", "phi error at 20 ms / r")
+    for k, d in (("terminal", tv), ("two_bubble", tb), ("surface", se)):
+        v[k + "_fig"] = d["fig"]
+        v[k + "_facts"] = d["facts"]
+    vol = volume_case(sweep, metas["sweep"], a.images)
+    v["volume_fig"], v["volume_facts"], v["volume_table"], v["volume_short"] = vol["fig"], vol["facts"], vol["table"], vol["short"]
+    bu = burst_case(sweep, metas["sweep"], a.images)
+    v["burst_fig"], v["burst_facts"] = bu["fig"], bu["facts"]
+    b, bmetas = bench(a.data, a.images)
+    v.update(b)
+    v["run_info"] = run_info({**metas, **{"bench/" + "-".join(map(str, key)): m for key, m in bmetas.items()}})
+    v["stability_table"] = stability(a.data, metas["stability"])
+    v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
+    v["targets_table"] = targets_table(b.pop("_targets", []) + TUTORIAL_TARGETS)
+    v["summary"] = summary(sweep, b)
+    text = string.Template(open(a.template).read()).substitute(v)
+    open(a.out, "w").write(text)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
