@@ -399,22 +399,24 @@ def bench(data, images):
             out[k] = "*No benchmark data.*"
         return out, metas
     ns = sorted(set(step) | set(geo))
-    fig, ax = plt.subplots(1, 2, figsize=(12, 4.4))
+    fig, ax = plt.subplots(1, 2, figsize=(13, 4.6), gridspec_kw={"width_ratios": [1.5, 1]})
     sn = sorted(step)
+    markers = "osv^<>ph*"
     if sn:
-        ax[0].loglog(sn, [step[n]["step_s"] for n in sn], "k-o", linewidth=2, label="step (all phases)")
-        ax[0].loglog(sn, [step[n]["floor_s"] for n in sn], "k--", linewidth=2, label="floor: bare CGAL triangulation")
+        ax[0].loglog(sn, [step[n]["step_s"] for n in sn], "k-o", linewidth=2.5, label="step (all phases)")
+        ax[0].loglog(sn, [step[n]["floor_s"] for n in sn], "k--", linewidth=2.5, label="floor: bare CGAL triangulation")
         for i, ph in enumerate(PHASES):
             ys = [step[n].get(ph + "_s", 0) for n in sn]
             if max(ys) > 0:
-                ax[0].loglog(sn, [max(y, 1e-6) for y in ys], marker=".", linewidth=1, color=f"C{i}", label=ph)
+                ax[0].loglog(sn, [max(y, 1e-5) for y in ys], marker=markers[i], markersize=4, linewidth=1,
+                             color=f"C{i}", label=f"phase: {ph}")
     gn = sorted(geo)
     if gn:
-        ax[0].loglog(gn, [geo[n]["geometry_s"] for n in gn], ":", color="grey", marker="d",
-                     label="geometry benchmark (triangulation + contacts + volumes)")
+        ax[0].loglog(gn, [geo[n]["geometry_s"] for n in gn], ":", color="grey", marker="d", linewidth=2,
+                     label="geometry benchmark\n(triangulation + contacts + volumes)")
     ax[0].set_xlabel("bubbles N")
-    ax[0].set_ylabel("seconds per step (median)")
-    ax[0].legend(fontsize=7, ncol=2)
+    ax[0].set_ylabel("seconds per step (median; phases below 1e-5 s drawn at 1e-5)")
+    ax[0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax[0].grid(True, which="major", alpha=0.3)
     if sn:
         ax[1].semilogx(sn, [step[n]["ratio"] for n in sn], "k-o", label="step / floor")
@@ -607,11 +609,12 @@ def run_info(metas):
     last = max(ms, key=lambda m: m["date"])
     quick = any(m.get("quick") for m in ms)
     commits = sorted({m["commit"] for m in ms})
+    commands = sorted({m["command"] for m in ms})
     s = (f"Data of {first['date']}"
          + (f" to {last['date']}" if last is not first and last["date"] != first["date"] else "")
          + f", {first['cpu']}, {first['nproc']} cores shared with other work (load averages are in each caption), "
            f"commit{'s' if len(commits) > 1 else ''} {', '.join(commits)}; "
-           f"{sum(m['seconds'] for m in ms)} s of runs.")
+           f"{sum(m['seconds'] for m in ms)} s of runs, by " + ", ".join(f"`{c}`" for c in commands) + ".")
     if quick:
         s += " **This is a quick run (`--quick`): sizes and grids are reduced; do not quote its numbers.**"
     return s

@@ -15,3 +15,14 @@ froth_dynamics_test(testFoam)
 froth_dynamics_test(testStability)
 froth_dynamics_test(testPresets)
 froth_dynamics_test(testIntegrator)
+
+# frothVerify --sweep: both integrators on the terminal-velocity case, every
+# configuration ran (no "failed"), and bad options are refused.
+if(TARGET frothVerify)
+  add_test(NAME frothVerifySweep COMMAND frothVerify --sweep --quick --case terminal_velocity)
+  set_tests_properties(frothVerifySweep PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"integrator\": \"symplecticEuler\""
+    FAIL_REGULAR_EXPRESSION "\"failed\"|\"error\": null")
+  add_test(NAME frothVerifyBadOption COMMAND frothVerify --sweep --integrator rk4)
+  set_tests_properties(frothVerifyBadOption PROPERTIES WILL_FAIL TRUE)
+endif()
