@@ -327,7 +327,8 @@ def burst_case(sweep, meta, images):
     fig.tight_layout()
     path = save(fig, images, "sweep-burst.png")
     return {"fig": f"![burst lifetimes]({path})\n\n" + caption(
-        meta, "Median burst lifetime against step (left) and its error against wall time (right)."),
+        meta, "Median burst lifetime against step (left) and its error against wall time (right; errors below 1e-4, "
+              "where the median falls on the analytic one, are drawn at 1e-4)."),
         "facts": "\n".join(facts)}
 
 
@@ -663,8 +664,10 @@ def summary(sweep, bench_out):
           and r["integrator"] == "implicitEuler"]
     if len(tv) > 2:
         rs = sorted(tv, key=lambda r: r["h"])
-        out.append(f"- **Step size**: first order everywhere (terminal velocity: error {g(rs[-1]['error'])} at "
-                   f"h = {g(rs[-1]['h'])} s, {g(rs[0]['error'])} at h = {g(rs[0]['h'])} s); halving the step doubles the cost.")
+        p = slope([r["h"] for r in rs[:len(rs) // 2 + 1]], [r["error"] for r in rs[:len(rs) // 2 + 1]])
+        out.append(f"- **Step size** (implicit): terminal velocity error {g(rs[-1]['error'])} at h = {g(rs[-1]['h'])} s, "
+                   f"{g(rs[0]['error'])} at h = {g(rs[0]['h'])} s (observed order {g(p, 2)}); a fixed simulated time "
+                   "costs in proportion to the number of steps. The other cases' orders are listed in section 1.")
     bu = [r for r in sweep if r["sweep"] == "burst_lifetime_dt" and r.get("error") is not None]
     if bu:
         hz = max((r["error"] for r in bu if "hazard" in r["metric"]), default=None)
