@@ -191,6 +191,10 @@ def trajectory_case(sweep, case, meta, images, title, ylabel):
     return {"fig": fig, "facts": "\n".join(facts)}
 
 
+def per_substep(r):
+    return r["wall_s"] / max(r["substeps"], 1)
+
+
 def config_key(r):
     return (r["integrator"], None if r["integrator"] == "symplecticEuler" else r["preconditioner"])
 
@@ -284,15 +288,21 @@ def volume_case(sweep, meta, images):
         corr = [p for p in sorted(e) if p]
         if corr:
             facts.append("- With correction (block-Jacobi): " + ", ".join(
-                f"{p} pass{'es' if p > 1 else ''} {g(e[p]['error'])}"
-                + (f" at {g(e[p]['wall_s'] / e[0]['wall_s'], 2)}x the uncorrected run's time" if 0 in e and e[0]["wall_s"] > 0 else "")
-                for p in corr) + " (the paper reports 0.25 with its one pass).")
+                f"{p} pass{'es' if p > 1 else ''} {g(e[p]['error'])} at {g(per_substep(e[p]), 2)} s per sub-step"
+                for p in corr) + (f", against {g(per_substep(e[0]), 2)} s without" if 0 in e else "")
+                + " (the paper reports 0.25 with its one pass).")
+        subs = [r["substeps"] for r in byp if r["integrator"] == "implicitEuler"]
+        if subs:
+            facts.append(f"- The number of sub-steps a run needs (the displacement limit halves steps where bubbles "
+                         f"would move too far) varies from {min(subs)} to {max(subs)} between these runs, so their run "
+                         "times say less than the time per sub-step.")
         pcs = {r["preconditioner"]: r for r in byp if r["integrator"] == "implicitEuler" and r["passes"] == 2}
         if len(pcs) > 1:
-            fastest = min(pcs.values(), key=lambda r: r["wall_s"])
+            fastest = min(pcs.values(), key=per_substep)
             facts.append("- Preconditioners at 2 passes: " + ", ".join(
-                f"{k} {g(v['wall_s'])} s ({v['pcg_iterations']} PCG iterations in {v['substeps']} sub-steps)"
-                for k, v in pcs.items()) + f"; fastest: {fastest['preconditioner']}.")
+                f"{k} {g(per_substep(v), 2)} s per sub-step ({g(v['pcg_iterations'] / max(v['substeps'], 1), 2)} PCG "
+                f"iterations per sub-step; {g(v['wall_s'])} s for the run)" for k, v in pcs.items())
+                + f"; cheapest per sub-step: {fastest['preconditioner']}.")
     fig = f"![volume error]({path})\n\n" + caption(
         meta, "Squeezed cluster: maximum volume error against correction passes (left), step (middle) and "
               "wall time (right); dashed 0.75 and dotted 0.25 are the paper's maxima without and with correction.")
@@ -635,8 +645,8 @@ def summary(sweep, bench_out):
             out.append("- **Volume correction passes** (squeezed cluster): the worst volume error goes from "
                        + f"{g(bj[0]['error'])} without correction to "
                        + ", ".join(f"{g(bj[p]['error'])} with {p}" for p in sorted(bj) if p)
-                       + " passes, for " + ", ".join(f"{g(bj[p]['wall_s'] / bj[0]['wall_s'], 2)}x" for p in sorted(bj) if p)
-                       + " the run time. The core's default is 1 pass; the verification uses 2.")
+                       + " passes, at " + ", ".join(f"{g(per_substep(bj[p]) / per_substep(bj[0]), 2)}x" for p in sorted(bj) if p)
+                       + " the time per sub-step. The core's default is 1 pass; the verification uses 2.")
         pcs = {r["preconditioner"]: r for r in full
                if r["h"] == h0 and r["integrator"] == "implicitEuler" and r["passes"] == 2}
         if len(pcs) > 1:
@@ -646,8 +656,8 @@ def summary(sweep, bench_out):
             out.append("- **Preconditioner** (same cluster, 2 passes): "
                        + ("the same error for all three (each solve converges to the same tolerance)" if same else
                           "errors " + ", ".join(f"{k} {g(v['error'])}" for k, v in pcs.items()))
-                       + "; run time " + ", ".join(
-                           f"{k} {g(v['wall_s'])} s" + (f" ({g(v['wall_s'] / base['wall_s'], 2)}x block-Jacobi)" if base and k != "blockJacobi" else "")
+                       + "; time per sub-step " + ", ".join(
+                           f"{k} {g(per_substep(v), 2)} s" + (f" ({g(per_substep(v) / per_substep(base), 2)}x block-Jacobi)" if base and k != "blockJacobi" else "")
                            for k, v in pcs.items()) + ". At large N see the preconditioner table of section 2.")
         short = [r for r in vol if r["frames"] < frames]
         ex = [r for r in short if r["integrator"] == "symplecticEuler"]
