@@ -591,7 +591,7 @@ def tutorials(data, meta):
         ratio = r.get("cpu_ratio_to_fluid")
         share = r.get("cpu_share")
         TUTORIAL_TARGETS.append((f"froth / interFoam's own CPU time, {r['tutorial']}", "<= 25 %",
-                                 None if ratio is None else 100 * ratio,
+                                 None if ratio is None else f"{g(100 * ratio, 3)} %",
                                  None if ratio is None else ratio <= TARGET_FLUID_SHARE))
         verdict = "" if ratio is None else (" (target <= 25 %: met)" if ratio <= TARGET_FLUID_SHARE else " (target <= 25 %: **missed**)")
         out.append(f"| {r['tutorial']} | {'yes' if r.get('complete') else 'incomplete'} | {g(r.get('time'))} | "
@@ -607,7 +607,7 @@ def tutorials(data, meta):
 def targets_table(rows):
     out = ["| target | goal | measured | |", "|---|---|---|---|"]
     for name, goal, value, ok in rows:
-        out.append(f"| {name} | {goal} | {g(value)} | "
+        out.append(f"| {name} | {goal} | {value if isinstance(value, str) else g(value)} | "
                    f"{'not measured' if ok is None else 'met' if ok else '**missed**'} |")
     return "\n".join(out)
 
