@@ -626,6 +626,20 @@ def run_info(metas):
          + f", {first['cpu']}, {first['nproc']} cores shared with other work (load averages are in each caption), "
            f"commit{'s' if len(commits) > 1 else ''} {', '.join(commits)}; "
            f"{sum(m['seconds'] for m in ms)} s of runs, by " + ", ".join(f"`{c}`" for c in commands) + ".")
+    clean = [c.split("+")[0] for c in commits]
+    if len(set(clean)) > 1:
+        # Several commits: say whether what was measured (src/, tests/) differs.
+        try:
+            import subprocess
+            top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+            same = all(subprocess.run(["git", "-C", top, "diff", "--quiet", clean[0], c, "--", "src", "tests"],
+                                      capture_output=True).returncode == 0 for c in clean[1:])
+            s += (" src/ and tests/ are the same at all these commits." if same else
+                  " **src/ or tests/ differ between these commits**: sections may have measured different code.")
+        except (OSError, ValueError):
+            pass
+    if any("+modified" in c for c in commits):
+        s += " **Some data came from a working tree with uncommitted changes in src/ or tests/.**"
     if quick:
         s += " **This is a quick run (`--quick`): sizes and grids are reduced; do not quote its numbers.**"
     return s
@@ -642,7 +656,8 @@ def summary(sweep, bench_out):
         h0 = hs[len(hs) // 2]
         bj = {r["passes"]: r for r in full if r["h"] == h0 and config_key(r) == ("implicitEuler", "blockJacobi")}
         if 0 in bj and len(bj) > 1:
-            out.append("- **Volume correction passes** (squeezed cluster): the worst volume error goes from "
+            out.append("- **Volume correction passes** (squeezed cluster; single runs under load, see section 1): "
+                       "the worst volume error goes from "
                        + f"{g(bj[0]['error'])} without correction to "
                        + ", ".join(f"{g(bj[p]['error'])} with {p}" for p in sorted(bj) if p)
                        + " passes, at " + ", ".join(f"{g(per_substep(bj[p]) / per_substep(bj[0]), 2)}x" for p in sorted(bj) if p)
@@ -653,7 +668,7 @@ def summary(sweep, bench_out):
             base = pcs.get("blockJacobi")
             errs = [v["error"] for v in pcs.values()]
             same = max(errs) <= 1.01 * min(errs)
-            out.append("- **Preconditioner** (same cluster, 2 passes): "
+            out.append("- **Preconditioner** (same cluster, 2 passes; single runs under load, see section 1): "
                        + ("the same error for all three (each solve converges to the same tolerance)" if same else
                           "errors " + ", ".join(f"{k} {g(v['error'])}" for k, v in pcs.items()))
                        + "; time per sub-step " + ", ".join(
