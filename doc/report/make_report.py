@@ -632,10 +632,12 @@ def run_info(metas):
         try:
             import subprocess
             top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-            same = all(subprocess.run(["git", "-C", top, "diff", "--quiet", clean[0], c, "--", "src", "tests"],
+            measured = ["src", "tests/dynamics/testStability.cpp"]
+            same = all(subprocess.run(["git", "-C", top, "diff", "--quiet", clean[0], c, "--"] + measured,
                                       capture_output=True).returncode == 0 for c in clean[1:])
-            s += (" src/ and tests/ are the same at all these commits." if same else
-                  " **src/ or tests/ differ between these commits**: sections may have measured different code.")
+            s += (" The measured code (src/ and the stability suite) is the same at all these commits." if same else
+                  " **The measured code (src/, the stability suite) differs between these commits**: sections "
+                  "may have measured different code.")
         except (OSError, ValueError):
             pass
     if any("+modified" in c for c in commits):
