@@ -528,6 +528,19 @@ def bench(data, images):
             t.append(f"| {bubbles(n)} | {g(r)} | {g(frame[n]['substeps'])} | {g(frame[n]['step_s'])} | "
                      f"{g(2 * frame[n]['step_s'])} | {g(frame[n]['pcg_iterations'])} | "
                      f"{g(lo)}–{g(hi)} | {g(r / (0.5 * (lo + hi))) if lo else '–'} |")
+        where = []
+        for n in fn:
+            if n in PAPER_FRAME:
+                lo, hi = PAPER_FRAME[n]
+                m = 2 * frame[n]["step_s"]
+                where.append(f"{bubbles(n)} {g(m)} s ({'inside' if lo <= m <= hi else 'below' if m < lo else 'above'} "
+                             f"the paper's {g(lo)}–{g(hi)} s)")
+        if where:
+            close = all(0.5 * PAPER_FRAME[n][0] <= 2 * frame[n]["step_s"] <= 2 * PAPER_FRAME[n][1]
+                        for n in fn if n in PAPER_FRAME)
+            t += ["", "At the minimum 2 sub-steps a frame would take " + ", ".join(where)
+                  + (": within 2x of the paper's range at every size, so what multiplies the cost here is the number "
+                     "of sub-steps the benchmark foam's relaxation forces." if close else ".")]
         out["frame_table"] = "\n".join(t)
     else:
         out["frame_fig"] = out["frame_table"] = "*No frame data.*"
