@@ -501,11 +501,14 @@ def bench(data, images):
         fn = sorted(frame)
         fig, ax = plt.subplots(figsize=(6.5, 3.8))
         xs = np.arange(len(fn))
-        ax.bar(xs - 0.2, [frame[n]["advance_s"] for n in fn], width=0.4, color="C0", label="froth (this machine)")
+        w = 0.27
+        ax.bar(xs - w, [frame[n]["advance_s"] for n in fn], width=w, color="C0", label="froth (this machine)")
+        ax.bar(xs, [2 * frame[n]["step_s"] for n in fn], width=w, color="C0", alpha=0.4, hatch="//",
+               label="froth at the minimum 2 sub-steps")
         for i, n in enumerate(fn):
             if n in PAPER_FRAME:
                 lo, hi = PAPER_FRAME[n]
-                ax.bar(i + 0.2, hi - lo, bottom=lo, width=0.4, color="C7", alpha=0.7,
+                ax.bar(i + w, hi - lo, bottom=lo, width=w, color="C7", alpha=0.7,
                        label="paper (its hardware)" if i == 0 else None)
         ax.set_yscale("log")
         ax.set_xticks(xs)
@@ -517,8 +520,8 @@ def bench(data, images):
         fig.tight_layout()
         path = save(fig, images, "bench-frame.png")
         out["frame_fig"] = f"![frames]({path})\n\n" + bench_caption(
-            metas, ("frame",), "Time to advance the foam by 1/30 s (median; sub-steps of at most 0.02 s) next to the paper's "
-                  "reported range on its hardware (grey).")
+            metas, ("frame",), "Time to advance the foam by 1/30 s (median; sub-steps of at most 0.02 s), the same at "
+                  "the minimum 2 sub-steps (hatched), and the paper's reported range on its hardware (grey).")
         t = ["| scene | froth s/frame | sub-steps per frame | s per sub-step | at the minimum 2 sub-steps, s/frame | "
              "PCG iterations per sub-step | paper s/frame (its hardware) | froth / paper (midpoint) |",
              "|---|---|---|---|---|---|---|---|"]
