@@ -674,7 +674,7 @@ def summary(sweep, bench_out):
         h0 = hs[len(hs) // 2]
         bj = {r["passes"]: r for r in full if r["h"] == h0 and config_key(r) == ("implicitEuler", "blockJacobi")}
         if 0 in bj and len(bj) > 1:
-            out.append("- **Volume correction passes** (squeezed cluster; single runs under load, see section 1): "
+            out.append("- **Volume correction passes** (squeezed cluster; single runs, see section 1): "
                        "the worst volume error goes from "
                        + f"{g(bj[0]['error'])} without correction to "
                        + ", ".join(f"{g(bj[p]['error'])} with {p}" for p in sorted(bj) if p)
@@ -686,7 +686,7 @@ def summary(sweep, bench_out):
             base = pcs.get("blockJacobi")
             errs = [v["error"] for v in pcs.values()]
             same = max(errs) <= 1.01 * min(errs)
-            out.append("- **Preconditioner** (same cluster, 2 passes; single runs under load, see section 1): "
+            out.append("- **Preconditioner** (same cluster, 2 passes; single runs, see section 1): "
                        + ("the same error for all three (each solve converges to the same tolerance)" if same else
                           "errors " + ", ".join(f"{k} {g(v['error'])}" for k, v in pcs.items()))
                        + "; time per sub-step " + ", ".join(
