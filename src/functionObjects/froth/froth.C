@@ -17,9 +17,9 @@
 #include "OFstream.H"
 #include "addToRunTimeSelectionTable.H"
 
-#include <froth/Foam.h>
-#include <froth/PowerDiagram.h>
-#include <froth/version.h>
+#include "froth/Foam.h"
+#include "froth/PowerDiagram.h"
+#include "froth/version.h"
 
 #include <algorithm>
 #include <fstream>

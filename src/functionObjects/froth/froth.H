@@ -148,7 +148,7 @@ SourceFiles
 #include "cpuTime.H"
 
 #include <memory>
-#include <froth/Parameters.h>
+#include "froth/Parameters.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -60,7 +60,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
-#include <froth/Parameters.h>
+#include "froth/Parameters.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

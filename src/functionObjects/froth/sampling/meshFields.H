@@ -26,7 +26,7 @@ SourceFiles
 #define frothSampling_meshFields_H
 
 #include "meshSampler.H"
-#include <froth/Sampling.h>
+#include "froth/Sampling.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
