@@ -524,6 +524,13 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     // more than maxDisplacement radii (the contacts would be stale).
     Vector guess(3 * n), dv;
     for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
+    // No bubble may move farther than its reach in a step of size h.
+    auto withinReach = [&](Scalar h) {
+        if (!std::isfinite(p_.maxDisplacement)) return true;
+        for (std::size_t i = 0; i < n; ++i)
+            if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) return false;
+        return true;
+    };
     // Bubbles whose centre rests on a wall and that are pushed into it: the
     // wall becomes a constraint of the solve (else the implicit coupling
     // would push their neighbours against a wall it does not know about).
@@ -576,11 +583,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
                 if (!wallP.empty()) d = d - wallP[i] * d - wallP[i] * b_.v[i];
                 dv.segment<3>(3 * i) = d;
             }
-            bool ok = true;
-            if (std::isfinite(p_.maxDisplacement))
-                for (std::size_t i = 0; i < n && ok; ++i)
-                    if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) ok = false;
-            if (ok || h * 0.5 < p_.minStep) break;
+            if (withinReach(h) || h * 0.5 < p_.minStep) break;
             h *= 0.5;
             ++st.retries;
             ++retries;
@@ -602,11 +605,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
             st.pcgIterations += rep.iterations;
             st.pcgMaxIterations = std::max(st.pcgMaxIterations, rep.iterations);
             st.preconditionerFailed |= rep.preconditionerFailed;
-            bool ok = rep.converged;
-            if (ok && std::isfinite(p_.maxDisplacement))
-                for (std::size_t i = 0; i < n && ok; ++i)
-                    if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) ok = false;
-            if (ok || h * 0.5 < p_.minStep) break;
+            if ((rep.converged && withinReach(h)) || h * 0.5 < p_.minStep) break;
             h *= 0.5;
             ++st.retries;
             ++retries;
