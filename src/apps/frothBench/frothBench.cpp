@@ -1,6 +1,6 @@
 // frothBench — timings of the foam core.
 //
-//   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T]
+//   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T] [--jitter J]
 //   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
 //
 // Foam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
@@ -11,6 +11,11 @@
 //   volumes_s            computeVolumes()
 //   contacts_volumes_s   computeContactsAndVolumes() (one sweep; what a solver calls)
 //   films_s              computeFilmAreas()
+//   update_s             PowerDiagram::update after every centre moved by up
+//                        to --jitter radii (default 1e-3) and every radius
+//                        changed by up to jitter/10: the step-to-step cost
+//                        when the triangulation is kept (certified), or a
+//                        rebuild when it is not (update_kept says which)
 //   floor_s              a bare CGAL Regular_triangulation_3 (EPICK, default
 //                        bases, range insert) of the same weighted points
 // and prints one JSON object per repetition, then a summary object of
@@ -69,7 +74,7 @@ double median(std::vector<double> v)
 {
     std::fprintf(stderr,
                  "frothBench: %s\n"
-                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2]\n"
+                 "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2] [--jitter RADII]\n"
                  "       frothBench --phase step --bubbles N [options of the step benchmark]\n",
                  error.c_str());
     std::exit(2);
@@ -101,6 +106,7 @@ int main(int argc, char** argv)
         }
     std::string phase;
     long bubbles = -1, repeat = 3, seed = 1, threads = 1;
+    double jitter = 1e-3;
     for (int k = 1; k < argc; ++k)
     {
         const std::string a = argv[k];
@@ -117,6 +123,12 @@ int main(int argc, char** argv)
             threads = parseInt(a, v, 1, 2);
         else if (a == "--seed")
             seed = parseInt(a, v, 0, 2147483647);
+        else if (a == "--jitter")
+        {
+            char* end = nullptr;
+            jitter = std::strtod(v, &end);
+            if (!end || *end || !(jitter >= 0 && jitter <= 1)) usage("--jitter must be a number in [0, 1] (radii)");
+        }
         else
             usage("unknown argument '" + a + "'");
     }
@@ -134,7 +146,25 @@ int main(int argc, char** argv)
 
     const double rssBase = peakRss();
     double bytesPerBubble = 0.0;
-    std::vector<double> tTri, tCon, tVol, tConVol, tFilm, tFloor, tGeom;
+    std::vector<double> tTri, tCon, tVol, tConVol, tFilm, tFloor, tGeom, tUpd;
+    int kept = 0;
+    std::size_t repairs = 0;
+    // The same foam a small step later (deterministic, seed-dependent).
+    froth::RandomFoam moved = foam;
+    {
+        std::uint64_t state = std::uint64_t(seed) * 0x9E3779B97F4A7C15ull + 1;
+        auto u = [&state] {
+            state = state * 6364136223846793005ull + 1442695040888963407ull;
+            return double(state >> 11) / double(1ull << 53) * 2.0 - 1.0;
+        };
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            moved.x[i] += jitter * foam.r[i] * u();
+            moved.y[i] += jitter * foam.r[i] * u();
+            moved.z[i] += jitter * foam.r[i] * u();
+            moved.r[i] *= 1.0 + 0.1 * jitter * u();
+        }
+    }
     double contactsPerBubble = 0.0;
     std::size_t hidden = 0, weak = 0;
     for (long rep = 0; rep < repeat; ++rep)
@@ -171,6 +201,11 @@ int main(int argc, char** argv)
             hidden = pd.hidden().size();
             weak = pd.weakNeighbours().size();
             if (rep == 0) bytesPerBubble = (peakRss() - rssBase) / double(n);
+            t0 = now();
+            kept += pd.update(n, moved.x.data(), moved.y.data(), moved.z.data(), moved.r.data());
+            t1 = now();
+            tUpd.push_back(t1 - t0);
+            repairs = pd.lastRepairs();
         };
         auto bare = [&] {
             t0 = now();
@@ -191,9 +226,9 @@ int main(int argc, char** argv)
             ours();
         }
         std::printf("{\"rep\": %ld, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, \"volumes_s\": %.4f, "
-                    "\"contacts_volumes_s\": %.4f, \"films_s\": %.4f, \"geometry_s\": %.4f, \"floor_s\": %.4f}\n",
+                    "\"contacts_volumes_s\": %.4f, \"films_s\": %.4f, \"geometry_s\": %.4f, \"update_s\": %.4f, \"floor_s\": %.4f}\n",
                     rep, tTri.back(), tCon.back(), tVol.back(), tConVol.back(), tFilm.back(), tGeom.back(),
-                    tFloor.back());
+                    tUpd.back(), tFloor.back());
         std::fflush(stdout);
     }
     const double floorS = median(tFloor), geomS = median(tGeom);
@@ -205,8 +240,9 @@ int main(int argc, char** argv)
                 "\"geometry_s\": %.4f, \"ratio\": %.3f, \"ratio_paired\": %.3f, \"triangulation_s\": %.4f, \"contacts_s\": %.4f, "
                 "\"volumes_s\": %.4f, \"contacts_volumes_s\": %.4f, \"films_s\": %.4f, "
                 "\"bytes_per_bubble\": %.0f, \"contacts_per_bubble\": %.3f, \"weak_neighbours\": %zu, "
-                "\"hidden\": %zu}\n",
+                "\"hidden\": %zu, \"jitter\": %g, \"update_s\": %.4f, \"update_kept\": %.2f, \"update_repairs\": %zu, \"update_ratio\": %.3f}\n",
                 n, repeat, seed, threads, floorS, geomS, geomS / floorS, median(paired), median(tTri), median(tCon), median(tVol),
-                median(tConVol), median(tFilm), bytesPerBubble, contactsPerBubble, weak, hidden);
+                median(tConVol), median(tFilm), bytesPerBubble, contactsPerBubble, weak, hidden, jitter, median(tUpd),
+                double(kept) / double(repeat), repairs, (median(tUpd) + median(tConVol)) / floorS);
     return 0;
 }

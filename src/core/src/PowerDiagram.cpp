@@ -409,6 +409,11 @@ struct PowerDiagram::Impl
     std::uint32_t sweeps = 0; // contact sweeps so far (parity marks visited cells)
     int threads = 1;          // threads of a sweep (1 or 2)
     std::vector<Cell_handle> cells; // finite cells in vertex-memory order (dimension 3)
+    std::vector<Cell_handle> infiniteCells; // cells on the infinite vertex (dimension 3)
+    std::vector<std::int32_t> seqOfBubble;  // bubble -> seq, -1 if hidden
+    bool built = false;
+    std::size_t repairs = 0; // vertices the last update() reinserted
+    int backoff = 0, wait = 0; // updates to rebuild straight away after a failed one
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;
 
@@ -432,6 +437,12 @@ struct PowerDiagram::Impl
     void sweepLow();
     void hullWedges(std::vector<double>* acc, bool withFilms);
     void emitContacts();
+    // Local regularity of a cell with its vertices at their current points:
+    // `regular`, `inverted`, or the facet (0-3) that is not locally regular.
+    static constexpr int regular = -2, inverted = -1;
+    int failingFacet(Cell_handle c, bool once) const;
+    void remap(std::size_t nBubbles);
+    void findDuplicates(const double* x, const double* y, const double* z, const double* r);
     void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);
 
     template <bool Contacts, bool Volumes, bool Films>
@@ -945,20 +956,28 @@ PowerDiagram::~PowerDiagram() = default;
 PowerDiagram::PowerDiagram(PowerDiagram&&) noexcept = default;
 PowerDiagram& PowerDiagram::operator=(PowerDiagram&&) noexcept = default;
 
-void PowerDiagram::build(std::size_t n, const double* x, const double* y, const double* z, const double* r)
+namespace {
+
+void checkBubbles(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
     if (n > std::size_t(INT32_MAX)) throw std::invalid_argument("froth::PowerDiagram: too many bubbles");
-    std::vector<std::pair<Weighted_point, cgal::VertexInfo>> pts;
-    pts.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
-    {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]) || !std::isfinite(r[i]) ||
             r[i] < 0.0)
             throw std::invalid_argument("froth::PowerDiagram: bubble " + std::to_string(i) +
                                         " has a non-finite centre or an invalid radius");
+}
+
+} // namespace
+
+void PowerDiagram::build(std::size_t n, const double* x, const double* y, const double* z, const double* r)
+{
+    checkBubbles(n, x, y, z, r);
+    std::vector<std::pair<Weighted_point, cgal::VertexInfo>> pts;
+    pts.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
         pts.emplace_back(Weighted_point(cgal::Point(x[i], y[i], z[i]), r[i] * r[i]),
                          cgal::VertexInfo{std::int32_t(i), -1});
-    }
     Impl& m = *impl_;
     m.clearResults();
     m.rt.clear();
@@ -966,64 +985,243 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
     m.rt.insert(pts.begin(), pts.end());
     std::vector<std::pair<Weighted_point, cgal::VertexInfo>>().swap(pts);
 
-    const std::size_t nv = m.rt.number_of_vertices();
-    m.vertexOfSeq.resize(nv);
-    m.radius.resize(nv);
-    std::vector<std::uint8_t> present(n, 0);
+    m.remap(n);
+    m.findDuplicates(x, y, z, r);
+    m.built = true;
+}
+
+// Which hidden bubbles are exact duplicates of a kept one.
+void PowerDiagram::Impl::findDuplicates(const double* x, const double* y, const double* z, const double* r)
+{
+    duplicates.clear();
+    if (hidden.empty()) return;
+    auto key = [](double a, double b, double c, double d) {
+        std::uint64_t h = 1469598103934665603ull;
+        for (double v : {a, b, c, d})
+        {
+            std::uint64_t bits;
+            std::memcpy(&bits, &v, sizeof bits);
+            h = (h ^ bits) * 1099511628211ull;
+        }
+        return h;
+    };
+    std::unordered_multimap<std::uint64_t, std::int32_t> byKey;
+    for (std::int32_t i : hidden) byKey.emplace(key(x[i], y[i], z[i], r[i] * r[i]), i);
+    for (const Vertex_handle v : vertexOfSeq)
+    {
+        const Weighted_point& p = v->point();
+        auto range = byKey.equal_range(key(p.x(), p.y(), p.z(), p.weight()));
+        for (auto it = range.first; it != range.second; ++it)
+        {
+            const std::int32_t i = it->second;
+            if (x[i] == p.x() && y[i] == p.y() && z[i] == p.z() && r[i] * r[i] == p.weight())
+                duplicates.push_back({i, v->info().id});
+        }
+    }
+    std::sort(duplicates.begin(), duplicates.end(),
+              [](const BubblePair& a, const BubblePair& b) { return a.i < b.i; });
+}
+
+// Is the triangulation, with its vertices at their current points, still the
+// regular triangulation of them?  Positively oriented finite cells, every
+// facet locally regular (the mirror vertex outside the cell's power sphere)
+// and a locally convex hull certify it: the lifted surface is then locally,
+// hence globally, convex, so it is the lower hull of the lifted points and no
+// vertex is redundant.  CGAL's own predicates (exact, perturbed as in its
+// construction) decide.  `once` skips finite facets seen from the other side.
+int PowerDiagram::Impl::failingFacet(Cell_handle c, bool once) const
+{
+    if (rt.is_infinite(c))
+    {
+        // The side of its hull facet's plane: the neighbours' apices (the
+        // finite cell's, the adjacent hull facets' far vertices) lie inside.
+        for (int k = 0; k < 4; ++k)
+        {
+            const Cell_handle d = c->neighbor(k);
+            const Vertex_handle q = d->vertex(d->index(c));
+            if (!rt.is_infinite(q) && rt.side_of_power_sphere(c, q->point(), true) == CGAL::ON_BOUNDED_SIDE)
+                return k;
+        }
+        return regular;
+    }
+    const auto orientation = rt.geom_traits().orientation_3_object();
+    if (orientation(c->vertex(0)->point().point(), c->vertex(1)->point().point(), c->vertex(2)->point().point(),
+                    c->vertex(3)->point().point()) != CGAL::POSITIVE)
+        return inverted;
+    for (int k = 0; k < 4; ++k)
+    {
+        const Cell_handle d = c->neighbor(k);
+        if (rt.is_infinite(d))
+        {
+            if (rt.side_of_power_sphere(d, c->vertex(k)->point(), true) == CGAL::ON_BOUNDED_SIDE) return k;
+            continue;
+        }
+        if (once && &*d < &*c) continue;
+        if (rt.side_of_power_sphere(c, d->vertex(d->index(c))->point(), true) == CGAL::ON_BOUNDED_SIDE) return k;
+    }
+    return regular;
+}
+
+void PowerDiagram::Impl::remap(std::size_t nBubbles)
+{
+    const std::size_t nv = rt.number_of_vertices();
+    vertexOfSeq.resize(nv);
+    radius.resize(nv);
+    seqOfBubble.assign(nBubbles, -1);
     std::int32_t s = 0;
-    for (auto v = m.rt.finite_vertices_begin(); v != m.rt.finite_vertices_end(); ++v, ++s)
+    for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v, ++s)
     {
         v->info().seq = s;
-        m.vertexOfSeq[s] = v;
-        m.radius[s] = std::sqrt(v->point().weight());
-        present[v->info().id] = 1;
+        vertexOfSeq[s] = v;
+        radius[s] = std::sqrt(v->point().weight());
+        seqOfBubble[v->info().id] = s;
     }
     // Hull facets, marked once so that sweeps need not look at neighbours.
-    m.sweeps = 0;
-    m.collectCells();
-    if (m.rt.dimension() == 3)
+    sweeps = 0;
+    collectCells();
+    infiniteCells.clear();
+    if (rt.dimension() == 3)
     {
-        std::vector<Cell_handle> outside;
-        m.rt.incident_cells(m.rt.infinite_vertex(), std::back_inserter(outside));
-        for (Cell_handle ci : outside)
+        rt.incident_cells(rt.infinite_vertex(), std::back_inserter(infiniteCells));
+        for (Cell_handle ci : infiniteCells)
         {
-            const Cell_handle fc = ci->neighbor(ci->index(m.rt.infinite_vertex()));
+            const Cell_handle fc = ci->neighbor(ci->index(rt.infinite_vertex()));
             fc->info() |= 1u << (cgal::hullShift + fc->index(ci));
         }
     }
-    m.hidden.clear();
-    for (std::size_t i = 0; i < n; ++i)
-        if (!present[i]) m.hidden.push_back(std::int32_t(i));
-    // Which hidden bubbles are exact duplicates of a kept one.
-    m.duplicates.clear();
-    if (!m.hidden.empty())
+    hidden.clear();
+    for (std::size_t i = 0; i < nBubbles; ++i)
+        if (seqOfBubble[i] < 0) hidden.push_back(std::int32_t(i));
+}
+
+bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const double* z, const double* r)
+{
+    Impl& m = *impl_;
+    m.repairs = 0;
+    // After an update that had to rebuild, the next ones rebuild straight
+    // away for a while (doubling): a foam in fast motion pays no
+    // certificates it will fail.
+    if (!m.built || n != m.n || m.rt.dimension() != 3 || m.wait > 0)
     {
-        auto key = [](double a, double b, double c, double d) {
-            std::uint64_t h = 1469598103934665603ull;
-            for (double v : {a, b, c, d})
-            {
-                std::uint64_t bits;
-                std::memcpy(&bits, &v, sizeof bits);
-                h = (h ^ bits) * 1099511628211ull;
-            }
-            return h;
-        };
-        std::unordered_multimap<std::uint64_t, std::int32_t> byKey;
-        for (std::int32_t i : m.hidden) byKey.emplace(key(x[i], y[i], z[i], r[i] * r[i]), i);
-        for (const Vertex_handle v : m.vertexOfSeq)
+        if (m.wait > 0) --m.wait;
+        build(n, x, y, z, r);
+        return false;
+    }
+    checkBubbles(n, x, y, z, r);
+    m.clearResults();
+    const std::size_t nv = m.vertexOfSeq.size();
+    auto target = [&](std::int32_t i) { return Weighted_point(cgal::Point(x[i], y[i], z[i]), r[i] * r[i]); };
+    std::vector<Weighted_point> old(nv);
+    for (std::size_t s = 0; s < nv; ++s)
+    {
+        const Vertex_handle v = m.vertexOfSeq[s];
+        old[s] = v->point();
+        v->set_point(target(v->info().id));
+        m.radius[s] = r[v->info().id];
+    }
+    // Vertices of the cells that fail go back to where they were; the cells
+    // around them are checked again, until no cell fails (at worst every
+    // vertex is back: the old, regular triangulation).
+    std::vector<std::uint8_t> back(nv, 0);
+    std::vector<std::int32_t> moved; // seqs sent back
+    std::vector<Cell_handle> work;
+    auto sendBack = [&](Vertex_handle v) {
+        if (m.rt.is_infinite(v)) return;
+        const std::int32_t sq = v->info().seq;
+        if (back[sq]) return;
+        back[sq] = 1;
+        v->set_point(old[sq]);
+        moved.push_back(sq);
+        m.rt.incident_cells(v, std::back_inserter(work));
+    };
+    // The vertices of a failing test: the cell's, and the mirror vertex of a
+    // failing facet.
+    auto fail = [&](Cell_handle c, int f) {
+        for (int k = 0; k < 4; ++k) sendBack(c->vertex(k));
+        if (f >= 0)
         {
-            const Weighted_point& p = v->point();
-            auto range = byKey.equal_range(key(p.x(), p.y(), p.z(), p.weight()));
-            for (auto it = range.first; it != range.second; ++it)
+            const Cell_handle d = c->neighbor(f);
+            sendBack(d->vertex(d->index(c)));
+        }
+    };
+    for (const auto* list : {&m.cells, &m.infiniteCells})
+        for (const Cell_handle c : *list)
+        {
+            const int f = m.failingFacet(c, true);
+            if (f != Impl::regular) fail(c, f);
+        }
+    // A reinsertion (CGAL's remove, then insert) costs about 20 vertices'
+    // share of a rebuild (measured: ~0.12 ms against 5.5 us at 100K), so
+    // beyond 2.5 % of the vertices a rebuild is cheaper.
+    const std::size_t limit = std::max<std::size_t>(nv / 40, 16);
+    while (!work.empty() && moved.size() <= limit)
+    {
+        const Cell_handle c = work.back();
+        work.pop_back();
+        const int f = m.failingFacet(c, false);
+        if (f != Impl::regular) fail(c, f);
+    }
+    if (moved.size() > limit)
+    {
+        m.backoff = std::min(std::max(1, 2 * m.backoff), 16);
+        m.wait = m.backoff;
+        build(n, x, y, z, r);
+        return false;
+    }
+    const bool kept = moved.empty();
+    if (!kept)
+    {
+        // The triangulation is regular again; move the vertices sent back by
+        // removing them and inserting their new points (CGAL keeps it
+        // regular; a point may come out hidden).
+        std::vector<std::int32_t> ids(moved.size());
+        for (std::size_t k = 0; k < moved.size(); ++k)
+        {
+            const Vertex_handle v = m.vertexOfSeq[moved[k]];
+            ids[k] = v->info().id;
+            m.rt.remove(v);
+        }
+        Cell_handle hint;
+        for (const std::int32_t i : ids)
+        {
+            const Vertex_handle v = m.rt.insert(target(i), hint);
+            if (v != Vertex_handle())
             {
-                const std::int32_t i = it->second;
-                if (x[i] == p.x() && y[i] == p.y() && z[i] == p.z() && r[i] * r[i] == p.weight())
-                    m.duplicates.push_back({i, v->info().id});
+                v->info().id = i;
+                hint = v->cell();
             }
         }
-        std::sort(m.duplicates.begin(), m.duplicates.end(),
-                  [](const BubblePair& a, const BubblePair& b) { return a.i < b.i; });
     }
+    // The hidden bubbles must stay hidden: not in conflict with the cell that
+    // holds them (a vertex at the same place hides an equal or lighter one).
+    // Those that come out are inserted (which can only hide others more).
+    Cell_handle hint = m.cells.empty() || !kept ? m.rt.infinite_cell() : m.cells.front();
+    bool inserted = false;
+    std::size_t unhidden = 0;
+    for (const std::int32_t i : m.hidden)
+    {
+        const Weighted_point p = target(i);
+        Rt::Locate_type lt;
+        int li, lj;
+        const Cell_handle c = m.rt.locate(p, lt, li, lj, hint);
+        const bool stays = lt == Rt::VERTEX ? p.weight() <= c->vertex(li)->point().weight()
+                                            : m.rt.side_of_power_sphere(c, p, true) != CGAL::ON_BOUNDED_SIDE;
+        hint = c;
+        if (stays) continue;
+        const Vertex_handle v = m.rt.insert(p, c);
+        if (v != Vertex_handle())
+        {
+            v->info().id = i;
+            hint = v->cell();
+            inserted = true;
+            ++unhidden;
+        }
+    }
+    if (!kept || inserted) m.remap(n);
+    m.findDuplicates(x, y, z, r);
+    m.backoff = 0;
+    m.repairs = moved.size() + unhidden;
+    return true;
 }
 
 void PowerDiagram::build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
@@ -1041,6 +1239,21 @@ void PowerDiagram::build(const std::vector<Eigen::Vector3d>& centres, const std:
     build(n, x.data(), y.data(), z.data(), radii.data());
 }
 
+bool PowerDiagram::update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
+{
+    if (centres.size() != radii.size())
+        throw std::invalid_argument("froth::PowerDiagram: centres and radii differ in size");
+    const std::size_t n = centres.size();
+    std::vector<double> x(n), y(n), z(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        x[i] = centres[i].x();
+        y[i] = centres[i].y();
+        z[i] = centres[i].z();
+    }
+    return update(n, x.data(), y.data(), z.data(), radii.data());
+}
+
 void PowerDiagram::computeContacts() { impl_->run<true, false, false>(); }
 void PowerDiagram::computeVolumes() { impl_->run<false, true, false>(); }
 void PowerDiagram::computeContactsAndVolumes() { impl_->run<true, true, false>(); }
@@ -1053,6 +1266,7 @@ void PowerDiagram::computeFilmAreas()
 
 void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::min(threads, 2)); }
 
+std::size_t PowerDiagram::lastRepairs() const { return impl_->repairs; }
 std::size_t PowerDiagram::numBubbles() const { return impl_->n; }
 int PowerDiagram::dimension() const { return impl_->rt.dimension(); }
 const std::vector<std::int32_t>& PowerDiagram::hidden() const { return impl_->hidden; }

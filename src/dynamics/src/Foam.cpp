@@ -475,7 +475,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     T.sampling += since(t0);
 
     t0 = Clock::now();
-    if (!topoValid_) geometry_->compute(b_, false, topo_);
+    if (!topoValid_) computeGeometry(false, st);
     topoValid_ = true;
     T.geometry += since(t0);
 
@@ -650,7 +650,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     for (int k = 0; k < passes; ++k)
     {
         auto tg = Clock::now();
-        geometry_->compute(b_, true, topo_);
+        computeGeometry(true, st);
         T.geometry += since(tg);
         geometryInVolume += since(tg);
         const VolumeError e = volumeError(b_, topo_, factor);
@@ -666,7 +666,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     if (p_.measureVolumes)
     {
         auto tg = Clock::now();
-        geometry_->compute(b_, true, topo_);
+        computeGeometry(true, st);
         T.geometry += since(tg);
         geometryInVolume += since(tg);
         topoValid_ = true; // exactly the current state
@@ -687,6 +687,14 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     st.minSubstep = std::min(st.minSubstep, h);
     st.maxSubstep = std::max(st.maxSubstep, h);
     hNext_ = retries ? h : std::min(p_.maxStep, 2 * h);
+}
+
+void Foam::computeGeometry(bool withVolumes, StepStats& st)
+{
+    geometry_->compute(b_, withVolumes, topo_);
+    ++st.geometries;
+    st.triangulationsKept += topo_.keptTriangulation;
+    st.triangulationRepairs += topo_.repairs;
 }
 
 void Foam::topologyChanges(Scalar h, StepStats&)

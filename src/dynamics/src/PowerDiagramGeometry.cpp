@@ -3,6 +3,7 @@
 #include "froth/Topology.h"
 #include "froth/PowerDiagram.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace froth {
@@ -17,7 +18,19 @@ public:
     void compute(const Bubbles& b, bool withVolumes, Topology& t) override
     {
         t.clear();
-        pd_.build(b.x, b.r);
+        // The same bubbles in the same order as last time: keep the
+        // triangulation (PowerDiagram::update certifies or repairs it).
+        const bool same = keep_ && b.size() == ids_.size() && std::equal(ids_.begin(), ids_.end(), b.id.begin());
+        if (same)
+        {
+            t.keptTriangulation = pd_.update(b.x, b.r);
+            t.repairs = pd_.lastRepairs();
+        }
+        else
+        {
+            pd_.build(b.x, b.r);
+            ids_.assign(b.id.begin(), b.id.end());
+        }
         if (withVolumes) pd_.computeContactsAndVolumes();
         else pd_.computeContacts();
         static_assert(sizeof(BubblePair) == sizeof(std::pair<std::int32_t, std::int32_t>), "pair layout");
@@ -36,12 +49,19 @@ public:
         addHiddenContacts(b, t);
     }
 
+    explicit PowerDiagramGeometry(bool keep) : keep_(keep) {}
+
 private:
     PowerDiagram pd_;
+    bool keep_;
+    std::vector<BubbleId> ids_; // the bubbles of the last build, in order
 };
 
 } // namespace
 
-std::unique_ptr<Geometry> makePowerDiagramGeometry() { return std::make_unique<PowerDiagramGeometry>(); }
+std::unique_ptr<Geometry> makePowerDiagramGeometry(bool keepTriangulation)
+{
+    return std::make_unique<PowerDiagramGeometry>(keepTriangulation);
+}
 
 } // namespace froth

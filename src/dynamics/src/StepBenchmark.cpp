@@ -59,8 +59,8 @@ int usage(const std::string& why)
 {
     std::fprintf(stderr, "frothBench --phase step: %s\n"
                          "usage: frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]\n"
-                         "       [--preconditioner jacobi|blockJacobi|incompleteCholesky] [--passes P] [--measure 0|1] [--h S]\n"
-                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII] [--frame]\n",
+                         "       [--preconditioner jacobi|blockJacobi|incompleteCholesky] [--passes P] [--measure 0|1] [--keep 0|1] [--h S]\n"
+                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII] [--level FRACTION] [--frame]\n",
                  why.c_str());
     return 2;
 }
@@ -69,8 +69,8 @@ int usage(const std::string& why)
 
 int runStepBenchmark(int argc, char** argv)
 {
-    long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0;
-    double h = 0.01, tol = 1e-6, maxDisp = 0.5;
+    long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0, keep = 1;
+    double h = 0.01, tol = 1e-6, maxDisp = 0.5, level = 0.5;
     std::string pc = "blockJacobi";
     bool frame = false;
     for (int k = 1; k < argc; ++k)
@@ -87,7 +87,9 @@ int runStepBenchmark(int argc, char** argv)
         else if (a == "--warmup") warmup = std::strtol(v, &end, 10);
         else if (a == "--passes") passes = std::strtol(v, &end, 10);
         else if (a == "--measure") measure = std::strtol(v, &end, 10);
+        else if (a == "--keep") keep = std::strtol(v, &end, 10);
         else if (a == "--h") h = std::strtod(v, &end);
+        else if (a == "--level") level = std::strtod(v, &end);
         else if (a == "--tolerance") tol = std::strtod(v, &end);
         else if (a == "--max-displacement") maxDisp = std::strtod(v, &end);
         else if (a == "--preconditioner") { pc = v; end = const_cast<char*>(v) + pc.size(); }
@@ -120,7 +122,7 @@ int runStepBenchmark(int argc, char** argv)
     // Memory: the peak from here on (the foam, its geometry, system and
     // solver, through the timed steps) over the generated input.
     const double rssBase = resetPeak();
-    Foam foam(p);
+    Foam foam(p, makePowerDiagramGeometry(keep != 0));
     foam.inject(x, std::vector<Vec3>(n, Vec3::Zero()), r);
     // At rest in volume: the generated packing is the foam's volume state
     // (V0 = its measured volume, at least 5 % of the ball's, so that nearly
@@ -135,7 +137,7 @@ int runStepBenchmark(int argc, char** argv)
     }
     const Scalar side = rf.side;
     const BoxContainer box(Vec3(-0.01 * side, -0.01 * side, -0.01 * side), Vec3(1.01 * side, 1.01 * side, 1.01 * side), true);
-    const FlatLiquid liquid = FlatLiquid::still(0.5 * side);
+    const FlatLiquid liquid = FlatLiquid::still(level * side);
 
     for (long k = 0; k < warmup; ++k)
     {
@@ -160,10 +162,11 @@ int runStepBenchmark(int argc, char** argv)
                     "\"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, \"assembly_s\": %.4f, "
                     "\"solve_s\": %.4f, \"walls_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, "
                     "\"substeps\": %d, \"pcg_iterations\": %d, \"contacts\": %zu, \"max_volume_error\": %.4g, "
-                    "\"burst\": %llu, \"merged\": %llu, \"max_speed\": %.4g}\n",
+                    "\"burst\": %llu, \"merged\": %llu, \"max_speed\": %.4g, \"geometries\": %d, \"kept\": %d, \"repairs\": %zu}\n",
                     k, st.alive, T.total, T.geometry, T.sampling, T.classification, T.forces, T.assembly, T.solve,
                     T.walls, T.volume, T.topology, st.substeps, st.pcgIterations, st.contacts, st.maxVolumeError,
-                    (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged, st.maxSpeed);
+                    (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged, st.maxSpeed,
+                    st.geometries, st.triangulationsKept, st.triangulationRepairs);
         std::fflush(stdout);
     }
     const double bytesPerBubble = (statusBytes("VmHWM:") - rssBase) / double(n);
@@ -188,10 +191,10 @@ int runStepBenchmark(int argc, char** argv)
                 "\"passes\": %ld, \"measure\": %ld, \"tolerance\": %g, \"max_displacement\": %s, \"floor_s\": %.4f, \"step_s\": %.4f, \"ratio\": %.3f, "
                 "\"geometry_s\": %.4f, \"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, "
                 "\"assembly_s\": %.4f, \"solve_s\": %.4f, \"walls_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, "
-                "\"pcg_iterations\": %.0f, \"substeps\": %.0f, \"advance_s\": %.4f, \"frame\": %s, \"peak_bytes_per_bubble\": %.0f}\n",
+                "\"keep\": %ld, \"pcg_iterations\": %.0f, \"substeps\": %.0f, \"advance_s\": %.4f, \"frame\": %s, \"peak_bytes_per_bubble\": %.0f}\n",
                 n, foam.bubbles().size(), repeat, h, pc.c_str(), passes, measure, tol, maxDispText.c_str(), f, s, f > 0 ? s / f : 0.0,
                 median(geo), median(samp), median(cls), median(frc), median(asmb), median(solve), median(walls),
-                median(vol), median(topo), median(pcg), median(subs), median(adv), frame ? "true" : "false", bytesPerBubble);
+                median(vol), median(topo), keep, median(pcg), median(subs), median(adv), frame ? "true" : "false", bytesPerBubble);
     return 0;
 }
 

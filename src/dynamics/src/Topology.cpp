@@ -12,6 +12,8 @@ void Topology::clear()
     volumes.clear();
     hidden.clear();
     hasVolumes = false;
+    keptTriangulation = false;
+    repairs = 0;
 }
 
 void Adjacency::build(std::size_t n, const Topology& t, bool withWeak)

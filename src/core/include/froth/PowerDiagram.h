@@ -21,6 +21,7 @@
 //
 //     froth::PowerDiagram pd;                       // keep it: buffers are reused
 //     pd.build(n, x, y, z, r);                      // SoA centres and radii
+//                                                   // (pd.update(...) on later steps)
 //     pd.computeContactsAndVolumes();               // one sweep over the cells
 //     for (froth::BubblePair c : pd.contacts()) ... // springs, films
 //     for (froth::BubblePair w : pd.weakNeighbours()) ...
@@ -86,6 +87,22 @@ public:
     void build(std::size_t n, const double* x, const double* y, const double* z, const double* r);
     void build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
 
+    /// The same n bubbles (same indices) at new centres and radii, a step
+    /// later.  Keeps the triangulation: every vertex moves in place and the
+    /// result is certified with CGAL's exact predicates (oriented cells,
+    /// locally regular facets, convex hull, hidden bubbles still hidden).
+    /// Where a cell fails, its vertices go back to their old points until the
+    /// triangulation is regular again, and are then removed and reinserted
+    /// at the new ones (hidden bubbles that come out are inserted).  Rebuilds
+    /// instead when more than 2.5 % of the vertices would have to move that
+    /// way (then the next 1, 2, 4 .. 16 updates rebuild straight away), or
+    /// for another n or a dimension below 3.  Returns true if the
+    /// triangulation was kept (lastRepairs() says how many vertices were
+    /// reinserted), false if it was rebuilt.  The results equal a fresh
+    /// build's (round-off in the volumes aside).
+    bool update(std::size_t n, const double* x, const double* y, const double* z, const double* r);
+    bool update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
+
     /// Classifies the Delaunay edges into contacts and weak neighbours.
     void computeContacts();
     /// Exact vol(B_i ∩ P_i) for every bubble (0 for hidden ones).
@@ -105,6 +122,9 @@ public:
     /// the solver usually runs one MPI rank per core).  Results do not depend
     /// on it beyond round-off in the volume sums.
     void setThreads(int threads);
+
+    /// Vertices that the last update() removed and reinserted.
+    std::size_t lastRepairs() const;
 
     std::size_t numBubbles() const;
     /// Dimension of the triangulation: -1 (no bubble) .. 3.

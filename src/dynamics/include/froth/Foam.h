@@ -55,6 +55,10 @@ struct StepStats
     bool pcgConverged = true; ///< every accepted sub-step converged
     bool preconditionerFailed = false;
     Scalar maxSpeed = 0, kineticEnergy = 0;
+    /// Geometry computations, how many moved the last triangulation instead
+    /// of rebuilding it, and the vertices those reinserted.
+    int geometries = 0, triangulationsKept = 0;
+    std::size_t triangulationRepairs = 0;
     PhaseTimes seconds;
 };
 
@@ -125,6 +129,7 @@ private:
     void sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats& st);
     void enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats& st);
     void topologyChanges(Scalar h, StepStats& st);
+    void computeGeometry(bool withVolumes, StepStats& st);
     void removeIndices(const std::vector<std::uint8_t>& keep);
 
     Parameters p_;

@@ -19,6 +19,8 @@ struct Topology
     std::vector<Scalar> volumes;
     std::vector<std::int32_t> hidden;
     bool hasVolumes = false;
+    bool keptTriangulation = false; ///< the geometry moved last step's triangulation (not rebuilt)
+    std::size_t repairs = 0;        ///< vertices it reinserted to do so
     void clear();
 };
 
@@ -33,8 +35,10 @@ public:
 
 /// The power diagram of the geometry core (froth/PowerDiagram.h).  Hidden
 /// bubbles get contacts with every ball they overlap (neighbour query), so
-/// they still feel forces.
-std::unique_ptr<Geometry> makePowerDiagramGeometry();
+/// they still feel forces.  keepTriangulation: while the bubbles stay the
+/// same (same ids in the same order), move the triangulation from step to
+/// step (PowerDiagram::update) instead of rebuilding it; results are the same.
+std::unique_ptr<Geometry> makePowerDiagramGeometry(bool keepTriangulation = true);
 
 /// Adjacency (CSR) of contacts plus weak neighbours, for classification and
 /// topology changes.

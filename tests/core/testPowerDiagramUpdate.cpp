@@ -1,0 +1,195 @@
+// PowerDiagram::update keeps the triangulation across steps only when it is
+// still the regular one.  Whatever it decides, every result must equal that of
+// a fresh build of the same bubbles: contacts and weak neighbours pair for
+// pair, hidden bubbles and volumes to round-off.  The foams move by small
+// random steps (kept), large ones (rebuilt), and in ways that must force a
+// rebuild: a hidden bubble that grows out, a bubble that swallows another.
+#include <froth/PowerDiagram.h>
+#include <froth/RandomFoam.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+using namespace froth;
+
+namespace {
+
+std::set<std::pair<int, int>> pairSet(const std::vector<BubblePair>& v)
+{
+    std::set<std::pair<int, int>> s;
+    for (const BubblePair& p : v) s.insert({p.i, p.j});
+    return s;
+}
+
+struct Balls
+{
+    std::vector<double> x, y, z, r;
+    std::size_t size() const { return r.size(); }
+};
+
+Balls fromFoam(const RandomFoam& f) { return {f.x, f.y, f.z, f.r}; }
+
+// Moves every centre by up to `step` of its radius and scales every radius by
+// up to 1 +- `grow`.
+void jitter(Balls& b, double step, double grow, std::mt19937_64& rng)
+{
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        b.x[i] += step * b.r[i] * u(rng);
+        b.y[i] += step * b.r[i] * u(rng);
+        b.z[i] += step * b.r[i] * u(rng);
+        b.r[i] *= 1.0 + grow * u(rng);
+    }
+}
+
+// The updated diagram against a fresh build of the same balls.
+void expectSameAsFreshBuild(PowerDiagram& updated, const Balls& b)
+{
+    PowerDiagram fresh;
+    fresh.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    fresh.computeContactsAndVolumes();
+    updated.computeContactsAndVolumes();
+    EXPECT_EQ(pairSet(updated.contacts()), pairSet(fresh.contacts()));
+    EXPECT_EQ(pairSet(updated.weakNeighbours()), pairSet(fresh.weakNeighbours()));
+    EXPECT_EQ(updated.hidden(), fresh.hidden());
+    ASSERT_EQ(updated.volumes().size(), b.size());
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        const double scale = 4.18879 * b.r[i] * b.r[i] * b.r[i];
+        EXPECT_NEAR(updated.volumes()[i], fresh.volumes()[i], 1e-10 * scale) << "bubble " << i;
+    }
+    updated.computeFilmAreas();
+    fresh.computeFilmAreas();
+    double a = 0, f = 0;
+    for (double v : updated.filmAreas()) a += v;
+    for (double v : fresh.filmAreas()) f += v;
+    EXPECT_NEAR(a, f, 1e-10 * f);
+}
+
+} // namespace
+
+TEST(PowerDiagramUpdate, SmallStepsKeepTheTriangulation)
+{
+    Balls b = fromFoam(makeRandomFoam(3000, 5, 10.0));
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    std::mt19937_64 rng(7);
+    int kept = 0;
+    for (int step = 0; step < 10; ++step)
+    {
+        jitter(b, 1e-6, 1e-6, rng);
+        kept += pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+        expectSameAsFreshBuild(pd, b);
+    }
+    EXPECT_EQ(kept, 10);
+}
+
+TEST(PowerDiagramUpdate, LargeStepsRebuild)
+{
+    Balls b = fromFoam(makeRandomFoam(2000, 6, 10.0));
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    std::mt19937_64 rng(8);
+    int kept = 0;
+    for (int step = 0; step < 5; ++step)
+    {
+        jitter(b, 0.3, 0.05, rng);
+        kept += pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+        expectSameAsFreshBuild(pd, b);
+    }
+    EXPECT_EQ(kept, 0); // most cells fail each time: rebuilt
+}
+
+TEST(PowerDiagramUpdate, MixedStepsAlwaysMatchAFreshBuild)
+{
+    // Steps between the two regimes: some kept, some rebuilt; every one exact.
+    Balls b = fromFoam(makeRandomFoam(1500, 9, 12.0));
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    std::mt19937_64 rng(10);
+    std::size_t repairs = 0;
+    int kept = 0;
+    for (int step = 0; step < 12; ++step)
+    {
+        jitter(b, step % 3 == 0 ? 3e-2 : 1e-4, 1e-4, rng);
+        kept += pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+        repairs += pd.lastRepairs();
+        expectSameAsFreshBuild(pd, b);
+    }
+    // The large steps rebuild, and so does the step after each (back-off);
+    // the other small ones are repaired in place.
+    EXPECT_EQ(kept, 4);
+    EXPECT_GT(repairs, 0u); // and the repairs were exercised
+}
+
+TEST(PowerDiagramUpdate, HiddenBubbleThatGrowsOutIsSeen)
+{
+    // Bubble 1 sits inside bubble 0, hidden; then it grows past it.
+    Balls b{{0, 0.2, 3, 0, 0}, {0, 0, 0, 3, 0}, {0, 0, 0, 0, 3}, {1.0, 0.3, 1.0, 1.0, 1.0}};
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    ASSERT_EQ(pd.hidden(), std::vector<std::int32_t>{1});
+    b.r[1] = 1.5;
+    EXPECT_TRUE(pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data()));
+    EXPECT_EQ(pd.lastRepairs(), 1u); // inserted
+    EXPECT_TRUE(pd.hidden().empty());
+    expectSameAsFreshBuild(pd, b);
+}
+
+TEST(PowerDiagramUpdate, BubbleThatIsSwallowedBecomesHidden)
+{
+    Balls b{{0, 0.5, 3, 0, 0}, {0, 0, 0, 3, 0}, {0, 0, 0, 0, 3}, {1.0, 0.8, 1.0, 1.0, 1.0}};
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    ASSERT_TRUE(pd.hidden().empty());
+    b.r[0] = 2.0; // now bubble 1 has no power cell
+    pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data()); // 5 vertices: rebuilt
+    EXPECT_EQ(pd.hidden(), std::vector<std::int32_t>{1});
+    expectSameAsFreshBuild(pd, b);
+}
+
+TEST(PowerDiagramUpdate, OtherCountsAndLowDimensionsRebuild)
+{
+    PowerDiagram pd;
+    Balls b{{0, 1.5}, {0, 0}, {0, 0}, {1.0, 1.0}};
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    EXPECT_FALSE(pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data())); // dimension 1
+    expectSameAsFreshBuild(pd, b);
+    Balls c = fromFoam(makeRandomFoam(200, 3, 10.0));
+    EXPECT_FALSE(pd.update(c.size(), c.x.data(), c.y.data(), c.z.data(), c.r.data())); // other n
+    expectSameAsFreshBuild(pd, c);
+    EXPECT_TRUE(pd.update(c.size(), c.x.data(), c.y.data(), c.z.data(), c.r.data())); // unchanged
+    expectSameAsFreshBuild(pd, c);
+    PowerDiagram empty;
+    EXPECT_FALSE(empty.update(0, nullptr, nullptr, nullptr, nullptr));
+    EXPECT_THROW(pd.update(c.size(), c.x.data(), c.r.data(), c.z.data(), std::vector<double>(c.size(), -1.0).data()),
+                 std::invalid_argument);
+}
+
+TEST(PowerDiagramUpdate, TranslatedLatticeIsKept)
+{
+    // A perfect lattice (cospherical points, symbolic perturbation) moved
+    // rigidly keeps its perturbed triangulation.
+    Balls b;
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j)
+            for (int k = 0; k < 5; ++k)
+            {
+                b.x.push_back(i);
+                b.y.push_back(j);
+                b.z.push_back(k);
+                b.r.push_back(0.6);
+            }
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    for (double& v : b.x) v += 0.25;
+    for (double& v : b.z) v -= 0.5;
+    EXPECT_TRUE(pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data()));
+    expectSameAsFreshBuild(pd, b);
+}
