@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <malloc.h>
 #include <string>
 #include <vector>
@@ -69,7 +70,7 @@ int usage(const std::string& why)
 
 int runStepBenchmark(int argc, char** argv)
 {
-    long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0, keep = 1;
+    long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0, keep = 1, settle = 0;
     double h = 0.01, tol = 1e-6, maxDisp = 0.5, level = 0.5;
     std::string pc = "blockJacobi";
     bool frame = false;
@@ -88,6 +89,7 @@ int runStepBenchmark(int argc, char** argv)
         else if (a == "--passes") passes = std::strtol(v, &end, 10);
         else if (a == "--measure") measure = std::strtol(v, &end, 10);
         else if (a == "--keep") keep = std::strtol(v, &end, 10);
+        else if (a == "--settle") settle = std::strtol(v, &end, 10);
         else if (a == "--h") h = std::strtod(v, &end);
         else if (a == "--level") level = std::strtod(v, &end);
         else if (a == "--tolerance") tol = std::strtod(v, &end);
@@ -139,6 +141,25 @@ int runStepBenchmark(int argc, char** argv)
     const BoxContainer box(Vec3(-0.01 * side, -0.01 * side, -0.01 * side), Vec3(1.01 * side, 1.01 * side, 1.01 * side), true);
     const FlatLiquid liquid = FlatLiquid::still(level * side);
 
+    // Settling: implicit steps of 1 s, unlimited displacement and sub-step,
+    // no bursting.  With h that large the Baraff-Witkin step is a damped
+    // Newton step on the foam's potential, so a few reach its rest state.
+    if (settle > 0)
+    {
+        Parameters q = p;
+        q.maxStep = 1.0;
+        q.maxDisplacement = std::numeric_limits<Scalar>::infinity();
+        q.burstRate = 0;
+        q.pcgMaxIterations = 5000;
+        foam.setParameters(q);
+        for (long k = 0; k < settle; ++k)
+        {
+            const StepStats st = foam.advance(&liquid, &box, 1.0);
+            std::fprintf(stderr, "settle %ld: %.3f s, %d sub-steps, %d retries, %d PCG iterations, max speed %.3g\n", k,
+                         st.seconds.total, st.substeps, st.retries, st.pcgIterations, st.maxSpeed);
+        }
+        foam.setParameters(p);
+    }
     for (long k = 0; k < warmup; ++k)
     {
         const StepStats st = foam.advance(&liquid, &box, h);
