@@ -669,7 +669,10 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
         {
             if (o == li) continue;
             const Cell_handle nb = ci->neighbor(o); // shares the hull edge opposite o
-            if (&*nb < &*ci) continue;
+            // Each hull edge once, from the side whose far vertex has the
+            // smaller bubble index (not by address: the sums must come out
+            // the same, bit for bit, in every replica of the foam).
+            if (nb->vertex(nb->index(ci))->info().id < ci->vertex(o)->info().id) continue;
             double n2[3], c12[3];
             outwardNormal(nb, n2);
             cross(n1, n2, c12);
@@ -1056,8 +1059,12 @@ int PowerDiagram::Impl::failingFacet(Cell_handle c, bool once) const
             if (rt.side_of_power_sphere(d, c->vertex(k)->point(), true) == CGAL::ON_BOUNDED_SIDE) return k;
             continue;
         }
-        if (once && &*d < &*c) continue;
-        if (rt.side_of_power_sphere(c, d->vertex(d->index(c))->point(), true) == CGAL::ON_BOUNDED_SIDE) return k;
+        const Vertex_handle q = d->vertex(d->index(c));
+        // Once: from the side whose far vertex has the smaller bubble index.
+        // Not by address: replicated foams (one per MPI rank) must take the
+        // same decisions in the same order, whatever their heaps look like.
+        if (once && q->info().id < c->vertex(k)->info().id) continue;
+        if (rt.side_of_power_sphere(c, q->point(), true) == CGAL::ON_BOUNDED_SIDE) return k;
     }
     return regular;
 }

@@ -1,6 +1,7 @@
 #include "froth/LinearSystem.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/LU>
@@ -75,36 +76,49 @@ SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Paramete
 
 void LinearSystem::buildPattern(std::size_t n, const Topology& t)
 {
-    struct Entry { std::int32_t j; std::int32_t e; bool first; };
-    std::vector<std::vector<Entry>> nb(n);
-    for (std::size_t e = 0; e < t.contacts.size(); ++e)
+    // Flat CSR of each column block's entries (the diagonal and one per
+    // contact end), sorted by row block: no per-bubble allocations, since the
+    // pattern is rebuilt whenever a contact changes.
+    struct Entry { std::int32_t j; std::int32_t e; }; // e: contact (first end e, second ~e), diagonal INT32_MAX
+    const std::size_t m = t.contacts.size();
+    std::vector<int> start(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] = 1;
+    for (const auto& [i, j] : t.contacts) { ++start[i + 1]; ++start[j + 1]; }
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<Entry> entries(start[n]);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) entries[fill[i]++] = {std::int32_t(i), INT32_MAX};
+    for (std::size_t e = 0; e < m; ++e)
     {
         const auto [i, j] = t.contacts[e];
-        nb[i].push_back({j, std::int32_t(e), true});
-        nb[j].push_back({i, std::int32_t(e), false});
+        entries[fill[i]++] = {j, std::int32_t(e)};
+        entries[fill[j]++] = {i, ~std::int32_t(e)};
     }
     diagSlot_.assign(n, 0);
-    edgeSlotIJ_.assign(t.contacts.size(), 0);
-    edgeSlotJI_.assign(t.contacts.size(), 0);
+    edgeSlotIJ_.assign(m, 0);
+    edgeSlotJI_.assign(m, 0);
     colStart_.assign(n + 1, 0);
     colDeg_.assign(n, 0);
-    std::vector<std::vector<std::int32_t>> rows(n);
+    std::vector<std::int32_t> rows;
+    rows.reserve(start[n]);
+    std::vector<int> rowStart(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-        auto& L = nb[i];
-        L.push_back({std::int32_t(i), -1, true});
-        std::sort(L.begin(), L.end(), [](const Entry& a, const Entry& b) { return a.j < b.j; });
+        Entry* L = entries.data() + start[i];
+        Entry* R = entries.data() + start[i + 1];
+        std::sort(L, R, [](const Entry& a, const Entry& b) { return a.j < b.j; });
         int slot = -1;
         std::int32_t last = -1;
-        for (const Entry& x : L)
+        for (const Entry* x = L; x != R; ++x)
         {
-            if (x.j != last) { ++slot; last = x.j; rows[i].push_back(x.j); }
-            if (x.e < 0) diagSlot_[i] = slot;
-            else if (x.first) edgeSlotIJ_[x.e] = slot; // row block j in column block i
-            else edgeSlotJI_[x.e] = slot;              // row block i in column block j
+            if (x->j != last) { ++slot; last = x->j; rows.push_back(x->j); }
+            if (x->e == INT32_MAX) diagSlot_[i] = slot;
+            else if (x->e >= 0) edgeSlotIJ_[x->e] = slot; // row block j in column block i
+            else edgeSlotJI_[~x->e] = slot;               // row block i in column block j
         }
         colDeg_[i] = slot + 1;
         colStart_[i + 1] = colStart_[i] + 9 * colDeg_[i];
+        rowStart[i + 1] = int(rows.size());
     }
     const Eigen::Index N = 3 * Eigen::Index(n);
     A_.resize(N, N);
@@ -117,7 +131,7 @@ void LinearSystem::buildPattern(std::size_t n, const Topology& t)
             const int c0 = colStart_[i] + a * 3 * colDeg_[i];
             outer[3 * i + a] = c0;
             for (int s = 0; s < colDeg_[i]; ++s)
-                for (int bb = 0; bb < 3; ++bb) inner[c0 + 3 * s + bb] = 3 * rows[i][s] + bb;
+                for (int bb = 0; bb < 3; ++bb) inner[c0 + 3 * s + bb] = 3 * rows[rowStart[i] + s] + bb;
         }
     outer[N] = colStart_[n];
     patternContacts_ = t.contacts;

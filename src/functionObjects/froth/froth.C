@@ -22,6 +22,7 @@
 #include "froth/version.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <fstream>
 #include <iomanip>
 
@@ -520,6 +521,105 @@ void Foam::functionObjects::froth::inject
         r[i] = 0.5*born[i].d;
     }
     guarded(dict_, "injection", [&]{ return foam_->inject(x, v, r); });
+}
+
+
+void Foam::functionObjects::froth::syncReplicas()
+{
+    // Every processor steps the whole foam from the same state and samples,
+    // but not bit for bit: round-off in the sampled fields and the solves
+    // differs between them, and a foam is chaotic, so the replicas drift
+    // apart until a burst happens on one and not the other (and their
+    // gathers mismatch).  So after each advance all take the master's state
+    // (about 120 bytes a bubble).  Hints are mesh cells of each processor.
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    ::froth::Foam::State s = foam_->state();
+    std::unordered_map<::froth::BubbleId, ::froth::Hint> hintOf;
+    for (std::size_t i = 0; i < s.bubbles.size(); ++i)
+    {
+        hintOf.emplace(s.bubbles.id[i], s.bubbles.hint[i]);
+    }
+    // 64-bit integers as two exact doubles.
+    auto putU = [](List<scalar>& buf, label& k, std::uint64_t v)
+    {
+        buf[k++] = scalar(v >> 32);
+        buf[k++] = scalar(v & 0xffffffffu);
+    };
+    auto getU = [](const List<scalar>& buf, label& k)
+    {
+        const std::uint64_t hi = std::uint64_t(buf[k++]);
+        return (hi << 32) | std::uint64_t(buf[k++]);
+    };
+    constexpr label header = 2*8 + 2, perBubble = 2 + 3 + 3 + 3 + 3 + 2;
+    List<scalar> buf;
+    if (Pstream::master())
+    {
+        const ::froth::Bubbles& b = s.bubbles;
+        buf.setSize(header + perBubble*label(b.size()));
+        label k = 0;
+        putU(buf, k, b.size());
+        putU(buf, k, s.step);
+        putU(buf, k, s.nextId);
+        putU(buf, k, s.counters.injected);
+        putU(buf, k, s.counters.burst);
+        putU(buf, k, s.counters.merged);
+        putU(buf, k, s.counters.left);
+        putU(buf, k, s.counters.killed);
+        buf[k++] = s.time;
+        buf[k++] = s.nextStep;
+        for (std::size_t i = 0; i < b.size(); ++i)
+        {
+            putU(buf, k, b.id[i]);
+            for (int c = 0; c < 3; ++c) buf[k++] = b.x[i][c];
+            for (int c = 0; c < 3; ++c) buf[k++] = b.v[i][c];
+            for (int c = 0; c < 3; ++c) buf[k++] = b.dv[i][c];
+            buf[k++] = b.r[i];
+            buf[k++] = b.V0[i];
+            buf[k++] = b.age[i];
+            buf[k++] = scalar(b.cls[i]);
+            buf[k++] = scalar(b.touchedSolid[i]);
+        }
+    }
+    Pstream::scatter(buf);
+    if (!Pstream::master())
+    {
+        label k = 0;
+        const std::size_t n = getU(buf, k);
+        s.step = getU(buf, k);
+        s.nextId = getU(buf, k);
+        s.counters.injected = getU(buf, k);
+        s.counters.burst = getU(buf, k);
+        s.counters.merged = getU(buf, k);
+        s.counters.left = getU(buf, k);
+        s.counters.killed = getU(buf, k);
+        s.time = buf[k++];
+        s.nextStep = buf[k++];
+        ::froth::Bubbles& b = s.bubbles;
+        b.clear();
+        b.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const ::froth::BubbleId id = getU(buf, k);
+            ::froth::Vec3 x, v, dv;
+            for (int c = 0; c < 3; ++c) x[c] = buf[k++];
+            for (int c = 0; c < 3; ++c) v[c] = buf[k++];
+            for (int c = 0; c < 3; ++c) dv[c] = buf[k++];
+            const scalar r = buf[k++];
+            const scalar V0 = buf[k++];
+            const auto h = hintOf.find(id);
+            b.push(id, x, v, r, V0, h == hintOf.end() ? ::froth::Hint(-1) : h->second);
+            b.dv.back() = dv;
+            b.age.back() = buf[k++];
+            b.cls.back() = ::froth::BubbleClass(label(buf[k++]));
+            b.touchedSolid.back() = std::uint8_t(label(buf[k++]));
+        }
+    }
+    // The master too, so that every replica starts the next advance from
+    // the same state and the same (cleared) caches.
+    foam_->restore(s);
 }
 
 
@@ -1217,6 +1317,8 @@ bool Foam::functionObjects::froth::execute()
     }
     stats.total = foam_->counters();
     stats.alive = foam_->bubbles().size();
+
+    syncReplicas();
 
     ++nAdvances_;
 

@@ -273,6 +273,10 @@ class froth
         //- refilling the cloud with the others
         void removeLost();
 
+        //- Parallel: every processor takes the master's foam after an
+        //- advance (bit for bit; hints stay per processor)
+        void syncReplicas();
+
         //- Refill the registered cloud from the foam (this processor's
         //- part: owner == this processor, not lost), cells as located
         void updateCloud
