@@ -726,6 +726,36 @@ def summary(sweep, bench_out):
     return "\n".join(out) if out else "*No sweep data.*"
 
 
+def keep_table(data):
+    """The geometry benchmark's update after steps of J radii (data/keep/jitter-J.json)."""
+    d = os.path.join(data, "keep")
+    rows, metas = [], {}
+    if os.path.isdir(d):
+        for f in sorted(os.listdir(d)):
+            if f.startswith("jitter-") and f.endswith(".json") and not f.endswith(".meta.json"):
+                r = read_jsonl(os.path.join(d, f))
+                if r:
+                    rows.append(r[-1])
+                    metas["keep/" + f[:-5]] = read_meta(data, "keep/" + f[:-5])
+    if not rows:
+        return "*No data on keeping the triangulation.*", metas
+    rows.sort(key=lambda r: r["jitter"])
+    t = ["| step (radii) | bubbles | floor s | rebuild: triangulation s | update s | kept | vertices reinserted | "
+         "contacts + volumes s | geometry / floor, rebuilt | geometry / floor, updated |", "|---" * 10 + "|"]
+    for r in rows:
+        rebuilt = (r["triangulation_s"] + r["contacts_volumes_s"]) / r["floor_s"]
+        t.append(f"| {g(r['jitter'])} | {bubbles(r['bubbles'])} | {g(r['floor_s'])} | {g(r['triangulation_s'])} | "
+                 f"{g(r['update_s'])} | {'yes' if r['update_kept'] >= 0.5 else 'no (rebuilt)'} | "
+                 f"{r.get('update_repairs', 0)} | {g(r['contacts_volumes_s'])} | {g(rebuilt)} | {g(r['update_ratio'])} |")
+    ms = [m for m in metas.values() if m]
+    cap = ""
+    if ms:
+        m = ms[0]
+        cap = (f"*`frothBench --phase geometry --jitter J`, medians of {rows[0]['repeat']} repetitions; "
+               f"{m['date']}, commit {m['commit']}, load {m['load_start']} at the start.*")
+    return "\n".join(t) + "\n\n" + cap, metas
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", required=True)
@@ -755,7 +785,8 @@ def main():
     v["burst_fig"], v["burst_facts"] = bu["fig"], bu["facts"]
     b, bmetas = bench(a.data, a.images)
     v.update(b)
-    v["run_info"] = run_info({**metas, **{"bench/" + "-".join(map(str, key)): m for key, m in bmetas.items()}})
+    v["keep_table"], kmetas = keep_table(a.data)
+    v["run_info"] = run_info({**metas, **kmetas, **{"bench/" + "-".join(map(str, key)): m for key, m in bmetas.items()}})
     v["stability_table"] = stability(a.data, metas["stability"])
     v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
     v["targets_table"] = targets_table(b.pop("_targets", []) + TUTORIAL_TARGETS)
