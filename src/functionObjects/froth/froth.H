@@ -33,7 +33,9 @@ Description
 
     Parallel: every processor holds and steps the whole foam (the foam is
     small next to the fluid); samples come from the processor that holds a
-    bubble. Each processor writes the bubbles in its subdomain.
+    bubble. Round-off makes the copies drift apart, so after each advance
+    every processor takes the master's state (one broadcast, about 130 bytes
+    a bubble). Each processor writes the bubbles in its subdomain.
 
 Usage
     Example of function object specification in system/controlDict:
