@@ -414,6 +414,11 @@ struct PowerDiagram::Impl
     bool built = false;
     std::size_t repairs = 0; // vertices the last update() reinserted
     int backoff = 0, wait = 0; // updates to rebuild straight away after a failed one
+    // update()'s scratch, kept to avoid allocations per step
+    std::vector<Weighted_point> oldPoints;
+    std::vector<std::uint8_t> sentBack;
+    std::vector<std::int32_t> moved;
+    std::vector<Cell_handle> work;
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;
 
@@ -1118,7 +1123,8 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     m.clearResults();
     const std::size_t nv = m.vertexOfSeq.size();
     auto target = [&](std::int32_t i) { return Weighted_point(cgal::Point(x[i], y[i], z[i]), r[i] * r[i]); };
-    std::vector<Weighted_point> old(nv);
+    std::vector<Weighted_point>& old = m.oldPoints;
+    old.resize(nv);
     for (std::size_t s = 0; s < nv; ++s)
     {
         const Vertex_handle v = m.vertexOfSeq[s];
@@ -1129,9 +1135,12 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     // Vertices of the cells that fail go back to where they were; the cells
     // around them are checked again, until no cell fails (at worst every
     // vertex is back: the old, regular triangulation).
-    std::vector<std::uint8_t> back(nv, 0);
-    std::vector<std::int32_t> moved; // seqs sent back
-    std::vector<Cell_handle> work;
+    std::vector<std::uint8_t>& back = m.sentBack;
+    back.assign(nv, 0);
+    std::vector<std::int32_t>& moved = m.moved; // seqs sent back
+    moved.clear();
+    std::vector<Cell_handle>& work = m.work;
+    work.clear();
     auto sendBack = [&](Vertex_handle v) {
         if (m.rt.is_infinite(v)) return;
         const std::int32_t sq = v->info().seq;
@@ -1151,16 +1160,16 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
             sendBack(d->vertex(d->index(c)));
         }
     };
-    for (const auto* list : {&m.cells, &m.infiniteCells})
-        for (const Cell_handle c : *list)
-        {
-            const int f = m.failingFacet(c, true);
-            if (f != Impl::regular) fail(c, f);
-        }
     // A reinsertion (CGAL's remove, then insert) costs about 20 vertices'
     // share of a rebuild (measured: ~0.12 ms against 5.5 us at 100K), so
     // beyond 2.5 % of the vertices a rebuild is cheaper.
     const std::size_t limit = std::max<std::size_t>(nv / 40, 16);
+    for (const auto* list : {&m.cells, &m.infiniteCells})
+        for (auto c = list->begin(); c != list->end() && moved.size() <= limit; ++c)
+        {
+            const int f = m.failingFacet(*c, true);
+            if (f != Impl::regular) fail(*c, f);
+        }
     while (!work.empty() && moved.size() <= limit)
     {
         const Cell_handle c = work.back();
