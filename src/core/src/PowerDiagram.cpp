@@ -33,6 +33,9 @@
 #include "Triangulation.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/spatial_sort.h>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -981,17 +984,47 @@ void checkBubbles(std::size_t n, const double* x, const double* y, const double*
 void PowerDiagram::build(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
     checkBubbles(n, x, y, z, r);
-    std::vector<std::pair<Weighted_point, cgal::VertexInfo>> pts;
-    pts.reserve(n);
+    // CGAL's range insert with info sorts indices and then reads the points
+    // through them, at random (a cache miss per point at 1M); sorting the
+    // points with their info and inserting them in that order reads memory
+    // in sequence.  Same spatial sort, same insertion, same triangulation.
+    struct Item
+    {
+        cgal::Point p;
+        double w;
+        cgal::VertexInfo info;
+    };
+    std::vector<Item> items;
+    items.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
-        pts.emplace_back(Weighted_point(cgal::Point(x[i], y[i], z[i]), r[i] * r[i]),
-                         cgal::VertexInfo{std::int32_t(i), -1});
+        items.push_back({cgal::Point(x[i], y[i], z[i]), r[i] * r[i], cgal::VertexInfo{std::int32_t(i), -1}});
     Impl& m = *impl_;
     m.clearResults();
     m.rt.clear();
     m.n = n;
-    m.rt.insert(pts.begin(), pts.end());
-    std::vector<std::pair<Weighted_point, cgal::VertexInfo>>().swap(pts);
+    {
+        auto point = [](const Item& it) -> const cgal::Point& { return it.p; };
+        typedef boost::function_property_map<decltype(point), Item, const cgal::Point&> PointMap;
+        CGAL::spatial_sort(items.begin(), items.end(),
+                           CGAL::Spatial_sort_traits_adapter_3<cgal::K, PointMap>(PointMap(point)));
+    }
+    Cell_handle hint;
+    for (const Item& it : items)
+    {
+        const Weighted_point p(it.p, it.w);
+        Rt::Locate_type lt;
+        int li, lj;
+        const Cell_handle c = m.rt.locate(p, lt, li, lj, hint);
+        const Vertex_handle v = m.rt.insert(p, lt, c, li, lj);
+        if (v != Vertex_handle())
+        {
+            v->info() = it.info;
+            hint = v->cell();
+        }
+        else
+            hint = c;
+    }
+    std::vector<Item>().swap(items);
 
     m.remap(n);
     m.findDuplicates(x, y, z, r);
