@@ -1273,34 +1273,41 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     return true;
 }
 
+namespace {
+
+// Centres as a structure of arrays, for the SoA entry points.
+struct CentreArrays
+{
+    std::vector<double> x, y, z;
+    CentreArrays(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
+    {
+        if (centres.size() != radii.size())
+            throw std::invalid_argument("froth::PowerDiagram: centres and radii differ in size");
+        const std::size_t n = centres.size();
+        x.resize(n);
+        y.resize(n);
+        z.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            x[i] = centres[i].x();
+            y[i] = centres[i].y();
+            z[i] = centres[i].z();
+        }
+    }
+};
+
+} // namespace
+
 void PowerDiagram::build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
 {
-    if (centres.size() != radii.size())
-        throw std::invalid_argument("froth::PowerDiagram: centres and radii differ in size");
-    const std::size_t n = centres.size();
-    std::vector<double> x(n), y(n), z(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        x[i] = centres[i].x();
-        y[i] = centres[i].y();
-        z[i] = centres[i].z();
-    }
-    build(n, x.data(), y.data(), z.data(), radii.data());
+    const CentreArrays c(centres, radii);
+    build(radii.size(), c.x.data(), c.y.data(), c.z.data(), radii.data());
 }
 
 bool PowerDiagram::update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii)
 {
-    if (centres.size() != radii.size())
-        throw std::invalid_argument("froth::PowerDiagram: centres and radii differ in size");
-    const std::size_t n = centres.size();
-    std::vector<double> x(n), y(n), z(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        x[i] = centres[i].x();
-        y[i] = centres[i].y();
-        z[i] = centres[i].z();
-    }
-    return update(n, x.data(), y.data(), z.data(), radii.data());
+    const CentreArrays c(centres, radii);
+    return update(radii.size(), c.x.data(), c.y.data(), c.z.data(), radii.data());
 }
 
 void PowerDiagram::computeContacts() { impl_->run<true, false, false>(); }
