@@ -96,7 +96,7 @@ struct CellGeometry
 // exact kernel only when the tetrahedron is nearly flat.
 // Returns false when the tetrahedron is nearly flat: then y comes from the
 // exact kernel and the caller must also derive the frames exactly.
-bool orthocentre(const CellGeometry& g, double* y)
+bool orthocentre(const CellGeometry& g, double* y, double (&cr)[3][3], double& det)
 {
     double d[3][3], q[3];
     for (int k = 0; k < 3; ++k)
@@ -104,18 +104,17 @@ bool orthocentre(const CellGeometry& g, double* y)
         for (int c = 0; c < 3; ++c) d[k][c] = g.P[k + 1][c] - g.P[0][c];
         q[k] = dot(d[k], d[k]) - g.w[k + 1] + g.w[0];
     }
-    double c23[3], c31[3], c12[3];
-    cross(d[1], d[2], c23);
-    cross(d[2], d[0], c31);
-    cross(d[0], d[1], c12);
-    const double det = dot(d[0], c23);
+    cross(d[1], d[2], cr[0]);
+    cross(d[2], d[0], cr[1]);
+    cross(d[0], d[1], cr[2]);
+    det = dot(d[0], cr[0]);
     const double scale = std::sqrt(dot(d[0], d[0]) * dot(d[1], d[1]) * dot(d[2], d[2]));
     // Orthocentre error ~ 1e-16 / (det / scale) relative: 1e-11 at the
     // threshold; below it the exact kernel (rare in random sets).
     if (std::abs(det) > 1e-5 * scale)
     {
         const double f = 0.5 / det;
-        for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * c23[c] + q[1] * c31[c] + q[2] * c12[c]);
+        for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * cr[0][c] + q[1] * cr[1][c] + q[2] * cr[2][c]);
         return true;
     }
     typedef CGAL::Exact_predicates_exact_constructions_kernel E;
@@ -127,6 +126,12 @@ bool orthocentre(const CellGeometry& g, double* y)
     y[1] = CGAL::to_double(c.y() - p[0].y());
     y[2] = CGAL::to_double(c.z() - p[0].z());
     return false;
+}
+
+bool orthocentre(const CellGeometry& g, double* y)
+{
+    double cr[3][3], det;
+    return orthocentre(g, y, cr, det);
 }
 
 typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
@@ -195,42 +200,55 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
         g.seq[v] = vh->info().seq;
         g.r[v] = radius[g.seq[v]];
     }
-    double y[3];
-    const bool wellShaped = orthocentre(g, y);
+    double y[3], cr[3][3], det;
+    const bool wellShaped = orthocentre(g, y, cr, det);
+    double d[4][3]; // x_v - x_0
+    for (int k = 0; k < 3; ++k)
+    {
+        d[0][k] = 0.0;
+        for (int v = 1; v < 4; ++v) d[v][k] = g.P[v][k] - g.P[0][k];
+    }
     for (int v = 0; v < 4; ++v)
-        for (int k = 0; k < 3; ++k) g.yv[v][k] = y[k] - (g.P[v][k] - g.P[0][k]);
+        for (int k = 0; k < 3; ++k) g.yv[v][k] = y[k] - d[v][k];
     g.pc = dot(y, y) - g.w[0];
 
-    double n[4][3];
-    for (int l = 0; l < 4; ++l)
+    // Facet normals are the orthocentre solve's cross products: facet l != 0
+    // (through x_0) has d_{l+1} x d_{l+2}, which points towards l when det > 0;
+    // facet 0 has their sum, pointing away from x_0 when det > 0.
+    double invN[4]; // 1 / |normal| = 1 / (twice the facet's area)
     {
-        const int p = (l + 1) & 3, q = (l + 2) & 3, s = (l + 3) & 3;
-        double e1[3], e2[3], el[3];
-        for (int k = 0; k < 3; ++k)
+        double n0[3];
+        for (int k = 0; k < 3; ++k) n0[k] = cr[0][k] + cr[1][k] + cr[2][k];
+        const double s = det > 0.0 ? 1.0 : -1.0;
+        invN[0] = 1.0 / std::sqrt(dot(n0, n0));
+        g.h[0] = -s * dot(g.yv[1], n0) * invN[0];
+        for (int l = 1; l < 4; ++l)
         {
-            e1[k] = g.P[q][k] - g.P[p][k];
-            e2[k] = g.P[s][k] - g.P[p][k];
-            el[k] = g.P[l][k] - g.P[p][k];
+            invN[l] = 1.0 / std::sqrt(dot(cr[l - 1], cr[l - 1]));
+            g.h[l] = s * dot(y, cr[l - 1]) * invN[l];
         }
-        cross(e1, e2, n[l]);
-        double inv = 1.0 / std::sqrt(dot(n[l], n[l]));
-        if (dot(n[l], el) < 0.0) inv = -inv;
-        for (int k = 0; k < 3; ++k) n[l][k] *= inv;
-        g.h[l] = dot(g.yv[p], n[l]);
+    }
+    // b: with D = x_j - x_i, E = x_k - x_i and c_t - x_i = a u + b m in the
+    // facet (u = D/|D|, m towards x_k), equal power to i and k gives
+    // a (u.E) + b |D x E| / |D| = (|E|^2 + w_i - w_k) / 2, and |D x E| is the
+    // facet's normal length: no frame vectors needed.
+    auto dotDiff = [&](int i, int j, int k) { // (x_j - x_i) . (x_k - x_i)
+        double s = 0.0;
+        for (int c3 = 0; c3 < 3; ++c3) s += (d[j][c3] - d[i][c3]) * (d[k][c3] - d[i][c3]);
+        return s;
+    };
+    double L2[4][4];
+    for (int e = 0; e < 6; ++e)
+    {
+        const int i = kEdge[e][0], j = kEdge[e][1];
+        L2[i][j] = L2[j][i] = dotDiff(i, j, j);
     }
     for (int e = 0; e < 6; ++e)
     {
         const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
-        double u[3], dk[3], dl[3];
-        for (int c3 = 0; c3 < 3; ++c3)
-        {
-            u[c3] = g.P[j][c3] - g.P[i][c3];
-            dk[c3] = g.P[k][c3] - g.P[i][c3];
-            dl[c3] = g.P[l][c3] - g.P[i][c3];
-        }
-        const double L2 = dot(u, u), L = std::sqrt(L2), invL = 1.0 / L;
-        for (int c3 = 0; c3 < 3; ++c3) u[c3] *= invL;
-        g.a[e][0] = 0.5 * (L2 + g.w[i] - g.w[j]) * invL;
+        const double Lsq = L2[i][j], L = std::sqrt(Lsq), invL = 1.0 / L;
+        const double p = 0.5 * (Lsq + g.w[i] - g.w[j]);
+        g.a[e][0] = p * invL;
         g.a[e][1] = L - g.a[e][0];
         if (g.w[i] - g.a[e][0] * g.a[e][0] <= 0.0)
         {
@@ -239,11 +257,11 @@ void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
             g.b[e][0] = g.b[e][1] = 0.0;
             continue;
         }
-        double m[3];
-        cross(n[l], u, m);
-        g.b[e][0] = dot(g.yv[i], m) * sgn(dot(m, dk));
-        cross(n[k], u, m);
-        g.b[e][1] = dot(g.yv[i], m) * sgn(dot(m, dl));
+        // Frame 0 lies in the facet opposite l (third vertex k), frame 1 in
+        // the facet opposite k (third vertex l).
+        const double qk = 0.5 * (L2[i][k] + g.w[i] - g.w[k]), ql = 0.5 * (L2[i][l] + g.w[i] - g.w[l]);
+        g.b[e][0] = (qk * Lsq - p * dotDiff(i, j, k)) * invL * invN[l];
+        g.b[e][1] = (ql * Lsq - p * dotDiff(i, j, l)) * invL * invN[k];
     }
     if (!wellShaped) exactFrames(g);
 }
@@ -282,24 +300,32 @@ struct AngleSum
     double angle() const { return (y == 0.0 && x > 0.0) ? 0.0 : std::atan2(y, x); }
 };
 
-// Half solid angles of orthoschemes (each in [-pi/4, pi/4]) summed four at a
-// time per atan2, so the partial sums never wrap.
-struct HalfSolidAngleSum
+// A sum of many angles, each in [-pi/4, pi/4], kept as a running complex
+// product over a whole sweep (one atan2 per bubble instead of one per four
+// terms).  The product's argument moves by at most pi/4 per factor, so a
+// sign change of y with x < 0 is a crossing of the negative real axis: it is
+// counted, and the total is atan2 + 2 pi * wind.  The modulus is rescaled
+// when it leaves [1e-150, 1e150] (factors are O(length^2)).
+struct AngleProduct
 {
-    AngleSum part;
-    int terms = 0;
-    double done = 0.0;
+    double x = 1.0, y = 0.0;
+    std::int32_t wind = 0;
     void add(double cx, double cy)
     {
-        part.add(cx, cy);
-        if (++terms == 4)
+        if (cx == 0.0 && cy == 0.0) return; // a flat piece: no angle
+        const bool up = y >= 0.0;
+        const double nx = x * cx - y * cy;
+        y = x * cy + y * cx;
+        x = nx;
+        if ((y >= 0.0) != up && x < 0.0) wind += up ? 1 : -1;
+        const double m = std::abs(x) + std::abs(y);
+        if (!(m > 1e-150 && m < 1e150))
         {
-            done += part.angle();
-            part = AngleSum();
-            terms = 0;
+            x /= m;
+            y /= m;
         }
     }
-    double total() const { return terms ? done + part.angle() : done; }
+    double angle() const { return std::atan2(y + 0.0, x) + 2.0 * pi * wind; } // + 0.0: no -pi from y = -0
 };
 
 // Plane parts of the 24 flags of a bounded cell, summed per vertex:
@@ -308,13 +334,14 @@ struct HalfSolidAngleSum
 // the edge (same disk for both end points); solid angles are summed as
 // complex products (each orthoscheme's half solid angle is <= pi/4, so four
 // of them can share one atan2).
-void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
+void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc, std::vector<AngleProduct>& halfOmega)
 {
     double R3[4];
     for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
     double R2c[4][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}};
     double sum[4] = {0.0, 0.0, 0.0, 0.0};
-    HalfSolidAngleSum omega[4]; // per vertex: Σ sign * Ω/2
+    AngleProduct* omega[4]; // per vertex: Σ sign * Ω/2, over the whole sweep
+    for (int v = 0; v < 4; ++v) omega[v] = &halfOmega[g.seq[v]];
 
     for (int e = 0; e < 6; ++e)
     {
@@ -336,7 +363,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
                     if (R2c[v][t] < 0.0) R2c[v][t] = std::sqrt(std::max(R3[v] * R3[v] - h * h, 0.0));
                     const double R2 = R2c[v][t], R2sq = R2 * R2;
                     const double sgnf = sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]);
-                    omega[v].add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);
+                    omega[v]->add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);
                 }
             }
             continue;
@@ -366,7 +393,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
                 const int v = vi[side];
                 const double a = g.a[e][side], aa = std::abs(a), r = g.r[v];
                 const double R2sq = a * a + bb * bb, R2 = std::sqrt(R2sq);
-                omega[v].add(R2 * r + aa * r + aa * R2 + R2sq, sgn(a) * sf * bb * sq);
+                omega[v]->add(R2 * r + aa * r + aa * R2 + R2sq, sgn(a) * sf * bb * sq);
             }
         }
         const double Psi = psi.angle();
@@ -378,12 +405,7 @@ void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc)
             sum[v] += sgn(a) * (aa * A - r * r * (r - aa) * Psi) / 3.0;
         }
     }
-    for (int v = 0; v < 4; ++v)
-    {
-        const double r = g.r[v];
-        const double om = 2.0 * omega[v].total();
-        acc[g.seq[v]] += sum[v] - r * r * r * om / 3.0;
-    }
+    for (int v = 0; v < 4; ++v) acc[g.seq[v]] += sum[v];
 }
 
 } // namespace
@@ -393,6 +415,7 @@ struct SweepOut
 {
     EdgeTable* edges = nullptr;
     std::vector<double> acc;                    // volume sums by seq
+    std::vector<AngleProduct> halfOmega;        // Σ sign * Ω/2 of the fast cells, by seq
     std::vector<std::int32_t> negA;             // planes behind x_i, by seq
     std::vector<std::pair<Cell_handle, int>> pending; // facets to settle after a threaded sweep
 };
@@ -527,7 +550,7 @@ void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, const Cell_handle*
             }
             const bool slow = hullFacet[0] || hullFacet[1] || hullFacet[2] || hullFacet[3] || farLegs(g);
             if (!slow)
-                cellVolumesFast(g, K, out.acc);
+                cellVolumesFast(g, K, out.acc, out.halfOmega);
             else
                 for (int e = 0; e < 6; ++e)
                 {
@@ -602,6 +625,7 @@ void PowerDiagram::Impl::sweep3()
         if (Volumes)
         {
             out[t].acc.assign(nv, 0.0);
+            out[t].halfOmega.assign(nv, AngleProduct());
             out[t].negA.assign(nv, 0);
         }
     }
@@ -640,6 +664,13 @@ void PowerDiagram::Impl::sweep3()
             }
     }
     if (Contacts) emitContacts();
+    if (Volumes)
+        for (int t = 0; t < nt; ++t)
+            for (std::size_t k = 0; k < nv; ++k)
+            {
+                const double r = radius[k];
+                out[0].acc[k] -= 2.0 / 3.0 * r * r * r * out[t].halfOmega[k].angle();
+            }
     if (Volumes || Films) hullWedges(Volumes ? &out[0].acc : nullptr, Films);
     if (Volumes) finishVolumes(out[0].acc, out[0].negA);
 }
