@@ -64,6 +64,8 @@ public:
         return overflowSlot(s, t);
     }
 
+    void prefetch(std::int32_t s) const { __builtin_prefetch(&rows_[s]); }
+
     std::uint8_t& flags(std::int64_t slot)
     {
         const std::int64_t inl = std::int64_t(n_) * width;

@@ -496,6 +496,23 @@ void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, const Cell_handle*
     for (const Cell_handle* it = begin; it != end; ++it)
     {
         const Cell_handle c = *it;
+        // The sweep is bound by cache misses on the cells' vertices, their
+        // neighbours and the edge rows: ask for them a few cells ahead.
+        if (end - it > 2)
+        {
+            const Cell_handle c2 = it[2];
+            for (int v = 0; v < 4; ++v)
+            {
+                __builtin_prefetch(&*c2->vertex(v));
+                if (Contacts) __builtin_prefetch(&c2->neighbor(v)->info());
+            }
+            if (end - it > 4) __builtin_prefetch(&*it[4]);
+            if (Contacts)
+            {
+                const Cell_handle c1 = it[1];
+                for (int v = 0; v < 4; ++v) out.edges->prefetch(c1->vertex(v)->info().seq);
+            }
+        }
         loadCell(c, radius, g);
         const bool K = cellInK(g);
         const std::uint32_t old = __atomic_load_n(&c->info(), __ATOMIC_RELAXED);

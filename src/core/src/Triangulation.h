@@ -4,9 +4,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
-#include <CGAL/Regular_triangulation_cell_base_3.h>
+#include <CGAL/Triangulation_cell_base_3.h>
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <cstdint>
@@ -37,12 +36,65 @@ constexpr int parityShift = 9;
 
 typedef CGAL::Regular_triangulation_vertex_base_3<K> Vb0;
 typedef CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, K, Vb0> Vb;
-// Hidden points are found from the vertex infos; keeping them per cell would
-// only cost memory.
-typedef CGAL::Regular_triangulation_cell_base_3<K, CGAL::Triangulation_cell_base_3<K>,
-                                                CGAL::Discard_hidden_points>
-    Cb0;
-typedef CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, Cb0> Cb;
+
+// CGAL's regular cell base keeps a std::list of hidden points in every cell
+// even when its policy discards them (24 bytes of 104).  Hidden bubbles are
+// found from the vertex infos, so this base stores no list: the same
+// interface with an always empty range, and the cell flags in the space.
+template <class GT, class Cb = CGAL::Triangulation_cell_base_3<GT>>
+class Regular_cell_base_without_hidden_points : public Cb
+{
+public:
+    typedef typename Cb::Vertex_handle Vertex_handle;
+    typedef typename Cb::Cell_handle Cell_handle;
+    typedef GT Geom_traits;
+    typedef typename GT::Point_3 Point_3;
+    typedef typename GT::Weighted_point_3 Point;
+    typedef Point* Point_iterator;
+    typedef const Point* Point_const_iterator;
+    typedef CGAL::Tag_false Hidden_points_memory_policy;
+
+    template <typename TDS2>
+    struct Rebind_TDS
+    {
+        typedef typename Cb::template Rebind_TDS<TDS2>::Other Cb2;
+        typedef Regular_cell_base_without_hidden_points<GT, Cb2> Other;
+    };
+
+    Regular_cell_base_without_hidden_points() : Cb() {}
+    Regular_cell_base_without_hidden_points(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3)
+        : Cb(v0, v1, v2, v3)
+    {
+    }
+    Regular_cell_base_without_hidden_points(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3,
+                                            Cell_handle n0, Cell_handle n1, Cell_handle n2, Cell_handle n3)
+        : Cb(v0, v1, v2, v3, n0, n1, n2, n3)
+    {
+    }
+
+    Point_iterator hidden_points_begin() { return nullptr; }
+    Point_iterator hidden_points_end() { return nullptr; }
+    Point_const_iterator hidden_points_begin() const { return nullptr; }
+    Point_const_iterator hidden_points_end() const { return nullptr; }
+    void hide_point(const Point&) {}
+    void unhide_point(Point_iterator) {}
+
+    template <typename GT_>
+    Point_3 weighted_circumcenter(const GT_& gt) const
+    {
+        return gt.construct_weighted_circumcenter_3_object()(this->vertex(0)->point(), this->vertex(1)->point(),
+                                                             this->vertex(2)->point(), this->vertex(3)->point());
+    }
+    Point_3 weighted_circumcenter() const { return weighted_circumcenter(Geom_traits()); }
+
+    const CellInfo& info() const { return info_; }
+    CellInfo& info() { return info_; }
+
+private:
+    CellInfo info_ = 0;
+};
+
+typedef Regular_cell_base_without_hidden_points<K> Cb;
 typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
 typedef CGAL::Regular_triangulation_3<K, Tds> Rt;
 
