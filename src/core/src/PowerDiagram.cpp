@@ -28,6 +28,7 @@
 
 #include <froth/BallGeometry.h>
 
+#include "Atan2.h"
 #include "DiskClip.h"
 #include "EdgeTable.h"
 #include "Triangulation.h"
@@ -297,7 +298,7 @@ struct AngleSum
         y = x * cy + y * cx;
         x = nx;
     }
-    double angle() const { return (y == 0.0 && x > 0.0) ? 0.0 : std::atan2(y, x); }
+    double angle() const { return (y == 0.0 && x > 0.0) ? 0.0 : atan2Fast(y, x); }
 };
 
 // A sum of many angles, each in [-pi/4, pi/4], kept as a running complex
@@ -425,6 +426,7 @@ struct PowerDiagram::Impl
     Rt rt;
     std::size_t n = 0;
     std::vector<Vertex_handle> vertexOfSeq;
+    std::vector<std::int32_t> idOfSeq; // bubble of each vertex (no pointer chase in the per-edge loops)
     std::vector<double> radius; // by seq
     std::vector<std::int32_t> hidden;
     std::vector<BubblePair> duplicates; // (hidden, kept)
@@ -798,7 +800,7 @@ void PowerDiagram::Impl::emitContacts()
             const double a = (L2 + p.weight() - q.weight()) / (2.0 * std::sqrt(L2));
             inK = a * a < p.weight();
         }
-        const std::int32_t i = vertexOfSeq[s]->info().id, j = vertexOfSeq[t]->info().id;
+        const std::int32_t i = idOfSeq[s], j = idOfSeq[t];
         const BubblePair pr{std::min(i, j), std::max(i, j)};
         if (inK)
         {
@@ -824,7 +826,7 @@ void PowerDiagram::Impl::finishVolumes(const std::vector<double>& acc, const std
         // bounded cell or not (the recession cone of an unbounded cell is
         // covered by the pieces out to infinity and the hull wedges).
         if (negA[s] == 0) v += 4.0 / 3.0 * pi * r * r * r;
-        volumes[vertexOfSeq[s]->info().id] = std::max(v, 0.0);
+        volumes[idOfSeq[s]] = std::max(v, 0.0);
     }
     haveVolumes = true;
 }
@@ -1159,6 +1161,7 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles)
 {
     const std::size_t nv = rt.number_of_vertices();
     vertexOfSeq.resize(nv);
+    idOfSeq.resize(nv);
     radius.resize(nv);
     seqOfBubble.assign(nBubbles, -1);
     std::int32_t s = 0;
@@ -1166,6 +1169,7 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles)
     {
         v->info().seq = s;
         vertexOfSeq[s] = v;
+        idOfSeq[s] = v->info().id;
         radius[s] = std::sqrt(v->point().weight());
         seqOfBubble[v->info().id] = s;
     }
