@@ -7,6 +7,7 @@ add_library(frothDynamics STATIC
   src/Classification.cpp
   src/Foam.cpp
   src/LinearSystem.cpp
+  src/SymmetricBlockMatrix.cpp
   src/Parameters.cpp
   src/PowerDiagramGeometry.cpp
   src/StepBenchmark.cpp

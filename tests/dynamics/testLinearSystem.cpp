@@ -5,6 +5,7 @@
 #include <random>
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include "froth/LinearSystem.h"
@@ -117,4 +118,85 @@ TEST(LinearSystem, EveryPreconditionerSolves)
             EXPECT_LE(w.iterations, 2) << int(pc);
         }
     }
+}
+
+// The upper-block PCG against Eigen's ConjugateGradient on the full CSR
+// matrix: the same product, the same answer, and (same algorithm, same
+// stopping rule) the same iteration count up to round-off.
+TEST(LinearSystem, UpperBlockPCGMatchesEigen)
+{
+    Chain c(600, 30.0);
+    LinearSystem sys;
+    sys.assemble(c.b, c.t, c.f, c.mass, 0.02);
+    const SparseMatrix& A = sys.matrix();
+
+    SymmetricBlockMatrix U;
+    {
+        // Upper blocks straight from the CSR, independently of LinearSystem.
+        const Eigen::Index nb = A.rows() / 3;
+        U.rowStart.push_back(0);
+        for (Eigen::Index i = 0; i < nb; ++i)
+        {
+            std::vector<Eigen::Index> cols{i};
+            for (SparseMatrix::InnerIterator it(A, 3 * i); it; ++it)
+                if (it.index() % 3 == 0 && it.index() / 3 > i) cols.push_back(it.index() / 3);
+            for (Eigen::Index j : cols)
+            {
+                U.col.push_back(std::int32_t(j));
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b) U.val.push_back(A.coeff(3 * i + a, 3 * j + b));
+            }
+            U.rowStart.push_back(std::int32_t(U.col.size()));
+        }
+    }
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<Scalar> R(-1, 1);
+    Vector x(A.rows()), y(A.rows());
+    for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = R(rng);
+    const double xy = U.multiply(x.data(), y.data());
+    const Vector ref = A * x;
+    EXPECT_LT((y - ref).norm(), 1e-14 * ref.norm());
+    EXPECT_NEAR(xy, x.dot(ref), 1e-12 * std::abs(x.dot(ref)));
+
+    const Scalar tol = 1e-8;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Scalar>> cg;
+    cg.setTolerance(tol);
+    cg.setMaxIterations(20000);
+    cg.compute(A);
+    const Vector eigenDv = cg.solve(sys.rhs());
+    Vector dv;
+    const SolveReport r = conjugateGradient(U, blockJacobiInverse(U, true), sys.rhs(), tol, 20000, dv);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LE(r.error, tol);
+    EXPECT_NEAR(r.iterations, int(cg.iterations()), 2 + 0.02 * cg.iterations());
+    EXPECT_LT((dv - eigenDv).norm(), 1e-6 * eigenDv.norm());
+
+    // Through LinearSystem, both preconditioners, cold and warm.
+    for (auto pc : {Preconditioner::jacobi, Preconditioner::blockJacobi})
+    {
+        Parameters p = c.p;
+        p.preconditioner = pc;
+        p.pcgTolerance = tol;
+        p.pcgMaxIterations = 20000;
+        Vector d;
+        const SolveReport s = sys.solve(p, Vector(), d);
+        EXPECT_TRUE(s.converged);
+        // What PCG promises: the relative residual (the error in d is up to
+        // the condition number times larger, and depends on the path).
+        EXPECT_LE((sys.rhs() - A * d).norm(), tol * sys.rhs().norm()) << int(pc);
+        if (pc == Preconditioner::jacobi)
+        {
+            // LinearSystem's own upper blocks: the same iterates as above.
+            EXPECT_EQ(s.iterations, r.iterations);
+            EXPECT_LT((d - dv).norm(), 1e-12 * dv.norm());
+        }
+        const SolveReport w = sys.solve(p, d, d);
+        EXPECT_LE(w.iterations, 1);
+    }
+    // A zero right-hand side: zero, no iterations.
+    Vector d0;
+    const SolveReport z = conjugateGradient(U, blockJacobiInverse(U, false), Vector::Zero(A.rows()), tol, 100, d0);
+    EXPECT_TRUE(z.converged);
+    EXPECT_EQ(z.iterations, 0);
+    EXPECT_EQ(d0.norm(), 0.0);
 }

@@ -10,52 +10,6 @@ namespace froth {
 
 namespace {
 
-/// Block-Jacobi: the inverse of each 3×3 diagonal block (the exact inverse
-/// for an isolated bubble; couples the three components that drag and
-/// adhesion Jacobians mix).  Eigen preconditioner interface.
-class BlockJacobiPreconditioner
-{
-public:
-    typedef int StorageIndex;
-    enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
-
-    BlockJacobiPreconditioner() = default;
-    template <typename M> explicit BlockJacobiPreconditioner(const M& m) { compute(m); }
-    Eigen::Index rows() const { return Eigen::Index(inv_.size()) * 3; }
-    Eigen::Index cols() const { return rows(); }
-    template <typename M> BlockJacobiPreconditioner& analyzePattern(const M&) { return *this; }
-    template <typename M> BlockJacobiPreconditioner& factorize(const M& m)
-    {
-        const Eigen::Index nb = m.cols() / 3;
-        inv_.assign(nb, Mat3::Identity());
-        for (Eigen::Index i = 0; i < nb; ++i)
-        {
-            Mat3 D = Mat3::Zero();
-            for (int a = 0; a < 3; ++a)
-                for (typename M::InnerIterator it(m, 3 * i + a); it; ++it)
-                    if (it.index() >= 3 * i && it.index() < 3 * i + 3) D(it.index() - 3 * i, a) = it.value();
-            bool ok = false;
-            Mat3 Di;
-            D.computeInverseWithCheck(Di, ok);
-            if (ok && Di.allFinite()) inv_[i] = Di;
-            else
-                for (int a = 0; a < 3; ++a) inv_[i](a, a) = D(a, a) != 0 ? 1 / D(a, a) : 1;
-        }
-        return *this;
-    }
-    template <typename M> BlockJacobiPreconditioner& compute(const M& m) { return factorize(m); }
-    template <typename R> Vector solve(const Eigen::MatrixBase<R>& b) const
-    {
-        Vector x(b.rows());
-        for (std::size_t i = 0; i < inv_.size(); ++i) x.segment<3>(3 * i) = inv_[i] * b.derived().template segment<3>(3 * i);
-        return x;
-    }
-    Eigen::ComputationInfo info() { return Eigen::Success; }
-
-private:
-    std::vector<Mat3, Eigen::aligned_allocator<Mat3>> inv_;
-};
-
 template <class CG>
 SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Parameters& p, const Vector& guess, Vector& dv,
                   bool computed = false)
@@ -214,14 +168,46 @@ SolveReport LinearSystem::solve(const Parameters& p, const Vector& guess, Vector
     return r;
 }
 
+// A_'s blocks (i, j >= i), diagonal first: A_ stores block column i as
+// rows 3i..3i+2, slot s at colStart_[i] + a 3 colDeg_[i] + 3 s + b, sorted
+// by row block, so the blocks above the diagonal start at diagSlot_[i].
+void LinearSystem::fillUpperBlocks() const
+{
+    const std::size_t n = diagSlot_.size();
+    SymmetricBlockMatrix& U = upper_;
+    U.rowStart.resize(n + 1);
+    U.rowStart[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) U.rowStart[i + 1] = U.rowStart[i] + colDeg_[i] - diagSlot_[i];
+    U.col.resize(std::size_t(U.rowStart[n]));
+    U.val.resize(9 * std::size_t(U.rowStart[n]));
+    const double* val = A_.valuePtr();
+    const int* inner = A_.innerIndexPtr();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::int32_t k = U.rowStart[i];
+        const int deg = colDeg_[i];
+        for (int s = diagSlot_[i]; s < deg; ++s, ++k)
+        {
+            U.col[k] = inner[colStart_[i] + 3 * s] / 3;
+            double* B = U.val.data() + 9 * std::size_t(k);
+            for (int a = 0; a < 3; ++a)
+                for (int bb = 0; bb < 3; ++bb) B[3 * a + bb] = val[colStart_[i] + a * 3 * deg + 3 * s + bb];
+        }
+    }
+}
+
 SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const
 {
     switch (p.preconditioner)
     {
     case Preconditioner::jacobi:
+    case Preconditioner::blockJacobi:
     {
-        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Scalar>> cg;
-        return runCG(cg, A_, b_, p, guess, dv);
+        fillUpperBlocks();
+        if (p.warmStart && guess.size() == b_.size()) dv = guess;
+        else dv = Vector::Zero(b_.size());
+        return conjugateGradient(upper_, blockJacobiInverse(upper_, p.preconditioner == Preconditioner::jacobi), b_,
+                                 p.pcgTolerance, p.pcgMaxIterations, dv);
     }
     case Preconditioner::incompleteCholesky:
     {
@@ -239,13 +225,8 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
         r.preconditionerFailed = true;
         return r;
     }
-    case Preconditioner::blockJacobi:
-    default:
-    {
-        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, BlockJacobiPreconditioner> cg;
-        return runCG(cg, A_, b_, p, guess, dv);
     }
-    }
+    return SolveReport();
 }
 
 } // namespace froth

@@ -2,7 +2,9 @@
 //     (M - h ∂f/∂v - h^2 ∂f/∂x) Δv = h (f_0 + h (∂f/∂x) v_0),
 // on a block sparsity pattern (3×3 blocks on the diagonal and on the
 // contacts) that is built from the contact list and filled in place, and its
-// PCG solve (Eigen) with a choice of preconditioner and a warm start.
+// PCG solve with a choice of preconditioner and a warm start: Jacobi and
+// block-Jacobi on the upper 3×3 blocks (SymmetricBlockMatrix.h, 2.4x less
+// memory traffic than Eigen's CSR), incomplete Cholesky through Eigen.
 #pragma once
 
 #include <vector>
@@ -10,21 +12,14 @@
 #include <Eigen/SparseCore>
 
 #include "froth/Forces.h"
+#include "froth/SymmetricBlockMatrix.h"
 
 namespace froth {
 
 // Row-major: a faster product in CG.  The pattern is filled by column
 // blocks; the matrix is symmetric, so the same arrays read as rows.
 typedef Eigen::SparseMatrix<Scalar, Eigen::RowMajor, int> SparseMatrix;
-typedef Eigen::Matrix<Scalar, Eigen::Dynamic, 1> Vector;
 
-struct SolveReport
-{
-    int iterations = 0;
-    Scalar error = 0; ///< relative residual reached
-    bool converged = false;
-    bool preconditionerFailed = false; ///< IC broke down; block-Jacobi used
-};
 
 class LinearSystem
 {
@@ -49,6 +44,7 @@ public:
 private:
     SolveReport solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const;
     void buildPattern(std::size_t n, const Topology& t);
+    void fillUpperBlocks() const;
     SparseMatrix A_;
     Vector b_;
     std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
@@ -57,6 +53,7 @@ private:
     std::vector<int> colStart_, colDeg_;        // first value of column 3i, blocks per column
     bool rebuilt_ = false;
     Vector z_; // the constrained part of Δv (empty: none)
+    mutable SymmetricBlockMatrix upper_; // A_'s upper blocks for the PCG (kept: no allocation per solve)
 };
 
 } // namespace froth
