@@ -772,7 +772,7 @@ void PowerDiagram::Impl::collectCells()
 {
     cells.clear();
     if (rt.dimension() != 3) return;
-    cells.reserve(rt.number_of_finite_cells());
+    cells.reserve(rt.number_of_cells()); // O(1); number_of_finite_cells() walks all cells
     for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
     {
         c->info() = 0;
@@ -1097,11 +1097,22 @@ void PowerDiagram::Impl::findDuplicates(const double* x, const double* y, const 
         return h;
     };
     std::unordered_multimap<std::uint64_t, std::int32_t> byKey;
-    for (std::int32_t i : hidden) byKey.emplace(key(x[i], y[i], z[i], r[i] * r[i]), i);
+    // A bit per key hash in front of the map: most vertices are no duplicate
+    // and are turned away by one bit test.
+    std::vector<std::uint64_t> maybe(std::size_t(1) << 14, 0); // 2^20 bits
+    auto bit = [](std::uint64_t h) { return (h >> 7) & ((std::uint64_t(1) << 20) - 1); };
+    for (std::int32_t i : hidden)
+    {
+        const std::uint64_t h = key(x[i], y[i], z[i], r[i] * r[i]);
+        byKey.emplace(h, i);
+        maybe[bit(h) >> 6] |= std::uint64_t(1) << (bit(h) & 63);
+    }
     for (const Vertex_handle v : vertexOfSeq)
     {
         const Weighted_point& p = v->point();
-        auto range = byKey.equal_range(key(p.x(), p.y(), p.z(), p.weight()));
+        const std::uint64_t h = key(p.x(), p.y(), p.z(), p.weight());
+        if (!(maybe[bit(h) >> 6] >> (bit(h) & 63) & 1)) continue;
+        auto range = byKey.equal_range(h);
         for (auto it = range.first; it != range.second; ++it)
         {
             const std::int32_t i = it->second;
