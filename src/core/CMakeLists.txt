@@ -7,4 +7,8 @@ add_library(frothCore STATIC
 target_include_directories(frothCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(frothCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
-target_compile_options(frothCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+# Position-independent (it is linked into libfroth.so), but nobody interposes
+# its symbols: without this, -fPIC keeps GCC from inlining CGAL's out-of-class
+# template functions, and the triangulation runs about 10 percent slower.
+target_compile_options(frothCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>
+                       $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)

@@ -26,4 +26,8 @@ add_library(frothDynamics STATIC
 )
 target_include_directories(frothDynamics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(frothDynamics PUBLIC frothCore Eigen3::Eigen PRIVATE CGAL::CGAL)
-target_compile_options(frothDynamics PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+# Position-independent (it is linked into libfroth.so), but nobody interposes
+# its symbols: without this, -fPIC keeps GCC from inlining CGAL's out-of-class
+# template functions, and the triangulation runs about 10 percent slower.
+target_compile_options(frothDynamics PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>
+                       $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
