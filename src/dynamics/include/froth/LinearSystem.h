@@ -1,10 +1,11 @@
 // froth dynamics — the Baraff–Witkin system of method.md §5,
 //     (M - h ∂f/∂v - h^2 ∂f/∂x) Δv = h (f_0 + h (∂f/∂x) v_0),
 // on a block sparsity pattern (3×3 blocks on the diagonal and on the
-// contacts) that is built from the contact list and filled in place, and its
-// PCG solve with a choice of preconditioner and a warm start: Jacobi and
-// block-Jacobi on the upper 3×3 blocks (SymmetricBlockMatrix.h, 2.4x less
-// memory traffic than Eigen's CSR), incomplete Cholesky through Eigen.
+// contacts, upper half: SymmetricBlockMatrix.h) that is built from the
+// contact list and filled in place, and its PCG solve with a choice of
+// preconditioner and a warm start: Jacobi and block-Jacobi on the blocks
+// (2.4x less memory traffic than a scalar CSR of both halves), incomplete
+// Cholesky through Eigen on a CSR copy made for it.
 #pragma once
 
 #include <vector>
@@ -16,10 +17,9 @@
 
 namespace froth {
 
-// Row-major: a faster product in CG.  The pattern is filled by column
-// blocks; the matrix is symmetric, so the same arrays read as rows.
+// The full symmetric matrix as Eigen CSR (for incomplete Cholesky and for
+// inspection; the solver itself works on the blocks).
 typedef Eigen::SparseMatrix<Scalar, Eigen::RowMajor, int> SparseMatrix;
-
 
 class LinearSystem
 {
@@ -37,23 +37,23 @@ public:
     /// Solves A Δv = b, starting from guess (size 3n) when warm.
     SolveReport solve(const Parameters& p, const Vector& guess, Vector& dv) const;
 
-    const SparseMatrix& matrix() const { return A_; }
+    /// A as a CSR matrix of both halves (made on request).
+    const SparseMatrix& matrix() const;
+    const SymmetricBlockMatrix& blocks() const { return A_; }
     const Vector& rhs() const { return b_; }
     bool patternRebuilt() const { return rebuilt_; }
 
 private:
     SolveReport solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const;
     void buildPattern(std::size_t n, const Topology& t);
-    void fillUpperBlocks() const;
-    SparseMatrix A_;
+    SymmetricBlockMatrix A_;
     Vector b_;
     std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
-    std::vector<int> diagSlot_;                 // slot of block (i,i) in column block i
-    std::vector<int> edgeSlotIJ_, edgeSlotJI_;  // slot of row block j in column block i, and i in j
-    std::vector<int> colStart_, colDeg_;        // first value of column 3i, blocks per column
+    std::vector<std::int32_t> edgeBlock_; // block of contact e (in the row of its smaller end)
     bool rebuilt_ = false;
     Vector z_; // the constrained part of Δv (empty: none)
-    mutable SymmetricBlockMatrix upper_; // A_'s upper blocks for the PCG (kept: no allocation per solve)
+    mutable SparseMatrix csr_;  // matrix()'s copy
+    mutable bool csrValid_ = false;
 };
 
 } // namespace froth
