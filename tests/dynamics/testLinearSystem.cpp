@@ -184,12 +184,9 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
         // What PCG promises: the relative residual (the error in d is up to
         // the condition number times larger, and depends on the path).
         EXPECT_LE((sys.rhs() - A * d).norm(), tol * sys.rhs().norm()) << int(pc);
-        if (pc == Preconditioner::jacobi)
-        {
-            // LinearSystem's own upper blocks: the same iterates as above.
-            EXPECT_EQ(s.iterations, r.iterations);
-            EXPECT_LT((d - dv).norm(), 1e-12 * dv.norm());
-        }
+        // LinearSystem numbers the unknowns along a Morton curve: the same
+        // algorithm, summed in another order.
+        if (pc == Preconditioner::jacobi) EXPECT_NEAR(s.iterations, r.iterations, 2 + 0.02 * r.iterations);
         const SolveReport w = sys.solve(p, d, d);
         EXPECT_LE(w.iterations, 1);
     }

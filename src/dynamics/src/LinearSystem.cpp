@@ -28,22 +28,80 @@ SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Paramete
 
 } // namespace
 
-void LinearSystem::buildPattern(std::size_t n, const Topology& t)
+namespace {
+
+// Spreads the low 10 bits of v to every third bit.
+std::uint32_t spread3(std::uint32_t v)
 {
-    // Row i: the diagonal block, then one block per distinct larger end of
+    v &= 0x3ff;
+    v = (v | (v << 16)) & 0x030000ff;
+    v = (v | (v << 8)) & 0x0300f00f;
+    v = (v | (v << 4)) & 0x030c30c3;
+    v = (v | (v << 2)) & 0x09249249;
+    return v;
+}
+
+// Vectors of 3-blocks between bubble order and the Morton numbering.
+void toMorton(const std::vector<std::int32_t>& order, const Vector& bubbleOrder, Vector& morton)
+{
+    morton.resize(bubbleOrder.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        morton.segment<3>(3 * Eigen::Index(k)) = bubbleOrder.segment<3>(3 * Eigen::Index(order[k]));
+}
+
+void fromMorton(const std::vector<std::int32_t>& order, const Vector& morton, Vector& bubbleOrder)
+{
+    bubbleOrder.resize(morton.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        bubbleOrder.segment<3>(3 * Eigen::Index(order[k])) = morton.segment<3>(3 * Eigen::Index(k));
+}
+
+} // namespace
+
+void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
+{
+    const std::size_t n = b.size();
+    // Morton order of the centres (1024 cells per axis of the bounding box).
+    {
+        Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+        for (const Vec3& x : b.x)
+        {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        const Vec3 scale = (1023.0 / (hi - lo).array().max(1e-300)).matrix();
+        std::vector<std::pair<std::uint32_t, std::int32_t>> keys(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Vec3 q = (b.x[i] - lo).cwiseProduct(scale);
+            keys[i] = {spread3(std::uint32_t(q.x())) | spread3(std::uint32_t(q.y())) << 1 |
+                           spread3(std::uint32_t(q.z())) << 2,
+                       std::int32_t(i)};
+        }
+        std::sort(keys.begin(), keys.end());
+        order_.resize(n);
+        rank_.resize(n);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            order_[k] = keys[k].second;
+            rank_[std::size_t(keys[k].second)] = std::int32_t(k);
+        }
+    }
+    // Row k: the diagonal block, then one block per distinct larger end of
     // its contacts, sorted; flat arrays, no per-bubble allocations (the
     // pattern is rebuilt whenever a contact changes).
     const std::size_t m = t.contacts.size();
     std::vector<std::int32_t> start(n + 1, 0);
-    for (const auto& [i, j] : t.contacts) ++start[std::size_t(std::min(i, j)) + 1];
+    for (const auto& [i, j] : t.contacts) ++start[std::size_t(std::min(rank_[i], rank_[j])) + 1];
     for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
     struct Entry { std::int32_t j; std::int32_t e; };
-    std::vector<Entry> entries(std::size_t(start[n]));
+    const std::size_t total = std::size_t(start[n]);
+    std::vector<Entry> entries(total);
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t e = 0; e < m; ++e)
     {
-        const auto [i, j] = t.contacts[e];
-        entries[std::size_t(fill[std::size_t(std::min(i, j))]++)] = {std::max(i, j), std::int32_t(e)};
+        const std::int32_t p = rank_[t.contacts[e].first], q = rank_[t.contacts[e].second];
+        entries[std::size_t(fill[std::size_t(std::min(p, q))]++)] = {std::max(p, q), std::int32_t(e)};
     }
     A_.rowStart.assign(n + 1, 0);
     A_.col.clear();
@@ -73,7 +131,7 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
     z_.resize(0);
     csrValid_ = false;
     rebuilt_ = !(A_.blockRows() == n && patternContacts_ == t.contacts);
-    if (rebuilt_) buildPattern(n, t);
+    if (rebuilt_) buildPattern(bub, t);
     std::fill(A_.val.begin(), A_.val.end(), 0.0);
     auto add = [&](std::int32_t block, const Mat3& B) { // row-major
         double* v = A_.val.data() + 9 * std::size_t(block);
@@ -84,7 +142,7 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
     const Scalar h2 = h * h;
     for (std::size_t i = 0; i < n; ++i)
     {
-        add(A_.rowStart[i], mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i]);
+        add(A_.rowStart[std::size_t(rank_[i])], mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i]);
         b_.segment<3>(3 * i) = h * (f.f[i] + h * (f.dfdx[i] * bub.v[i]));
     }
     for (std::size_t e = 0; e < t.contacts.size(); ++e)
@@ -92,7 +150,7 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
         const auto [i, j] = t.contacts[e];
         // Block (i, j); its transpose is block (j, i).
         const Mat3 O = -h * f.dfdvEdge[e] * Mat3::Identity() - h2 * f.dfdxEdge[e];
-        if (i < j) add(edgeBlock_[e], O);
+        if (rank_[i] < rank_[j]) add(edgeBlock_[e], O);
         else add(edgeBlock_[e], O.transpose());
         b_.segment<3>(3 * i) += h2 * (f.dfdxEdge[e] * bub.v[j]);
         b_.segment<3>(3 * j) += h2 * (f.dfdxEdge[e].transpose() * bub.v[i]);
@@ -115,15 +173,19 @@ void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const
         }
     if (!any) return;
     csrValid_ = false;
-    Vector w(3 * Eigen::Index(n));
-    A_.multiply(z.data(), w.data());
+    Vector zm, wm(3 * Eigen::Index(n));
+    toMorton(order_, z, zm);
+    A_.multiply(zm.data(), wm.data());
+    Vector w;
+    fromMorton(order_, wm, w);
     w = b_ - w;
     typedef Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Block;
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::int32_t k = A_.rowStart[i]; k < A_.rowStart[i + 1]; ++k)
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::int32_t s = A_.rowStart[k]; s < A_.rowStart[k + 1]; ++s)
         {
-            const std::size_t j = std::size_t(A_.col[std::size_t(k)]);
-            Block B(A_.val.data() + 9 * std::size_t(k));
+            const std::size_t l = std::size_t(A_.col[std::size_t(s)]);
+            const std::size_t i = std::size_t(order_[k]), j = std::size_t(order_[l]);
+            Block B(A_.val.data() + 9 * std::size_t(s));
             const Mat3 C = S[i] * Mat3(B) * S[j];
             B = C;
             if (j == i) B += mass[i] * (Mat3::Identity() - S[i]);
@@ -138,16 +200,17 @@ const SparseMatrix& LinearSystem::matrix() const
     const std::size_t n = A_.blockRows();
     std::vector<Eigen::Triplet<Scalar>> T;
     T.reserve(9 * (2 * A_.col.size()));
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::int32_t k = A_.rowStart[i]; k < A_.rowStart[i + 1]; ++k)
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::int32_t s = A_.rowStart[k]; s < A_.rowStart[k + 1]; ++s)
         {
-            const std::size_t j = std::size_t(A_.col[std::size_t(k)]);
-            const double* v = A_.val.data() + 9 * std::size_t(k);
+            const std::size_t l = std::size_t(A_.col[std::size_t(s)]);
+            const int i = order_[k], j = order_[l];
+            const double* v = A_.val.data() + 9 * std::size_t(s);
             for (int a = 0; a < 3; ++a)
                 for (int c = 0; c < 3; ++c)
                 {
-                    T.emplace_back(int(3 * i) + a, int(3 * j) + c, v[3 * a + c]);
-                    if (j != i) T.emplace_back(int(3 * j) + c, int(3 * i) + a, v[3 * a + c]);
+                    T.emplace_back(3 * i + a, 3 * j + c, v[3 * a + c]);
+                    if (j != i) T.emplace_back(3 * j + c, 3 * i + a, v[3 * a + c]);
                 }
         }
     csr_.resize(3 * Eigen::Index(n), 3 * Eigen::Index(n));
@@ -170,10 +233,15 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
     case Preconditioner::jacobi:
     case Preconditioner::blockJacobi:
     {
-        if (p.warmStart && guess.size() == b_.size()) dv = guess;
-        else dv = Vector::Zero(b_.size());
-        return conjugateGradient(A_, blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi), b_,
-                                 p.pcgTolerance, p.pcgMaxIterations, dv);
+        Vector bm, dvm;
+        toMorton(order_, b_, bm);
+        if (p.warmStart && guess.size() == b_.size()) toMorton(order_, guess, dvm);
+        else dvm = Vector::Zero(b_.size());
+        const SolveReport r = conjugateGradient(
+            A_, blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi), bm, p.pcgTolerance,
+            p.pcgMaxIterations, dvm);
+        fromMorton(order_, dvm, dv);
+        return r;
     }
     case Preconditioner::incompleteCholesky:
     {

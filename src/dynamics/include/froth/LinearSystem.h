@@ -5,7 +5,10 @@
 // contact list and filled in place, and its PCG solve with a choice of
 // preconditioner and a warm start: Jacobi and block-Jacobi on the blocks
 // (2.4x less memory traffic than a scalar CSR of both halves), incomplete
-// Cholesky through Eigen on a CSR copy made for it.
+// Cholesky through Eigen on a CSR copy made for it.  The unknowns are
+// numbered along a Morton curve of the bubble centres, not in bubble order:
+// a block's neighbours are then near it in memory (the product misses the
+// cache on every contact otherwise).
 #pragma once
 
 #include <vector>
@@ -39,15 +42,15 @@ public:
 
     /// A as a CSR matrix of both halves (made on request).
     const SparseMatrix& matrix() const;
-    const SymmetricBlockMatrix& blocks() const { return A_; }
     const Vector& rhs() const { return b_; }
     bool patternRebuilt() const { return rebuilt_; }
 
 private:
     SolveReport solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const;
-    void buildPattern(std::size_t n, const Topology& t);
-    SymmetricBlockMatrix A_;
-    Vector b_;
+    void buildPattern(const Bubbles& b, const Topology& t);
+    SymmetricBlockMatrix A_;  // in the Morton numbering
+    Vector b_;                // in bubble order
+    std::vector<std::int32_t> order_, rank_; // Morton position -> bubble, bubble -> position
     std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
     std::vector<std::int32_t> edgeBlock_; // block of contact e (in the row of its smaller end)
     bool rebuilt_ = false;
