@@ -5,7 +5,9 @@
 #include <froth/BallGeometry.h>
 #include <froth/PowerDiagram.h>
 
-#include "../../src/core/src/DiskClip.h" // internal: the film clipping
+#include "../../src/core/src/Atan2.h"     // internal: the sweep's atan2
+#include "../../src/core/src/DiskClip.h"  // internal: the film clipping
+#include "../../src/core/src/EdgeTable.h" // internal: the Delaunay edges
 
 #include <gtest/gtest.h>
 
@@ -306,4 +308,57 @@ TEST(DiskClip, FarPolygonVerticesKeepTheFilmOnItsDisk)
         const double cap = 0.5 * rho * rho * (theta - std::sin(theta));
         EXPECT_NEAR(area, M_PI * rho * rho - cap, 1e-9 * rho * rho) << far;
     }
+}
+
+// The sweep's atan2 against the library's: every octant, both axes, signed
+// zeros, and magnitudes from 1e-300 to 1e300 (the sweep feeds it products of
+// squared lengths).
+TEST(Atan2Fast, WithinFourUlpsOfPiEverywhere)
+{
+    std::uint64_t state = 12345;
+    auto u = [&state] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return double(state >> 11) / double(1ull << 53) * 2.0 - 1.0;
+    };
+    double worst = 0.0;
+    for (int k = 0; k < 200000; ++k)
+    {
+        const double scale = std::pow(10.0, 600.0 * (0.5 + 0.5 * u()) - 300.0);
+        const double y = u() * scale, x = u() * scale * (k % 3 == 0 ? 1e-9 : 1.0);
+        worst = std::max(worst, std::abs(froth::atan2Fast(y, x) - std::atan2(y, x)));
+    }
+    EXPECT_LT(worst, 4 * 4.5e-16);
+    for (double x : {-2.0, -1e-300, 1e-300, 3.0})
+        for (double y : {-5.0, -0.0, 0.0, 7.0})
+            EXPECT_NEAR(froth::atan2Fast(y, x), std::atan2(y, x), 1e-15) << y << " " << x;
+    EXPECT_DOUBLE_EQ(froth::atan2Fast(1.0, 0.0), std::atan2(1.0, 0.0));
+    EXPECT_DOUBLE_EQ(froth::atan2Fast(-1.0, 0.0), std::atan2(-1.0, 0.0));
+}
+
+// A vertex that owns more edges than a row holds continues in chained rows:
+// every edge gets one slot, found again, listed once, flags kept apart.
+TEST(EdgeTable, HighDegreeVerticesChainRows)
+{
+    froth::EdgeTable t;
+    const int n = 200;
+    t.reset(n);
+    std::set<std::pair<int, int>> edges;
+    for (int j = 1; j < n; ++j) edges.insert({0, j}); // vertex 0: 199 edges, 19 rows
+    for (int s = 1; s + 3 < n; s += 2) edges.insert({s, s + 3});
+    std::set<std::int64_t> slots;
+    for (const auto& e : edges)
+    {
+        const std::int64_t a = t.slot(e.first, e.second);
+        EXPECT_EQ(t.slot(e.second, e.first), a); // either order, same slot
+        t.flags(a) = std::uint8_t(1 + (e.second % 7));
+        slots.insert(a);
+    }
+    EXPECT_EQ(slots.size(), edges.size());
+    std::set<std::pair<int, int>> listed;
+    t.forEach([&](std::int32_t s, std::int32_t u, std::int64_t slot) {
+        EXPECT_TRUE(listed.insert({s, u}).second);
+        EXPECT_EQ(t.flags(slot), std::uint8_t(1 + (u % 7)));
+    });
+    EXPECT_EQ(listed, edges);
+    EXPECT_GE(t.numSlots(), std::size_t(n * froth::EdgeTable::width));
 }

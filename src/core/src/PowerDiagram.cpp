@@ -332,9 +332,9 @@ struct AngleProduct
 // Plane parts of the 24 flags of a bounded cell, summed per vertex:
 //   plane(flag) = (|a| A(T∩D) - r^3 Ω(T∩D)) / 3,  signed by sign(a b h).
 // Shared pieces are computed once: the disk angle psi of a frame belongs to
-// the edge (same disk for both end points); solid angles are summed as
-// complex products (each orthoscheme's half solid angle is <= pi/4, so four
-// of them can share one atan2).
+// the edge (same disk for both end points); solid angles go into each
+// bubble's running complex product (AngleProduct: one atan2 per bubble and
+// sweep), their r^3/3 factor applied once at the end of the sweep.
 void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc, std::vector<AngleProduct>& halfOmega)
 {
     double R3[4];
