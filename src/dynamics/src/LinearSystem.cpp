@@ -4,20 +4,18 @@
 #include <cstdint>
 
 #include <Eigen/IterativeLinearSolvers>
-#include <Eigen/LU>
 
 namespace froth {
 
 namespace {
 
+// Eigen's CG, its preconditioner already computed on the matrix.
 template <class CG>
-SolveReport runCG(CG& cg, const SparseMatrix& A, const Vector& b, const Parameters& p, const Vector& guess, Vector& dv,
-                  bool computed = false)
+SolveReport runCG(CG& cg, const Vector& b, const Parameters& p, const Vector& guess, Vector& dv)
 {
     SolveReport rep;
     cg.setTolerance(p.pcgTolerance);
     cg.setMaxIterations(p.pcgMaxIterations);
-    if (!computed) cg.compute(A);
     if (p.warmStart && guess.size() == b.size()) dv = cg.solveWithGuess(b, guess);
     else dv = cg.solve(b);
     rep.iterations = int(cg.iterations());
@@ -251,7 +249,7 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
         cg.compute(A);
         if (cg.preconditioner().info() == Eigen::Success)
         {
-            SolveReport r = runCG(cg, A, b_, p, guess, dv, true);
+            SolveReport r = runCG(cg, b_, p, guess, dv);
             if (r.converged) return r;
         }
         Parameters q = p;
