@@ -184,7 +184,7 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
         // What PCG promises: the relative residual (the error in d is up to
         // the condition number times larger, and depends on the path).
         EXPECT_LE((sys.rhs() - A * d).norm(), tol * sys.rhs().norm()) << int(pc);
-        // LinearSystem numbers the unknowns along a Hilbert curve: the same
+        // LinearSystem numbers the unknowns along a Morton curve: the same
         // algorithm, summed in another order.
         if (pc == Preconditioner::jacobi) EXPECT_NEAR(s.iterations, r.iterations, 2 + 0.02 * r.iterations);
         const SolveReport w = sys.solve(p, d, d);

@@ -3,10 +3,6 @@
 #include <algorithm>
 #include <cstdint>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/property_map.h>
-#include <CGAL/spatial_sort.h>
-#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <Eigen/IterativeLinearSolvers>
 
 namespace froth {
@@ -32,19 +28,30 @@ SolveReport runCG(CG& cg, const Vector& b, const Parameters& p, const Vector& gu
 
 namespace {
 
-// Vectors of 3-blocks between bubble order and the spatial numbering.
-void toSpatial(const std::vector<std::int32_t>& order, const Vector& bubbleOrder, Vector& spatial)
+// Spreads the low 10 bits of v to every third bit.
+std::uint32_t spread3(std::uint32_t v)
 {
-    spatial.resize(bubbleOrder.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        spatial.segment<3>(3 * Eigen::Index(k)) = bubbleOrder.segment<3>(3 * Eigen::Index(order[k]));
+    v &= 0x3ff;
+    v = (v | (v << 16)) & 0x030000ff;
+    v = (v | (v << 8)) & 0x0300f00f;
+    v = (v | (v << 4)) & 0x030c30c3;
+    v = (v | (v << 2)) & 0x09249249;
+    return v;
 }
 
-void fromSpatial(const std::vector<std::int32_t>& order, const Vector& spatial, Vector& bubbleOrder)
+// Vectors of 3-blocks between bubble order and the Morton numbering.
+void toMorton(const std::vector<std::int32_t>& order, const Vector& bubbleOrder, Vector& morton)
 {
-    bubbleOrder.resize(spatial.size());
+    morton.resize(bubbleOrder.size());
     for (std::size_t k = 0; k < order.size(); ++k)
-        bubbleOrder.segment<3>(3 * Eigen::Index(order[k])) = spatial.segment<3>(3 * Eigen::Index(k));
+        morton.segment<3>(3 * Eigen::Index(k)) = bubbleOrder.segment<3>(3 * Eigen::Index(order[k]));
+}
+
+void fromMorton(const std::vector<std::int32_t>& order, const Vector& morton, Vector& bubbleOrder)
+{
+    bubbleOrder.resize(morton.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        bubbleOrder.segment<3>(3 * Eigen::Index(order[k])) = morton.segment<3>(3 * Eigen::Index(k));
 }
 
 } // namespace
@@ -52,22 +59,30 @@ void fromSpatial(const std::vector<std::int32_t>& order, const Vector& spatial, 
 void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
 {
     const std::size_t n = b.size();
-    // CGAL's spatial sort (Hilbert) of the centres numbers the unknowns.
+    // Morton order of the centres (1024 cells per axis of the bounding box).
     {
-        std::vector<CGAL::Epick::Point_3> centres(n);
-        for (std::size_t i = 0; i < n; ++i) centres[i] = CGAL::Epick::Point_3(b.x[i].x(), b.x[i].y(), b.x[i].z());
-        std::vector<std::size_t> index(n);
-        for (std::size_t i = 0; i < n; ++i) index[i] = i;
-        typedef CGAL::Pointer_property_map<CGAL::Epick::Point_3>::type CentreMap;
-        CGAL::spatial_sort(index.begin(), index.end(),
-                           CGAL::Spatial_sort_traits_adapter_3<CGAL::Epick, CentreMap>(
-                               CGAL::make_property_map(centres)));
+        Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+        for (const Vec3& x : b.x)
+        {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        const Vec3 scale = (1023.0 / (hi - lo).array().max(1e-300)).matrix();
+        std::vector<std::pair<std::uint32_t, std::int32_t>> keys(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Vec3 q = (b.x[i] - lo).cwiseProduct(scale);
+            keys[i] = {spread3(std::uint32_t(q.x())) | spread3(std::uint32_t(q.y())) << 1 |
+                           spread3(std::uint32_t(q.z())) << 2,
+                       std::int32_t(i)};
+        }
+        std::sort(keys.begin(), keys.end());
         order_.resize(n);
         rank_.resize(n);
         for (std::size_t k = 0; k < n; ++k)
         {
-            order_[k] = std::int32_t(index[k]);
-            rank_[index[k]] = std::int32_t(k);
+            order_[k] = keys[k].second;
+            rank_[std::size_t(keys[k].second)] = std::int32_t(k);
         }
     }
     // Row k: the diagonal block, then one block per distinct larger end of
@@ -157,10 +172,10 @@ void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const
     if (!any) return;
     csrValid_ = false;
     Vector zm, wm(3 * Eigen::Index(n));
-    toSpatial(order_, z, zm);
+    toMorton(order_, z, zm);
     A_.multiply(zm.data(), wm.data());
     Vector w;
-    fromSpatial(order_, wm, w);
+    fromMorton(order_, wm, w);
     w = b_ - w;
     typedef Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Block;
     for (std::size_t k = 0; k < n; ++k)
@@ -217,13 +232,13 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
     case Preconditioner::blockJacobi:
     {
         Vector bm, dvm;
-        toSpatial(order_, b_, bm);
-        if (p.warmStart && guess.size() == b_.size()) toSpatial(order_, guess, dvm);
+        toMorton(order_, b_, bm);
+        if (p.warmStart && guess.size() == b_.size()) toMorton(order_, guess, dvm);
         else dvm = Vector::Zero(b_.size());
         const SolveReport r = conjugateGradient(
             A_, blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi), bm, p.pcgTolerance,
             p.pcgMaxIterations, dvm);
-        fromSpatial(order_, dvm, dv);
+        fromMorton(order_, dvm, dv);
         return r;
     }
     case Preconditioner::incompleteCholesky:

@@ -6,7 +6,7 @@
 // preconditioner and a warm start: Jacobi and block-Jacobi on the blocks
 // (2.4x less memory traffic than a scalar CSR of both halves), incomplete
 // Cholesky through Eigen on a CSR copy made for it.  The unknowns are
-// numbered along a Hilbert curve of the centres (CGAL spatial_sort), not in bubble order:
+// numbered along a Morton curve of the bubble centres, not in bubble order:
 // a block's neighbours are then near it in memory (the product misses the
 // cache on every contact otherwise).
 #pragma once
@@ -48,9 +48,9 @@ public:
 private:
     SolveReport solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const;
     void buildPattern(const Bubbles& b, const Topology& t);
-    SymmetricBlockMatrix A_;  // in the spatial numbering
+    SymmetricBlockMatrix A_;  // in the Morton numbering
     Vector b_;                // in bubble order
-    std::vector<std::int32_t> order_, rank_; // spatial position -> bubble, bubble -> position
+    std::vector<std::int32_t> order_, rank_; // Morton position -> bubble, bubble -> position
     std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
     std::vector<std::int32_t> edgeBlock_; // block of contact e (in the row of its smaller end)
     bool rebuilt_ = false;
