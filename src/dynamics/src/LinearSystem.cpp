@@ -60,6 +60,9 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
 {
     const std::size_t n = b.size();
     // Morton order of the centres (1024 cells per axis of the bounding box).
+    // CGAL's spatial_sort was tried: its multiscale order (made for
+    // incremental insertion) left the 100K solve 10 % slower (0.81 s
+    // against 0.72-0.74 s).
     {
         Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
         for (const Vec3& x : b.x)
