@@ -726,6 +726,41 @@ def summary(sweep, bench_out):
     return "\n".join(out) if out else "*No sweep data.*"
 
 
+def tolerance_case(sweep, meta):
+    """The PCG tolerance on the squeezed cluster (sweep pcg_tolerance): a table and a summary line."""
+    rows = [r for r in sweep if r["sweep"] == "pcg_tolerance"]
+    if not rows:
+        return "*No sweep data for the PCG tolerance.*", ""
+    first = {r["tolerance"]: r for r in rows if r["metric"] == "first_frame_centre_error_in_r"}
+    full = {r["tolerance"]: r for r in rows if r["metric"] == "mean_height_error_in_r"}
+    tols = sorted(set(first) | set(full))
+    t = ["| PCG tolerance | PCG iterations per sub-step | time per sub-step s | centres after 1 frame, off by (r) | "
+         "mean height after the run, off by (r) | max relative volume error |", "|---" * 6 + "|"]
+    for tol in tols:
+        f, u = first.get(tol), full.get(tol)
+        if u and u.get("error") is None:
+            t.append(f"| {g(tol)} | failed: {u.get('failed', '?')} | | | | |")
+            continue
+        t.append(f"| {g(tol)} | {g(u['pcg_iterations'] / max(u['substeps'], 1), 3) if u else '–'} | "
+                 f"{g(per_substep(u), 2) if u else '–'} | {g(f['error']) if f and f.get('error') is not None else '–'} | "
+                 f"{g(u['error']) if u else '–'} | {g(u.get('max_relative_volume_error')) if u else '–'} |")
+    r0 = next(iter(full.values()), None) or next(iter(first.values()))
+    ref = r0.get("reference_max_relative_volume_error")
+    table = "\n".join(t) + "\n\n" + caption(
+        meta, f"Squeezed cluster ({r0.get('bubbles')} bubbles, fixed sub-steps of {g(r0['h'])} s, 2 passes, "
+              f"{r0.get('frames', '?')} frames) against runs solved to 1e-11 (whose max volume error is {g(ref)}).")
+    line = ""
+    if 1e-6 in full and 1e-8 in full:
+        a, b = full[1e-6], full[1e-8]
+        line = (f"- **PCG tolerance** (same cluster, fixed sub-steps; see section 1): 1e-6, the default, takes "
+                f"{g(a['pcg_iterations'] / max(a['substeps'], 1), 2)} iterations per sub-step against "
+                f"{g(b['pcg_iterations'] / max(b['substeps'], 1), 2)} at 1e-8, for the same volume error "
+                f"({g(a.get('max_relative_volume_error'))} against {g(b.get('max_relative_volume_error'))}); "
+                "the centres of any two tolerances differ by what the cluster's discrete events (contacts and "
+                "walls switching on) make of a small difference, not by the tolerance.")
+    return table, line
+
+
 def keep_table(data):
     """The geometry benchmark's update after steps of J radii (data/keep/jitter-J.json)."""
     d = os.path.join(data, "keep")
@@ -781,6 +816,7 @@ def main():
         v[k + "_facts"] = d["facts"]
     vol = volume_case(sweep, metas["sweep"], a.images)
     v["volume_fig"], v["volume_facts"], v["volume_table"], v["volume_short"] = vol["fig"], vol["facts"], vol["table"], vol["short"]
+    v["tolerance_table"], tolerance_line = tolerance_case(sweep, metas["sweep"])
     bu = burst_case(sweep, metas["sweep"], a.images)
     v["burst_fig"], v["burst_facts"] = bu["fig"], bu["facts"]
     b, bmetas = bench(a.data, a.images)
@@ -790,7 +826,7 @@ def main():
     v["stability_table"] = stability(a.data, metas["stability"])
     v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
     v["targets_table"] = targets_table(b.pop("_targets", []) + TUTORIAL_TARGETS)
-    v["summary"] = summary(sweep, b)
+    v["summary"] = summary(sweep, b) + ("\n" + tolerance_line if tolerance_line else "")
     text = string.Template(open(a.template).read()).substitute(v)
     open(a.out, "w").write(text)
 

@@ -5,9 +5,10 @@
 //   frothVerify [--case NAME] [--full]
 //
 // --sweep: the same cases over step size, integrator, preconditioner and
-// volume-correction passes (the data of doc/speed-vs-error.md).  One JSON
+// volume-correction passes, and the squeezed cluster over the PCG tolerance
+// (case pcg_tolerance; the data of doc/speed-vs-error.md).  One JSON
 // object per configuration: sweep (case), metric, integrator,
-// preconditioner, h (requested step), h_mean (mean sub-step taken), passes,
+// preconditioner, tolerance, h (requested step), h_mean (mean sub-step taken), passes,
 // error, wall_s, substeps, pcg_iterations (and failed: why, if it could
 // not run).  Nothing is asserted.
 //
@@ -188,6 +189,7 @@ struct SqueezeResult
     double maxErr = 0, meanErr = 0, before = 0, maxOverlap = 0;
     int pcgMax = 0;
     long substeps = 0, pcg = 0;
+    std::vector<Vec3> x; ///< centres after the last frame
 };
 
 /// What the sweep varies; the defaults are those of the verification.
@@ -195,7 +197,15 @@ struct Config
 {
     Integrator integrator = Integrator::implicitEuler;
     Preconditioner preconditioner = Preconditioner::blockJacobi;
-    void apply(Parameters& p) const { p.integrator = integrator; p.preconditioner = preconditioner; }
+    Scalar tolerance = Parameters().pcgTolerance; ///< PCG relative residual
+    bool fixedSteps = false; ///< no displacement limit: every run takes the same sub-steps
+    void apply(Parameters& p) const
+    {
+        p.integrator = integrator;
+        p.preconditioner = preconditioner;
+        p.pcgTolerance = tolerance;
+        if (fixedSteps) p.maxDisplacement = INFINITY;
+    }
 };
 
 SqueezeResult squeeze(bool correct, int passes, int side, const Config& cfg = Config(), Scalar maxStep = 0,
@@ -237,6 +247,7 @@ SqueezeResult squeeze(bool correct, int passes, int side, const Config& cfg = Co
         res.pcgMax = std::max(res.pcgMax, st.pcgMaxIterations);
     }
     const auto& b = foam.bubbles();
+    res.x = b.x;
     for (const auto& [i, j] : foam.topology().contacts)
         res.maxOverlap = std::max(res.maxOverlap, (b.r[i] + b.r[j] - (b.x[i] - b.x[j]).norm()) / std::min(b.r[i], b.r[j]));
     return res;
@@ -375,8 +386,8 @@ void sweepRow(const char* kase, const char* metric, const Config& c, double h, d
               double error, const Run& r, const std::string& extra = "")
 {
     std::printf("{\"sweep\": \"%s\", \"metric\": \"%s\", \"integrator\": \"%s\", \"preconditioner\": \"%s\", "
-                "\"h\": %.6g, \"h_mean\": %.6g, \"passes\": %d, ",
-                kase, metric, name(c.integrator), name(c.preconditioner), h,
+                "\"tolerance\": %.3g, \"h\": %.6g, \"h_mean\": %.6g, \"passes\": %d, ",
+                kase, metric, name(c.integrator), name(c.preconditioner), c.tolerance, h,
                 r.substeps > 0 ? duration / double(r.substeps) : h, passes);
     if (r.failed.empty()) std::printf("\"error\": %.6g, ", error);
     else std::printf("\"error\": null, \"failed\": \"%s\", ", jsonEscape(r.failed).c_str());
@@ -594,6 +605,64 @@ void sweepSqueeze(const SweepOptions& o)
             if (has(np)) one(Config(), np, h0, shortFrames);
 }
 
+// The PCG tolerance on the squeezed cluster (two passes), against runs
+// solved to 1e-11.  Fixed sub-steps (no displacement limit): else a
+// retry taken in one run and not in the other changes the step sequence,
+// and the runs differ by the integrator's own error (0.1 r after one frame
+// between 1e-10 and 1e-11).  The errors: the centres after the first frame
+// and the mean height after all of them (in radii), and the worst volume
+// error.
+void sweepTolerance(const SweepOptions& o)
+{
+    const int side = o.quick ? 4 : 8, frames = o.quick ? 20 : 100;
+    const double h = !o.dt.empty() ? o.dt[0] : 1.0 / 240;
+    const Scalar r = 1e-3;
+    Config cfg;
+    cfg.fixedSteps = true;
+    if (o.preconditioners.size() == 1) cfg.preconditioner = o.preconditioners[0];
+    auto meanHeight = [](const SqueezeResult& s) {
+        double z = 0;
+        for (const Vec3& x : s.x) z += x.z();
+        return s.x.empty() ? 0.0 : z / double(s.x.size());
+    };
+    cfg.tolerance = 1e-11;
+    const SqueezeResult ref1 = squeeze(true, 2, side, cfg, h, 1), ref = squeeze(true, 2, side, cfg, h, frames);
+    for (Scalar tol : {1e-10, 1e-8, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2})
+    {
+        cfg.tolerance = tol;
+        Run run, run1;
+        SqueezeResult s, s1;
+        try
+        {
+            auto t0 = Clock::now();
+            s = squeeze(true, 2, side, cfg, h, frames);
+            run.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+            t0 = Clock::now();
+            s1 = squeeze(true, 2, side, cfg, h, 1);
+            run1.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+        }
+        catch (const std::exception& e)
+        {
+            run.failed = run1.failed = e.what();
+        }
+        run.substeps = s.substeps;
+        run.pcg = s.pcg;
+        run1.substeps = s1.substeps;
+        run1.pcg = s1.pcg;
+        double dev1 = 0;
+        if (s1.x.size() == ref1.x.size())
+            for (std::size_t i = 0; i < s1.x.size(); ++i) dev1 = std::max(dev1, (s1.x[i] - ref1.x[i]).norm() / r);
+        const std::string extra = kv("bubbles", side * side * side) + ", " + kv("frames", frames) + ", " +
+                                  kv("max_relative_volume_error", s.maxErr) + ", " +
+                                  kv("reference_max_relative_volume_error", ref.maxErr) + ", " +
+                                  kv("reference_tolerance", 1e-11);
+        sweepRow("pcg_tolerance", "first_frame_centre_error_in_r", cfg, h, 1.0 / 30, 2, dev1, run1,
+                 kv("bubbles", side * side * side) + ", " + kv("frames", 1));
+        sweepRow("pcg_tolerance", "mean_height_error_in_r", cfg, h, frames / 30.0, 2,
+                 std::abs(meanHeight(s) - meanHeight(ref)) / r, run, extra);
+    }
+}
+
 // Burst lifetimes: median against the analytic median of the hazard law,
 // over h, for both laws (the integrator does not matter: bubbles at rest).
 void sweepBurst(const SweepOptions& o)
@@ -721,6 +790,7 @@ int main(int argc, char** argv)
         {"two_bubble_plateau", [&] { sweepTwoBubble(so); }},
         {"surface_equilibrium", [&] { sweepSurface(so); }},
         {"volume_squeezed_cluster", [&] { sweepSqueeze(so); }},
+        {"pcg_tolerance", [&] { sweepTolerance(so); }},
         {"burst_lifetime_dt", [&] { sweepBurst(so); }},
     };
     const auto& run = sweep ? sweeps : cases;

@@ -70,8 +70,11 @@ int usage(const std::string& why)
 
 int runStepBenchmark(int argc, char** argv)
 {
-    long n = 0, repeat = 5, seed = 1, warmup = 2, passes = 1, measure = 0, keep = 1, settle = 0;
-    double h = 0.01, tol = 1e-6, maxDisp = 0.5, level = 0.5;
+    // The core's defaults, except where an option says otherwise.
+    const Parameters defaults = Parameters::fromPhysics();
+    long n = 0, repeat = 5, seed = 1, warmup = 2, passes = defaults.volumePasses, measure = defaults.measureVolumes,
+         keep = 1, settle = 0;
+    double h = 0.01, tol = defaults.pcgTolerance, maxDisp = defaults.maxDisplacement, level = 0.5;
     std::string pc = "blockJacobi";
     bool frame = false;
     for (int k = 1; k < argc; ++k)

@@ -310,12 +310,14 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     if (dict.found("volumeCorrection"))
     {
         const dictionary& vd = dict.subDict("volumeCorrection");
-        checkKeywords(vd, {"gamma", "passes", "solidFactor"}, " volumeCorrection");
+        checkKeywords(vd, {"gamma", "passes", "solidFactor", "measure"}, " volumeCorrection");
         params_.volumeCorrection =
             vd.getOrDefault<scalar>("gamma", params_.volumeCorrection);
         params_.volumePasses = vd.getOrDefault<label>("passes", params_.volumePasses);
         params_.solidVolumeFactor =
             vd.getOrDefault<scalar>("solidFactor", params_.solidVolumeFactor);
+        params_.measureVolumes =
+            vd.getOrDefault<bool>("measure", params_.measureVolumes);
     }
     if (dict.found("bursting"))
     {

@@ -87,7 +87,7 @@ Usage
         surfaceBand       | Half-width of the band where phi is exact [m] | no | 4 x largest bubble diameter
         solver            | preconditioner, tolerance, maxIterations, warmStart | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
-        volumeCorrection  | gamma, passes, solidFactor              | no       | preset
+        volumeCorrection  | gamma, passes, solidFactor, measure     | no       | preset
         bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance | no | preset
         classification    | samples, sphereSampling (classification of surface bubbles) | no | preset (32), tangentPlane
         seed              | Seed of all random numbers              | no       | 1
@@ -118,6 +118,7 @@ Usage
         volumeCorrection.gamma            | correction rate [1/s]        | preset
         volumeCorrection.passes           | passes per step              | preset
         volumeCorrection.solidFactor      | volume factor at a solid     | preset (1)
+        volumeCorrection.measure          | froth.dat's volume error after the last pass (one more geometry per step) instead of before it | false
         bursting.law                      | hazard or paper              | hazard
         bursting.rate                     | tau [1/(m s)]; 0: no bursting | preset
         bursting.referenceStep            | h at which hazard == paper [s] | preset

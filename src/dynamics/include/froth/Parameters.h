@@ -78,7 +78,10 @@ struct Parameters
     Scalar minStep = 1e-6;          ///< retries stop here [s]
     Scalar maxDisplacement = 0.5;   ///< per step, in radii
     Preconditioner preconditioner = Preconditioner::blockJacobi;
-    Scalar pcgTolerance = 1e-8;     ///< relative residual
+    /// Relative residual.  1e-6 moves the squeezed cluster's centres by
+    /// ~1e-6 r per frame against a 1e-11 solve, far below the ~1e-2 r its
+    /// chaotic buckling makes of any perturbation (doc/speed-vs-error.md).
+    Scalar pcgTolerance = 1e-6;
     int pcgMaxIterations = 1000;
     bool warmStart = true;
 
@@ -86,8 +89,10 @@ struct Parameters
     Scalar volumeCorrection = 20.0; ///< gamma [1/s]; gamma h is clamped to 1
     int volumePasses = 1;
     Scalar solidVolumeFactor = 1.0; ///< paper: 2 (see doc/parameters.md)
-    /// Measure volumes after the move even without correction (statistics).
-    bool measureVolumes = true;
+    /// Measure volumes after the last correction pass, for the statistics:
+    /// one more geometry per step.  Off, the error reported is the one
+    /// before the last pass (an upper bound as long as the passes correct).
+    bool measureVolumes = false;
     /// The next step's contacts come from the last volume pass (radii differ
     /// by that pass's small correction) instead of a fresh build.
     bool reuseTopology = true;
