@@ -15,6 +15,7 @@ froth_dynamics_test(testFoam)
 froth_dynamics_test(testStability)
 froth_dynamics_test(testPresets)
 froth_dynamics_test(testIntegrator)
+froth_dynamics_test(testTopology)
 
 # frothVerify --sweep: both integrators on the terminal-velocity case, every
 # configuration ran (no "failed"), and bad options are refused.

@@ -1,6 +1,8 @@
 #include "froth/Topology.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 
 namespace froth {
@@ -35,30 +37,75 @@ void Adjacency::build(std::size_t n, const Topology& t, bool withWeak)
 }
 
 /// Contacts of hidden bubbles: they have no Delaunay edge, so find every
-/// ball they overlap by a sweep along x (hidden bubbles are rare).
+/// ball they overlap in a uniform grid of the centres (cells of the largest
+/// radius).  A sweep along x did this before; its slab holds a share of the
+/// foam that grows with the box, so the search grew as N^(5/3) and took 15 s
+/// of a 27 s step at 1M bubbles.
 void addHiddenContacts(const Bubbles& b, Topology& t)
 {
     if (t.hidden.empty()) return;
     const std::size_t n = b.size();
-    std::vector<std::int32_t> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int c) { return b.x[a].x() < b.x[c].x(); });
-    const Scalar rmax = *std::max_element(b.r.begin(), b.r.end());
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    Scalar rmax = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        lo = lo.cwiseMin(b.x[i]);
+        hi = hi.cwiseMax(b.x[i]);
+        rmax = std::max(rmax, b.r[i]);
+    }
+    // Cells of rmax, but at most about 2 n of them (a bubble far from the
+    // rest must not make the grid huge: the search then visits more per cell).
+    const Vec3 ext = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
+    Scalar c = std::max(rmax, 1e-300);
+    c = std::max(c, std::cbrt(ext.prod() / (2.0 * double(n) + 1.0)));
+    std::array<std::int64_t, 3> dim;
+    for (int a = 0; a < 3; ++a) dim[a] = std::max<std::int64_t>(1, std::int64_t(ext[a] / c) + 1);
+    auto cellAxis = [&](Scalar v, int a) {
+        return std::clamp<std::int64_t>(std::int64_t(std::floor((v - lo[a]) / c)), 0, dim[a] - 1);
+    };
+    auto cellOf = [&](std::int64_t ix, std::int64_t iy, std::int64_t iz) { return (iz * dim[1] + iy) * dim[0] + ix; };
+    const std::size_t cells = std::size_t(dim[0] * dim[1] * dim[2]);
+    std::vector<std::int32_t> start(cells + 1, 0), items(n);
+    std::vector<std::int64_t> home(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        home[i] = cellOf(cellAxis(b.x[i].x(), 0), cellAxis(b.x[i].y(), 1), cellAxis(b.x[i].z(), 2));
+        ++start[std::size_t(home[i]) + 1];
+    }
+    for (std::size_t k = 0; k < cells; ++k) start[k + 1] += start[k];
+    {
+        std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) items[std::size_t(fill[std::size_t(home[i])]++)] = std::int32_t(i);
+    }
     std::vector<std::uint8_t> isHidden(n, 0);
     for (auto h : t.hidden) isHidden[h] = 1;
+    std::vector<std::int32_t> found;
     for (auto h : t.hidden)
     {
+        const Vec3& xh = b.x[h];
         const Scalar reach = b.r[h] + rmax;
-        auto lo = std::lower_bound(order.begin(), order.end(), b.x[h].x() - reach,
-                                   [&](int a, Scalar v) { return b.x[a].x() < v; });
-        for (auto it = lo; it != order.end() && b.x[*it].x() <= b.x[h].x() + reach; ++it)
+        std::array<std::int64_t, 3> a0, a1;
+        for (int a = 0; a < 3; ++a)
         {
-            const int j = *it;
-            if (j == h || (isHidden[j] && j < h)) continue; // hidden pairs once
-            const Scalar rr = b.r[h] + b.r[j];
-            if ((b.x[h] - b.x[j]).squaredNorm() < rr * rr)
-                t.contacts.emplace_back(std::min<int>(h, j), std::max<int>(h, j));
+            a0[a] = cellAxis(xh[a] - reach, a);
+            a1[a] = cellAxis(xh[a] + reach, a);
         }
+        found.clear();
+        for (std::int64_t iz = a0[2]; iz <= a1[2]; ++iz)
+            for (std::int64_t iy = a0[1]; iy <= a1[1]; ++iy)
+            {
+                const std::size_t row = std::size_t(cellOf(0, iy, iz));
+                for (std::int32_t k = start[row + std::size_t(a0[0])]; k < start[row + std::size_t(a1[0]) + 1]; ++k)
+                {
+                    const std::int32_t j = items[std::size_t(k)];
+                    if (j == h || (isHidden[j] && j < h)) continue; // hidden pairs once
+                    const Scalar rr = b.r[h] + b.r[j];
+                    if ((xh - b.x[j]).squaredNorm() < rr * rr) found.push_back(j);
+                }
+            }
+        // Ascending partner: the same contact list whatever the grid.
+        std::sort(found.begin(), found.end());
+        for (const std::int32_t j : found) t.contacts.emplace_back(std::min<int>(h, j), std::max<int>(h, j));
     }
 }
 
