@@ -13,7 +13,7 @@ namespace {
 
 constexpr Scalar pi = 3.14159265358979323846;
 
-Bubbles randomBubbles(int n, unsigned seed, bool outlier)
+Bubbles randomBubbles(int n, unsigned seed, bool outlier, bool flat = false)
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<Scalar> U(0, 1);
@@ -22,10 +22,11 @@ Bubbles randomBubbles(int n, unsigned seed, bool outlier)
     {
         // Radii spread 20x in a dense box: the small ones are often hidden.
         const Scalar r = 0.1e-3 + 1.9e-3 * std::pow(U(rng), 3);
-        b.push(BubbleId(i), Vec3(U(rng), U(rng), U(rng)) * 0.02, Vec3::Zero(), r, 4.0 / 3.0 * pi * r * r * r, -1);
+        b.push(BubbleId(i), Vec3(U(rng), U(rng), flat ? 0.0 : U(rng)) * 0.02, Vec3::Zero(), r, 4.0 / 3.0 * pi * r * r * r, -1);
     }
-    // One bubble far away: the grid must not grow with the bounding box.
-    if (outlier) b.push(BubbleId(n), Vec3(5.0, -3.0, 40.0), Vec3::Zero(), 1e-3, 4.0 / 3.0 * pi * 1e-9, -1);
+    // One bubble far away (in the plane of a flat set): the grid must not
+    // grow with the bounding box.
+    if (outlier) b.push(BubbleId(n), flat ? Vec3(5e3, -3e3, 0.0) : Vec3(5.0, -3.0, 40.0), Vec3::Zero(), 1e-3, 4.0 / 3.0 * pi * 1e-9, -1);
     return b;
 }
 
@@ -35,12 +36,13 @@ typedef std::set<std::pair<std::int32_t, std::int32_t>> PairSet;
 
 TEST(Topology, HiddenBubblesTouchEveryBallTheyOverlap)
 {
-    for (const bool outlier : {false, true})
+    for (const int set : {0, 1, 2})
     {
-        const Bubbles b = randomBubbles(3000, 7, outlier);
+        const bool outlier = set > 0, flat = set == 2;
+        const Bubbles b = randomBubbles(flat ? 1500 : 3000, 7, outlier, flat);
         Topology t;
         makePowerDiagramGeometry(false)->compute(b, false, t);
-        ASSERT_GT(t.hidden.size(), 20u) << "the test set must have hidden bubbles";
+        ASSERT_GT(t.hidden.size(), flat ? 5u : 20u) << "the test set must have hidden bubbles";
         std::vector<std::uint8_t> isHidden(b.size(), 0);
         for (auto h : t.hidden) isHidden[h] = 1;
         // Brute force: every overlapping pair with a hidden end.

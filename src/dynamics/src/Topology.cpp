@@ -53,15 +53,29 @@ void addHiddenContacts(const Bubbles& b, Topology& t)
         hi = hi.cwiseMax(b.x[i]);
         rmax = std::max(rmax, b.r[i]);
     }
-    // Cells of rmax, but at most about 2 n of them (a bubble far from the
-    // rest must not make the grid huge: the search then visits more per cell).
-    const Vec3 ext = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
+    // Cells of rmax, doubled until there are at most 4 n + 64 of them: a
+    // bubble far from the rest (of a flat foam too) must not make the grid
+    // huge; the search then visits more bubbles per cell.
+    const Vec3 ext = hi - lo;
     Scalar c = std::max(rmax, 1e-300);
-    c = std::max(c, std::cbrt(ext.prod() / (2.0 * double(n) + 1.0)));
-    std::array<std::int64_t, 3> dim;
-    for (int a = 0; a < 3; ++a) dim[a] = std::max<std::int64_t>(1, std::int64_t(ext[a] / c) + 1);
-    auto cellAxis = [&](Scalar v, int a) {
-        return std::clamp<std::int64_t>(std::int64_t(std::floor((v - lo[a]) / c)), 0, dim[a] - 1);
+    std::array<std::int64_t, 3> dim{1, 1, 1};
+    // (A centre that is not finite gives one cell: slow, but no hang.)
+    while (ext.allFinite() && std::isfinite(c))
+    {
+        double cells = 1;
+        for (int a = 0; a < 3; ++a)
+        {
+            const double d = std::floor(ext[a] / c) + 1;
+            cells *= d;
+            dim[a] = d < 1e9 ? std::int64_t(d) : std::int64_t(1e9);
+        }
+        if (cells <= 4.0 * double(n) + 64) break;
+        c *= 2;
+    }
+    auto cellAxis = [&](Scalar v, int a) -> std::int64_t {
+        const Scalar q = std::floor((v - lo[a]) / c);
+        if (!(q > 0)) return 0; // NaN too
+        return q < Scalar(dim[a] - 1) ? std::int64_t(q) : dim[a] - 1;
     };
     auto cellOf = [&](std::int64_t ix, std::int64_t iy, std::int64_t iz) { return (iz * dim[1] + iy) * dim[0] + ix; };
     const std::size_t cells = std::size_t(dim[0] * dim[1] * dim[2]);

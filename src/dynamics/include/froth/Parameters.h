@@ -78,9 +78,9 @@ struct Parameters
     Scalar minStep = 1e-6;          ///< retries stop here [s]
     Scalar maxDisplacement = 0.5;   ///< per step, in radii
     Preconditioner preconditioner = Preconditioner::blockJacobi;
-    /// Relative residual.  1e-6 moves the squeezed cluster's centres by
-    /// ~1e-6 r per frame against a 1e-11 solve, far below the ~1e-2 r its
-    /// chaotic buckling makes of any perturbation (doc/speed-vs-error.md).
+    /// Relative residual.  The squeezed cluster's volume error is the same
+    /// from 1e-10 to 1e-3, and 1e-8 costs 36 % more iterations than 1e-6
+    /// (doc/speed-vs-error.md, PCG tolerance).
     Scalar pcgTolerance = 1e-6;
     int pcgMaxIterations = 1000;
     bool warmStart = true;
