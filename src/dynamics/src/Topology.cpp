@@ -79,17 +79,15 @@ void addHiddenContacts(const Bubbles& b, Topology& t)
     };
     auto cellOf = [&](std::int64_t ix, std::int64_t iy, std::int64_t iz) { return (iz * dim[1] + iy) * dim[0] + ix; };
     const std::size_t cells = std::size_t(dim[0] * dim[1] * dim[2]);
+    auto home = [&](std::size_t i) {
+        return std::size_t(cellOf(cellAxis(b.x[i].x(), 0), cellAxis(b.x[i].y(), 1), cellAxis(b.x[i].z(), 2)));
+    };
     std::vector<std::int32_t> start(cells + 1, 0), items(n);
-    std::vector<std::int64_t> home(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        home[i] = cellOf(cellAxis(b.x[i].x(), 0), cellAxis(b.x[i].y(), 1), cellAxis(b.x[i].z(), 2));
-        ++start[std::size_t(home[i]) + 1];
-    }
+    for (std::size_t i = 0; i < n; ++i) ++start[home(i) + 1];
     for (std::size_t k = 0; k < cells; ++k) start[k + 1] += start[k];
     {
         std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) items[std::size_t(fill[std::size_t(home[i])]++)] = std::int32_t(i);
+        for (std::size_t i = 0; i < n; ++i) items[std::size_t(fill[home(i)]++)] = std::int32_t(i);
     }
     std::vector<std::uint8_t> isHidden(n, 0);
     for (auto h : t.hidden) isHidden[h] = 1;
