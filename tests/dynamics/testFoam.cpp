@@ -298,10 +298,14 @@ TEST(Foam, FewerBurstsAtTheWalls)
     // Floating bubbles far apart, a row against the wall x = 0 and a row in
     // the open: with wallBurstFactor 0.2 the wall row survives as S^0.2.
     // Counted with the keyed draws, so the numbers are exact for the seed.
+    // No capillary attraction: it gathers each row into clusters and pulls
+    // the rows together within the second, so bubbles would change rows.
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 40;
     p.coalesce = false;
     p.wallBurstFactor = 0.2;
+    p.weakAttraction = 0;
+    p.solidAttraction = 0;
     const Scalar r = 1e-3;
     Foam foam(p);
     const int n = 150;
@@ -312,7 +316,11 @@ TEST(Foam, FewerBurstsAtTheWalls)
     const Scalar T = 1.0;
     foam.advance(&liquid, &box, T);
     int wall = 0, open = 0;
-    for (std::size_t i = 0; i < foam.bubbles().size(); ++i) (foam.bubbles().x[i].x() < 0.025 ? wall : open)++;
+    for (std::size_t i = 0; i < foam.bubbles().size(); ++i)
+    {
+        (foam.bubbles().id[i] < BubbleId(n) ? wall : open)++; // the wall row was injected first
+        EXPECT_EQ(foam.bubbles().x[i].x() < 0.025, foam.bubbles().id[i] < BubbleId(n)) << "a bubble changed rows";
+    }
     const double S = hazardSurvival(p, r, T);
     EXPECT_NEAR(double(open) / n, S, 0.12);
     EXPECT_NEAR(double(wall) / n, std::pow(S, 0.2), 0.12);

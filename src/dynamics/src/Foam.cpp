@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -18,6 +19,12 @@ namespace {
 constexpr Scalar pi = 3.14159265358979323846;
 constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
 typedef std::chrono::steady_clock Clock;
+// The step controller aims at 0.9 of a bubble's reach, for a retry and for
+// the next step.  The next step's prediction counts half of this step's
+// velocity change: counting all of it (a bubble that keeps accelerating)
+// took 15 sub-steps per 0.01 s in the 16K step benchmark, ignoring it
+// retried now and then; both margins were chosen there (doc/speed-vs-error.md).
+constexpr Scalar retryMargin = 0.9, growMargin = 0.9, growVelocityChange = 0.5;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Stability limit of symplectic Euler on the linearised system
@@ -51,6 +58,25 @@ Scalar explicitStableStep(const ForceAccumulator& f, const Topology& t, const st
         else if (lc[i] > 0) h = std::min(h, 2 / lc[i]);
     }
     return h;
+}
+// The step controller's factor: the largest candidate s (descending) for
+// which no bubble, starting at velocity u and changing it by s dv (a
+// velocity change that scales with the step), moves farther than `target`
+// of its reach in a step of s h; the last candidate if none qualifies.
+// Predicting the step this way replaces blind halving and doubling, which
+// threw away about every other solve.
+Scalar stepFactor(const std::vector<Vec3>& u, const Vector& dv, Scalar dvWeight, const std::vector<Scalar>& reach, Scalar h,
+                  Scalar target, std::initializer_list<Scalar> candidates)
+{
+    Scalar s = *(candidates.end() - 1);
+    for (Scalar c : candidates)
+    {
+        bool fits = true;
+        for (std::size_t i = 0; i < u.size() && fits; ++i)
+            fits = c * h * (u[i] + (c * dvWeight) * dv.segment<3>(3 * i)).norm() <= target * reach[i];
+        if (fits) return c;
+    }
+    return s;
 }
 } // namespace
 
@@ -520,16 +546,22 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     }
     T.forces += since(t0);
 
-    // Solve; halve h while the solve fails or a bubble in contact would move
-    // more than maxDisplacement radii (the contacts would be stale).
+    // Solve; shrink h while the solve fails (by half) or a bubble in contact
+    // would move more than maxDisplacement radii (the contacts would be
+    // stale; by the factor that predicts it fits, with a margin).
     Vector guess(3 * n), dv;
     for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
     // No bubble may move farther than its reach in a step of size h.
+    const bool limited = std::isfinite(p_.maxDisplacement);
     auto withinReach = [&](Scalar h) {
-        if (!std::isfinite(p_.maxDisplacement)) return true;
+        if (!limited) return true;
         for (std::size_t i = 0; i < n; ++i)
             if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) return false;
         return true;
+    };
+    // Factor of the retry after a step of size h that moved too far.
+    auto shrink = [&](Scalar h) {
+        return stepFactor(b_.v, dv, 1, reach, h, retryMargin, {0.9, 0.8, 0.7, 0.6, 0.5, 0.35, 0.25, 0.1});
     };
     // Bubbles whose centre rests on a wall and that are pushed into it: the
     // wall becomes a constraint of the solve (else the implicit coupling
@@ -583,8 +615,10 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
                 if (!wallP.empty()) d = d - wallP[i] * d - wallP[i] * b_.v[i];
                 dv.segment<3>(3 * i) = d;
             }
-            if (withinReach(h) || h * 0.5 < p_.minStep) break;
-            h *= 0.5;
+            if (withinReach(h)) break;
+            const Scalar f = shrink(h);
+            if (h * f < p_.minStep) break;
+            h *= f;
             ++st.retries;
             ++retries;
         }
@@ -605,8 +639,10 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
             st.pcgIterations += rep.iterations;
             st.pcgMaxIterations = std::max(st.pcgMaxIterations, rep.iterations);
             st.preconditionerFailed |= rep.preconditionerFailed;
-            if ((rep.converged && withinReach(h)) || h * 0.5 < p_.minStep) break;
-            h *= 0.5;
+            if (rep.converged && withinReach(h)) break;
+            const Scalar f = rep.converged ? shrink(h) : 0.5;
+            if (h * f < p_.minStep) break;
+            h *= f;
             ++st.retries;
             ++retries;
         }
@@ -621,11 +657,17 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     for (std::size_t i = 0; i < n; ++i)
     {
         Vec3 d = dv.segment<3>(3 * i);
-        if (!d.allFinite()) d.setZero(); // a failed solve at minStep: keep v
+        if (!d.allFinite()) { d.setZero(); dv.segment<3>(3 * i).setZero(); } // a failed solve at minStep: keep v
         b_.dv[i] = d;
         b_.v[i] += d;
         b_.x[i] += h * b_.v[i];
     }
+    // The next step: as large as the prediction from the new velocities and
+    // this step's change allows (at most doubled), never larger after a retry.
+    Scalar grow = 2;
+    if (limited)
+        grow = stepFactor(b_.v, dv, growVelocityChange, reach, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5});
+    if (retries) grow = std::min<Scalar>(grow, 1);
     if (s_.hasSolid && p_.walls)
     {
         t0 = Clock::now();
@@ -686,7 +728,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     ++st.substeps;
     st.minSubstep = std::min(st.minSubstep, h);
     st.maxSubstep = std::max(st.maxSubstep, h);
-    hNext_ = retries ? h : std::min(p_.maxStep, 2 * h);
+    hNext_ = std::max(p_.minStep, std::min(p_.maxStep, grow * h));
 }
 
 void Foam::computeGeometry(bool withVolumes, StepStats& st)

@@ -185,10 +185,10 @@ int runStepBenchmark(int argc, char** argv)
         std::printf("{\"phase\": \"step\", \"step\": %ld, \"bubbles\": %zu, \"step_s\": %.4f, \"geometry_s\": %.4f, "
                     "\"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, \"assembly_s\": %.4f, "
                     "\"solve_s\": %.4f, \"walls_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, "
-                    "\"substeps\": %d, \"pcg_iterations\": %d, \"contacts\": %zu, \"max_volume_error\": %.4g, "
+                    "\"substeps\": %d, \"retries\": %d, \"pcg_iterations\": %d, \"contacts\": %zu, \"max_volume_error\": %.4g, "
                     "\"burst\": %llu, \"merged\": %llu, \"max_speed\": %.4g, \"geometries\": %d, \"kept\": %d, \"repairs\": %zu}\n",
                     k, st.alive, T.total, T.geometry, T.sampling, T.classification, T.forces, T.assembly, T.solve,
-                    T.walls, T.volume, T.topology, st.substeps, st.pcgIterations, st.contacts, st.maxVolumeError,
+                    T.walls, T.volume, T.topology, st.substeps, st.retries, st.pcgIterations, st.contacts, st.maxVolumeError,
                     (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged, st.maxSpeed,
                     st.geometries, st.triangulationsKept, st.triangulationRepairs);
         std::fflush(stdout);
