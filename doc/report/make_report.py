@@ -294,7 +294,7 @@ def volume_case(sweep, meta, images):
                 + " (the paper reports 0.25 with its one pass).")
         subs = [r["substeps"] for r in byp if r["integrator"] == "implicitEuler"]
         if subs:
-            facts.append(f"- The number of sub-steps a run needs (the displacement limit halves steps where bubbles "
+            facts.append(f"- The number of sub-steps a run needs (the displacement limit shortens steps where bubbles "
                          f"would move too far) varies from {min(subs)} to {max(subs)} between these runs, so their run "
                          "times say less than the time per sub-step.")
         pcs = {r["preconditioner"]: r for r in byp if r["integrator"] == "implicitEuler" and r["passes"] == 2}
@@ -450,7 +450,7 @@ def bench(data, images):
         metas, ("geometry", "step"), "Left: median time per step of the step benchmark, its phases, and the floor, against N (log-log). "
               "Right: the same run's ratio to the floor, and the geometry benchmark's paired ratio.")
     t = ["| N | repeats | floor s | step s | step/floor | geometry s | sampling+classification s | forces+assembly s | "
-         "solve s (PCG it.) | volume s | geometry bench: geometry/floor (paired) |", "|---" * 11 + "|"]
+         "solve s (PCG it.) | volume s | advance s (sub-steps) | geometry bench: geometry/floor (paired) |", "|---" * 12 + "|"]
     for n in ns:
         s = step.get(n)
         gg = geo.get(n)
@@ -458,9 +458,9 @@ def bench(data, images):
             t.append(f"| {bubbles(n)} | {s['repeat']} | {g(s['floor_s'])} | {g(s['step_s'])} | {g(s['ratio'])} | "
                      f"{g(s['geometry_s'])} | {g(s['sampling_s'] + s['classification_s'])} | "
                      f"{g(s['forces_s'] + s['assembly_s'])} | {g(s['solve_s'])} ({g(s['pcg_iterations'])}) | "
-                     f"{g(s['volume_s'])} | {g(gg['ratio_paired']) if gg else '–'} |")
+                     f"{g(s['volume_s'])} | {g(s['advance_s'])} ({g(s['substeps'])}) | {g(gg['ratio_paired']) if gg else '–'} |")
         else:
-            t.append(f"| {bubbles(n)} | – | – | – | – | – | – | – | – | – | {g(gg['ratio_paired'])} |")
+            t.append(f"| {bubbles(n)} | – | – | – | – | – | – | – | – | – | – | {g(gg['ratio_paired'])} |")
     out["bench_table"] = "\n".join(t)
     facts = []
     for n in (100000, 1000000):
