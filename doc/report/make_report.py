@@ -750,12 +750,14 @@ def tolerance_case(sweep, meta):
         meta, f"Squeezed cluster ({r0.get('bubbles')} bubbles, fixed sub-steps of {g(r0['h'])} s, 2 passes, "
               f"{r0.get('frames', '?')} frames) against runs solved to 1e-11 (whose max volume error is {g(ref)}).")
     line = ""
-    if 1e-6 in full and 1e-8 in full:
-        a, b = full[1e-6], full[1e-8]
-        line = (f"- **PCG tolerance** (same cluster, fixed sub-steps; see section 1): 1e-6, the default, takes "
+    if 1e-4 in full and 1e-6 in full and 1e-8 in full:
+        a, b, c = full[1e-4], full[1e-6], full[1e-8]
+        line = (f"- **PCG tolerance** (same cluster, fixed sub-steps; see section 1): 1e-4, the default, takes "
                 f"{g(a['pcg_iterations'] / max(a['substeps'], 1), 2)} iterations per sub-step against "
-                f"{g(b['pcg_iterations'] / max(b['substeps'], 1), 2)} at 1e-8, for the same volume error "
-                f"({g(a.get('max_relative_volume_error'))} against {g(b.get('max_relative_volume_error'))}); "
+                f"{g(b['pcg_iterations'] / max(b['substeps'], 1), 2)} at 1e-6 and "
+                f"{g(c['pcg_iterations'] / max(c['substeps'], 1), 2)} at 1e-8, for the same volume error "
+                f"({g(a.get('max_relative_volume_error'))}, {g(b.get('max_relative_volume_error'))} and "
+                f"{g(c.get('max_relative_volume_error'))}); "
                 "the centres of any two tolerances differ by what the cluster's discrete events (contacts and "
                 "walls switching on) make of a small difference, not by the tolerance.")
     return table, line

@@ -79,9 +79,12 @@ struct Parameters
     Scalar maxDisplacement = 0.5;   ///< per step, in radii
     Preconditioner preconditioner = Preconditioner::blockJacobi;
     /// Relative residual.  The squeezed cluster's volume error is the same
-    /// from 1e-10 to 1e-3, and 1e-8 costs 36 % more iterations than 1e-6
-    /// (doc/speed-vs-error.md, PCG tolerance).
-    Scalar pcgTolerance = 1e-6;
+    /// from 1e-10 to 1e-3, and its centres already part from a 1e-11 solve
+    /// at 1e-6 (the cluster's discrete events amplify any difference); 1e-6
+    /// costs 55 % more iterations than 1e-4 there, and the 16K step
+    /// benchmark's sub-step 15 % more time (doc/speed-vs-error.md, PCG
+    /// tolerance).
+    Scalar pcgTolerance = 1e-4;
     int pcgMaxIterations = 1000;
     bool warmStart = true;
 

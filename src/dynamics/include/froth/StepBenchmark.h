@@ -3,7 +3,7 @@
 //   frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]
 //              [--preconditioner jacobi|blockJacobi|incompleteCholesky]
 //              [--passes P] [--measure 0|1] [--h SECONDS]
-//              [--tolerance PCG_RELATIVE_RESIDUAL (1e-6)] [--max-displacement RADII (0.5)]
+//              [--tolerance PCG_RELATIVE_RESIDUAL (1e-4)] [--max-displacement RADII (0.5)]
 //              [--frame]
 //
 // A dense foam (froth::makeRandomFoam(N, S), radii 0.1-1.2 mm) at rest in
