@@ -549,8 +549,13 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     // Solve; shrink h while the solve fails (by half) or a bubble in contact
     // would move more than maxDisplacement radii (the contacts would be
     // stale; by the factor that predicts it fits, with a margin).
+    // Warm start: the last step's velocity change as it is (scaling it to
+    // the new step length changed nothing measurable), scaled down with the
+    // step on a retry.  Nothing else from the last step enters, so that a
+    // restart from the saved state reproduces the run.
     Vector guess(3 * n), dv;
     for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
+    const Scalar hFirst = h;
     // No bubble may move farther than its reach in a step of size h.
     const bool limited = std::isfinite(p_.maxDisplacement);
     auto withinReach = [&](Scalar h) {
@@ -634,7 +639,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
             if (!wallP.empty()) system_.constrain(b_, wallP, mass);
             T.assembly += since(t0);
             t0 = Clock::now();
-            rep = system_.solve(p_, guess * (h / std::max(h, lastAccepted_)), dv);
+            rep = system_.solve(p_, guess * (h / hFirst), dv);
             T.solve += since(t0);
             st.pcgIterations += rep.iterations;
             st.pcgMaxIterations = std::max(st.pcgMaxIterations, rep.iterations);
@@ -649,7 +654,6 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     }
     st.pcgConverged &= rep.converged;
     lastH_ = h;
-    lastAccepted_ = h;
 
     // Velocities and positions (both integrators: x moves with the new v).
     std::vector<Vec3> x0;

@@ -1364,6 +1364,16 @@ bool Foam::functionObjects::froth::write()
         injState.add(inj.name(), d);
     }
     setProperty("injectors", injState);
+    if (functionObject::postProcess)
+    {
+        // Time writes uniform/functionObjects/functionObjectProperties only
+        // when it writes a time, which -postProcess never does: without this
+        // a post-pass restarted from a time lost nextStep, step (the burst
+        // draws' key), the counters and the injectors' state.
+        IOdictionary& props = stateDict();
+        props.instance() = mesh_.time().timeName();
+        props.regIOobject::write();
+    }
 
     if (writeVTK_)
     {

@@ -146,7 +146,7 @@ private:
     std::uint64_t step_ = 0;
     BubbleId nextId_ = 0;
     Scalar time_ = 0;
-    Scalar hNext_ = 0, lastH_ = 0, lastAccepted_ = 0;
+    Scalar hNext_ = 0, lastH_ = 0;
     std::vector<Vec3> directions_;
     std::vector<WallNormals> wallNormals_;
 };
