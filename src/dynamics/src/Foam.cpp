@@ -23,7 +23,8 @@ typedef std::chrono::steady_clock Clock;
 // the next step.  The next step's prediction counts half of this step's
 // velocity change: counting all of it (a bubble that keeps accelerating)
 // took 15 sub-steps per 0.01 s in the 16K step benchmark, ignoring it
-// retried now and then; both margins were chosen there (doc/speed-vs-error.md).
+// retried now and then; the margins were chosen from five such runs
+// (doc/method.md §5 describes the controller).
 constexpr Scalar retryMargin = 0.9, growMargin = 0.9, growVelocityChange = 0.5;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
