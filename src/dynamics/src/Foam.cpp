@@ -60,6 +60,16 @@ Scalar explicitStableStep(const ForceAccumulator& f, const Topology& t, const st
     }
     return h;
 }
+// Whether every bubble, at velocity u + dvWeight dv, covers at most
+// `target` of its reach in a step of h.
+bool fits(const std::vector<Vec3>& u, const Vector& dv, Scalar dvWeight, const std::vector<Scalar>& reach, Scalar h,
+          Scalar target)
+{
+    for (std::size_t i = 0; i < u.size(); ++i)
+        if (h * (u[i] + dvWeight * dv.segment<3>(3 * i)).norm() > target * reach[i]) return false;
+    return true;
+}
+
 // The step controller's factor: the largest candidate s (descending) for
 // which no bubble, starting at velocity u and changing it by s dv (a
 // velocity change that scales with the step), moves farther than `target`
@@ -69,15 +79,9 @@ Scalar explicitStableStep(const ForceAccumulator& f, const Topology& t, const st
 Scalar stepFactor(const std::vector<Vec3>& u, const Vector& dv, Scalar dvWeight, const std::vector<Scalar>& reach, Scalar h,
                   Scalar target, std::initializer_list<Scalar> candidates)
 {
-    Scalar s = *(candidates.end() - 1);
     for (Scalar c : candidates)
-    {
-        bool fits = true;
-        for (std::size_t i = 0; i < u.size() && fits; ++i)
-            fits = c * h * (u[i] + (c * dvWeight) * dv.segment<3>(3 * i)).norm() <= target * reach[i];
-        if (fits) return c;
-    }
-    return s;
+        if (fits(u, dv, c * dvWeight, reach, c * h, target)) return c;
+    return *(candidates.end() - 1);
 }
 } // namespace
 
@@ -559,12 +563,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     const Scalar hFirst = h;
     // No bubble may move farther than its reach in a step of size h.
     const bool limited = std::isfinite(p_.maxDisplacement);
-    auto withinReach = [&](Scalar h) {
-        if (!limited) return true;
-        for (std::size_t i = 0; i < n; ++i)
-            if (h * (b_.v[i] + dv.segment<3>(3 * i)).norm() > reach[i]) return false;
-        return true;
-    };
+    auto withinReach = [&](Scalar h) { return !limited || fits(b_.v, dv, 1, reach, h, 1); };
     // Factor of the retry after a step of size h that moved too far.
     auto shrink = [&](Scalar h) {
         return stepFactor(b_.v, dv, 1, reach, h, retryMargin, {0.9, 0.8, 0.7, 0.6, 0.5, 0.35, 0.25, 0.1});
