@@ -10,6 +10,7 @@ add_library(frothDynamics STATIC
   src/SymmetricBlockMatrix.cpp
   src/Parameters.cpp
   src/PowerDiagramGeometry.cpp
+  src/SpatialOrder.cpp
   src/StepBenchmark.cpp
   src/Topology.cpp
   src/VolumeCorrection.cpp

@@ -9,6 +9,8 @@
 #include "froth/Bursting.h"
 #include "froth/Foam.h"
 #include "froth/Random.h"
+#include "froth/RandomFoam.h"
+#include "froth/SpatialOrder.h"
 
 using namespace froth;
 
@@ -352,6 +354,72 @@ TEST(Foam, RestartReproducesTheRun)
     Foam::State bad = mid;
     bad.counters.injected += 1;
     EXPECT_THROW(b.restore(bad), InvalidInput);
+}
+
+// A foam large enough to be kept in spatial order (froth/SpatialOrder.h):
+// injected in random order it is re-sorted, and must move as the same foam
+// injected already sorted (bubble by bubble, to round-off: only summation
+// orders differ).  A field left out of the permutation moves bubbles by a
+// good fraction of their radius in these steps.
+TEST(Foam, SpatialOrderKeepsTheFoam)
+{
+    Parameters p = Parameters::fromPhysics();
+    p.burstRate = 0;
+    const int n = 9000;
+    const RandomFoam rf = makeRandomFoam(n, 3, 12.0, 0.58, 0.3, 1e-4);
+    std::vector<Vec3> x(n);
+    for (int i = 0; i < n; ++i) x[i] = Vec3(rf.x[i], rf.y[i], rf.z[i]);
+    const std::vector<std::int32_t> order = spatialOrder(x);
+    ASSERT_FALSE(isIdentity(order));
+    const FlatLiquid liquid = FlatLiquid::still(0.5 * rf.side);
+    const BoxContainer box(Vec3::Constant(-0.01 * rf.side), Vec3::Constant(1.01 * rf.side), true);
+
+    // Stirred: random velocities of a few radii per sub-step.
+    std::mt19937 rng(4);
+    std::normal_distribution<Scalar> N(0, 0.05);
+    std::vector<Vec3> v(n);
+    for (Vec3& vi : v) vi = Vec3(N(rng), N(rng), N(rng));
+    Foam a(p), b(p);
+    std::vector<Vec3> xs(n), vs(n);
+    std::vector<Scalar> rs(n);
+    for (int k = 0; k < n; ++k)
+    {
+        xs[k] = x[order[k]];
+        vs[k] = v[order[k]];
+        rs[k] = rf.r[order[k]];
+    }
+    a.inject(x, v, rf.r); // id i: generated bubble i
+    b.inject(xs, vs, rs); // id k: generated bubble order[k]
+    a.advance(&liquid, &box, 1e-3);
+    b.advance(&liquid, &box, 1e-3);
+    const std::vector<BubbleId> firstOrder = a.bubbles().id;
+    // Past the second sort (every 32 sub-steps), when velocities, their last
+    // change and ages are no longer zero.
+    while (a.stepCount() < 40)
+    {
+        a.advance(&liquid, &box, 1e-3);
+        b.advance(&liquid, &box, 1e-3);
+    }
+    ASSERT_EQ(a.stepCount(), b.stepCount());
+    EXPECT_NE(a.bubbles().id, firstOrder) << "the second sort moved no bubble";
+    // a was re-sorted: its ids are no longer in injection order.
+    EXPECT_FALSE(std::is_sorted(a.bubbles().id.begin(), a.bubbles().id.end()));
+    ASSERT_EQ(a.bubbles().size(), std::size_t(n));
+    ASSERT_TRUE(a.balanced());
+    Scalar moved = 0, worst = 0;
+    for (int k = 0; k < n; ++k)
+    {
+        const std::ptrdiff_t ia = a.indexOf(order[k]), ib = b.indexOf(k);
+        ASSERT_GE(ia, 0);
+        ASSERT_GE(ib, 0);
+        const Scalar r = b.bubbles().r[ib];
+        moved = std::max(moved, (b.bubbles().x[ib] - xs[k]).norm() / r);
+        worst = std::max(worst, (a.bubbles().x[ia] - b.bubbles().x[ib]).norm() / r);
+        EXPECT_NEAR(a.bubbles().r[ia], r, 1e-9 * r);
+        EXPECT_NEAR(a.bubbles().V0[ia], b.bubbles().V0[ib], 1e-9 * b.bubbles().V0[ib]);
+    }
+    EXPECT_GT(moved, 1e-2); // the foam did move
+    EXPECT_LT(worst, 1e-6) << "largest difference, in radii";
 }
 
 TEST(Foam, NoCentreCrossesAWallEvenAtHighSpeed)

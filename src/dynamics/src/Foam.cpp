@@ -7,10 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "froth/Bursting.h"
 #include "froth/Classification.h"
 #include "froth/Random.h"
+#include "froth/SpatialOrder.h"
 #include "froth/VolumeCorrection.h"
 
 namespace froth {
@@ -26,6 +28,13 @@ typedef std::chrono::steady_clock Clock;
 // retried now and then; the margins were chosen from five such runs
 // (doc/method.md §5 describes the controller).
 constexpr Scalar retryMargin = 0.9, growMargin = 0.9, growVelocityChange = 0.5;
+// Bubbles are stored in a spatial order (froth/SpatialOrder.h), re-sorted
+// every reorderInterval sub-steps: a foam moves less than a radius in that
+// many, so the order decays slowly, and the sort (about 1 % of a sub-step at
+// 1M bubbles) is paid once per interval.  Below reorderMinBubbles the state
+// fits in the cache and the order is left as injected.
+constexpr std::uint64_t reorderInterval = 32;
+constexpr std::size_t reorderMinBubbles = 8192;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Stability limit of symplectic Euler on the linearised system
@@ -166,22 +175,20 @@ BubbleId Foam::inject(const Vec3& x, const Vec3& v, Scalar r, Hint hint)
 
 std::ptrdiff_t Foam::indexOf(BubbleId id) const
 {
-    // Ids increase with the index (appended in order, removals keep order).
-    auto it = std::lower_bound(b_.id.begin(), b_.id.end(), id);
-    return it != b_.id.end() && *it == id ? it - b_.id.begin() : -1;
+    // Not sorted by id: the foam keeps a spatial order.
+    auto it = std::find(b_.id.begin(), b_.id.end(), id);
+    return it != b_.id.end() ? it - b_.id.begin() : -1;
 }
 
 std::size_t Foam::remove(const std::vector<BubbleId>& ids, Removal why)
 {
     if (why != Removal::left && why != Removal::killed)
         throw InvalidInput("remove: reason must be 'left' or 'killed' (burst and merged are the foam's own)");
+    const std::unordered_set<BubbleId> gone(ids.begin(), ids.end());
     std::vector<std::uint8_t> keep(b_.size(), 1);
     std::size_t n = 0;
-    for (BubbleId id : ids)
-    {
-        const auto i = indexOf(id);
-        if (i >= 0 && keep[i]) { keep[i] = 0; ++n; }
-    }
+    for (std::size_t i = 0; i < b_.size(); ++i)
+        if (gone.count(b_.id[i])) { keep[i] = 0; ++n; }
     if (!n) return 0;
     (why == Removal::left ? counters_.left : counters_.killed) += n;
     removeIndices(keep);
@@ -247,9 +254,12 @@ Foam::State Foam::state() const
 void Foam::restore(const State& s)
 {
     s.bubbles.check("restore");
-    for (std::size_t i = 1; i < s.bubbles.size(); ++i)
-        if (!(s.bubbles.id[i - 1] < s.bubbles.id[i])) throw InvalidInput("restore: bubble ids must be unique and ascending");
-    if (!s.bubbles.empty() && s.bubbles.id.back() >= s.nextId) throw InvalidInput("restore: nextId must exceed every bubble id");
+    {
+        std::vector<BubbleId> ids(s.bubbles.id);
+        std::sort(ids.begin(), ids.end());
+        if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) throw InvalidInput("restore: bubble ids must be unique");
+        if (!ids.empty() && ids.back() >= s.nextId) throw InvalidInput("restore: nextId must exceed every bubble id");
+    }
     if (s.counters.injected != s.bubbles.size() + s.counters.removed())
         throw InvalidInput("restore: counters do not balance (injected != alive + removed)");
     if (!std::isfinite(s.time)) throw InvalidInput("restore: time must be finite");
@@ -501,6 +511,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         st.maxSubstep = std::max(st.maxSubstep, h);
         return;
     }
+    if (n >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
     auto t0 = Clock::now();
     sampleCentres(liquid, solid, st);
     T.sampling += since(t0);
@@ -733,6 +744,26 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     st.minSubstep = std::min(st.minSubstep, h);
     st.maxSubstep = std::max(st.maxSubstep, h);
     hNext_ = std::max(p_.minStep, std::min(p_.maxStep, grow * h));
+}
+
+void Foam::reorder()
+{
+    const std::vector<std::int32_t> order = spatialOrder(b_.x);
+    if (isIdentity(order)) return;
+    b_.permute(order);
+    if (wallNormals_.size() == order.size())
+    {
+        std::vector<WallNormals> w(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) w[k] = wallNormals_[order[k]];
+        wallNormals_.swap(w);
+    }
+    // The geometry of the last sub-step stays valid under new indices.
+    if (topoValid_)
+    {
+        std::vector<std::int32_t> to(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) to[order[k]] = std::int32_t(k);
+        topo_.renumber(to);
+    }
 }
 
 void Foam::computeGeometry(bool withVolumes, StepStats& st)

@@ -17,6 +17,25 @@ void Topology::clear()
     repairs = 0;
 }
 
+void Topology::renumber(const std::vector<std::int32_t>& to)
+{
+    for (auto* pairs : {&contacts, &weakNeighbours})
+        for (auto& [i, j] : *pairs)
+        {
+            const std::int32_t a = to[i], b = to[j];
+            i = std::min(a, b);
+            j = std::max(a, b);
+        }
+    for (auto& i : hidden) i = to[i];
+    std::sort(hidden.begin(), hidden.end());
+    if (!volumes.empty())
+    {
+        std::vector<Scalar> v(volumes.size());
+        for (std::size_t i = 0; i < volumes.size(); ++i) v[to[i]] = volumes[i];
+        volumes.swap(v);
+    }
+}
+
 void Adjacency::build(std::size_t n, const Topology& t, bool withWeak)
 {
     offset.assign(n + 1, 0);

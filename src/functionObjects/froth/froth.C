@@ -749,7 +749,8 @@ void Foam::functionObjects::froth::readRestart()
     Pstream::gatherList(procPos); Pstream::scatterList(procPos);
     Pstream::gatherList(procData); Pstream::scatterList(procData);
 
-    // Every processor: all bubbles in ascending id (the core's order).
+    // Every processor: all bubbles in ascending id (the same order on every
+    // processor; the core re-sorts them in space at its next interval).
     std::vector<std::tuple<label, point, frothParticle::bubbleData>> all;
     forAll(procIds, proci)
     {

@@ -30,6 +30,9 @@ struct Bubbles
     void push(BubbleId id, const Vec3& x, const Vec3& v, Scalar r, Scalar V0, Hint hint);
     /// Keeps the bubbles with keep[i] != 0, in order (all arrays together).
     void compact(const std::vector<std::uint8_t>& keep);
+    /// Stores bubble order[k] at k, for every k (all arrays together; order
+    /// is a permutation of 0..size()-1).
+    void permute(const std::vector<std::int32_t>& order);
     /// Throws InvalidInput when the arrays differ in size or hold NaN/Inf or
     /// non-positive radii; `where` prefixes the message.
     void check(const char* where) const;

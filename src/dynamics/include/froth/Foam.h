@@ -104,7 +104,8 @@ public:
     const BubbleSamples& samples() const { return s_; }
     Scalar time() const { return time_; }
     std::uint64_t stepCount() const { return step_; }
-    /// Index of a bubble id, or -1.
+    /// Index of a bubble id, or -1 (a linear search: indices are not in id order;
+    /// they change when bubbles are removed or the foam is re-sorted in space).
     std::ptrdiff_t indexOf(BubbleId id) const;
     /// True if injected == alive + removed.
     bool balanced() const { return counters_.injected == b_.size() + counters_.removed(); }
@@ -131,6 +132,7 @@ private:
     void topologyChanges(Scalar h, StepStats& st);
     void computeGeometry(bool withVolumes, StepStats& st);
     void removeIndices(const std::vector<std::uint8_t>& keep);
+    void reorder();
 
     Parameters p_;
     std::unique_ptr<Geometry> geometry_;

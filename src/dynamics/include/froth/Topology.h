@@ -22,6 +22,9 @@ struct Topology
     bool keptTriangulation = false; ///< the geometry moved last step's triangulation (not rebuilt)
     std::size_t repairs = 0;        ///< vertices it reinserted to do so
     void clear();
+    /// The same topology after the bubbles moved to new indices: bubble i is
+    /// now to[i].
+    void renumber(const std::vector<std::int32_t>& to);
 };
 
 /// Computes a Topology for the current bubbles.

@@ -1,0 +1,26 @@
+// froth dynamics — a spatial order of the bubbles, for memory locality.
+//
+// Every per-contact loop (forces, assembly, the matrix product, adjacency)
+// reads the state of both bubbles of a pair.  Bubbles stored in the order
+// they were injected put the two anywhere in memory; stored along a Hilbert
+// curve, the neighbours of a bubble are mostly a few entries away.  Measured
+// on the step benchmark (random injection order): -11 % per sub-step at 1M
+// bubbles, -3.5 % at 100K, nothing where the state fits in cache.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "froth/Types.h"
+
+namespace froth {
+
+/// The indices 0..n-1 of the centres x along a Hilbert curve (CGAL's
+/// hilbert_sort, median policy: no random draw, so replicas that hold the
+/// same foam in the same order agree).  order[k] is the bubble to store at k.
+std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& x);
+
+/// True if order is 0, 1, .. n-1.
+bool isIdentity(const std::vector<std::int32_t>& order);
+
+} // namespace froth
