@@ -137,14 +137,15 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
         U.rowStart.push_back(0);
         for (Eigen::Index i = 0; i < nb; ++i)
         {
-            std::vector<Eigen::Index> cols{i};
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) U.diag.push_back(A.coeff(3 * i + a, 3 * i + b));
             for (SparseMatrix::InnerIterator it(A, 3 * i); it; ++it)
-                if (it.index() % 3 == 0 && it.index() / 3 > i) cols.push_back(it.index() / 3);
-            for (Eigen::Index j : cols)
             {
+                const Eigen::Index j = it.index() / 3;
+                if (it.index() % 3 != 0 || j <= i) continue;
                 U.col.push_back(std::int32_t(j));
-                for (int a = 0; a < 3; ++a)
-                    for (int b = 0; b < 3; ++b) U.val.push_back(A.coeff(3 * i + a, 3 * j + b));
+                for (auto [a, b] : {std::pair{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}})
+                    U.off.push_back(A.coeff(3 * i + a, 3 * j + b));
             }
             U.rowStart.push_back(std::int32_t(U.col.size()));
         }
@@ -184,8 +185,7 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
         // What PCG promises: the relative residual (the error in d is up to
         // the condition number times larger, and depends on the path).
         EXPECT_LE((sys.rhs() - A * d).norm(), tol * sys.rhs().norm()) << int(pc);
-        // LinearSystem numbers the unknowns along a Morton curve: the same
-        // algorithm, summed in another order.
+        // The same algorithm, blocks summed in another order.
         if (pc == Preconditioner::jacobi) EXPECT_NEAR(s.iterations, r.iterations, 2 + 0.02 * r.iterations);
         const SolveReport w = sys.solve(p, d, d);
         EXPECT_LE(w.iterations, 1);
@@ -196,4 +196,49 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
     EXPECT_TRUE(z.converged);
     EXPECT_EQ(z.iterations, 0);
     EXPECT_EQ(d0.norm(), 0.0);
+}
+
+// Walls as Baraff and Witkin's filter: the operator equals the dense
+// S A S + m (I - S), the right-hand side S (b - A z), and the solve gives
+// Δv = y + z with no velocity left into the walls (a corner: two normals).
+TEST(LinearSystem, WallFilterMatchesDenseReference)
+{
+    Chain c(40);
+    const Scalar h = 0.01;
+    LinearSystem sys;
+    sys.assemble(c.b, c.t, c.f, c.mass, h);
+    const Eigen::MatrixXd A = Eigen::MatrixXd(sys.matrix());
+    const Vector rhs = sys.rhs();
+    const int n = 40;
+    std::vector<Mat3> P(n, Mat3::Zero());
+    const Vec3 a = Vec3(1, 2, -1).normalized(), b = Vec3(0, 0, 1);
+    for (int i : {0, 7, 8, 21}) P[i] = a * a.transpose();
+    P[30] = a * a.transpose() + b * b.transpose(); // not orthogonal: S is symmetric, no projector
+    sys.constrain(c.b, P, c.mass);
+    Eigen::MatrixXd S = Eigen::MatrixXd::Identity(3 * n, 3 * n), Mm = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+    Vector z = Vector::Zero(3 * n);
+    for (int i = 0; i < n; ++i)
+    {
+        S.block<3, 3>(3 * i, 3 * i) -= P[i];
+        Mm.block<3, 3>(3 * i, 3 * i) = c.mass[i] * Mat3::Identity();
+        z.segment<3>(3 * i) = -(P[i] * c.b.v[i]);
+    }
+    const Eigen::MatrixXd Af = S * A * S + Mm * (Eigen::MatrixXd::Identity(3 * n, 3 * n) - S);
+    const Vector bf = S * (rhs - A * z);
+    EXPECT_LT((Eigen::MatrixXd(sys.matrix()) - Af).norm(), 1e-12 * Af.norm());
+    EXPECT_LT((sys.rhs() - bf).norm(), 1e-12 * bf.norm());
+    const Vector y = Af.ldlt().solve(bf);
+    for (auto pc : {Preconditioner::jacobi, Preconditioner::blockJacobi, Preconditioner::incompleteCholesky})
+    {
+        Parameters p = c.p;
+        p.preconditioner = pc;
+        p.pcgTolerance = 1e-12;
+        p.pcgMaxIterations = 5000;
+        Vector dv;
+        const SolveReport r = sys.solve(p, Vector(), dv);
+        EXPECT_TRUE(r.converged) << int(pc);
+        EXPECT_LT((dv - (y + z)).norm(), 1e-8 * (y + z).norm()) << int(pc);
+        for (int i : {0, 7, 8, 21})
+            EXPECT_NEAR(a.dot(c.b.v[i] + dv.segment<3>(3 * i)), 0.0, 1e-9) << int(pc) << " bubble " << i;
+    }
 }

@@ -26,74 +26,17 @@ SolveReport runCG(CG& cg, const Vector& b, const Parameters& p, const Vector& gu
 
 } // namespace
 
-namespace {
-
-// Spreads the low 10 bits of v to every third bit.
-std::uint32_t spread3(std::uint32_t v)
-{
-    v &= 0x3ff;
-    v = (v | (v << 16)) & 0x030000ff;
-    v = (v | (v << 8)) & 0x0300f00f;
-    v = (v | (v << 4)) & 0x030c30c3;
-    v = (v | (v << 2)) & 0x09249249;
-    return v;
-}
-
-// Vectors of 3-blocks between bubble order and the Morton numbering.
-void toMorton(const std::vector<std::int32_t>& order, const Vector& bubbleOrder, Vector& morton)
-{
-    morton.resize(bubbleOrder.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        morton.segment<3>(3 * Eigen::Index(k)) = bubbleOrder.segment<3>(3 * Eigen::Index(order[k]));
-}
-
-void fromMorton(const std::vector<std::int32_t>& order, const Vector& morton, Vector& bubbleOrder)
-{
-    bubbleOrder.resize(morton.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        bubbleOrder.segment<3>(3 * Eigen::Index(order[k])) = morton.segment<3>(3 * Eigen::Index(k));
-}
-
-} // namespace
-
 void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
 {
     const std::size_t n = b.size();
-    // Morton order of the centres (1024 cells per axis of the bounding box).
-    // CGAL's spatial_sort was tried: its multiscale order (made for
-    // incremental insertion) left the 100K solve 10 % slower (0.81 s
-    // against 0.72-0.74 s).
-    {
-        Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-        for (const Vec3& x : b.x)
-        {
-            lo = lo.cwiseMin(x);
-            hi = hi.cwiseMax(x);
-        }
-        const Vec3 scale = (1023.0 / (hi - lo).array().max(1e-300)).matrix();
-        std::vector<std::pair<std::uint32_t, std::int32_t>> keys(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const Vec3 q = (b.x[i] - lo).cwiseProduct(scale);
-            keys[i] = {spread3(std::uint32_t(q.x())) | spread3(std::uint32_t(q.y())) << 1 |
-                           spread3(std::uint32_t(q.z())) << 2,
-                       std::int32_t(i)};
-        }
-        std::sort(keys.begin(), keys.end());
-        order_.resize(n);
-        rank_.resize(n);
-        for (std::size_t k = 0; k < n; ++k)
-        {
-            order_[k] = keys[k].second;
-            rank_[std::size_t(keys[k].second)] = std::int32_t(k);
-        }
-    }
-    // Row k: the diagonal block, then one block per distinct larger end of
-    // its contacts, sorted; flat arrays, no per-bubble allocations (the
-    // pattern is rebuilt whenever a contact changes).
+    // Row i: one block per distinct larger end of its contacts, sorted; flat
+    // arrays, no per-bubble allocations (the pattern is rebuilt whenever a
+    // contact changes).  Rows are in bubble order: the foam keeps large foams
+    // in a spatial order (froth/SpatialOrder.h), so a block's columns are
+    // near it in memory.
     const std::size_t m = t.contacts.size();
     std::vector<std::int32_t> start(n + 1, 0);
-    for (const auto& [i, j] : t.contacts) ++start[std::size_t(std::min(rank_[i], rank_[j])) + 1];
+    for (const auto& [i, j] : t.contacts) ++start[std::size_t(std::min(i, j)) + 1];
     for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
     struct Entry { std::int32_t j; std::int32_t e; };
     const std::size_t total = std::size_t(start[n]);
@@ -101,16 +44,15 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t e = 0; e < m; ++e)
     {
-        const std::int32_t p = rank_[t.contacts[e].first], q = rank_[t.contacts[e].second];
+        const std::int32_t p = t.contacts[e].first, q = t.contacts[e].second;
         entries[std::size_t(fill[std::size_t(std::min(p, q))]++)] = {std::max(p, q), std::int32_t(e)};
     }
     A_.rowStart.assign(n + 1, 0);
     A_.col.clear();
-    A_.col.reserve(n + m);
+    A_.col.reserve(m);
     edgeBlock_.assign(m, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-        A_.col.push_back(std::int32_t(i));
         Entry* L = entries.data() + start[i];
         Entry* R = entries.data() + start[i + 1];
         std::sort(L, R, [](const Entry& x, const Entry& y) { return x.j < y.j; });
@@ -121,7 +63,8 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
         }
         A_.rowStart[i + 1] = std::int32_t(A_.col.size());
     }
-    A_.val.resize(9 * A_.col.size());
+    A_.diag.resize(9 * n);
+    A_.off.resize(6 * A_.col.size());
     patternContacts_ = t.contacts;
 }
 
@@ -130,31 +73,35 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
 {
     const std::size_t n = bub.size();
     z_.resize(0);
+    A_.filters.clear();
     csrValid_ = false;
     rebuilt_ = !(A_.blockRows() == n && patternContacts_ == t.contacts);
     if (rebuilt_) buildPattern(bub, t);
-    std::fill(A_.val.begin(), A_.val.end(), 0.0);
-    auto add = [&](std::int32_t block, const Mat3& B) { // row-major
-        double* v = A_.val.data() + 9 * std::size_t(block);
-        for (int a = 0; a < 3; ++a)
-            for (int c = 0; c < 3; ++c) v[3 * a + c] += B(a, c);
-    };
+    std::fill(A_.off.begin(), A_.off.end(), 0.0);
     b_.resize(3 * Eigen::Index(n));
     const Scalar h2 = h * h;
     for (std::size_t i = 0; i < n; ++i)
     {
-        add(A_.rowStart[std::size_t(rank_[i])], mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i]);
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(A_.diag.data() + 9 * i) =
+            mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i];
         b_.segment<3>(3 * i) = h * (f.f[i] + h * (f.dfdx[i] * bub.v[i]));
     }
     for (std::size_t e = 0; e < t.contacts.size(); ++e)
     {
         const auto [i, j] = t.contacts[e];
-        // Block (i, j); its transpose is block (j, i).
-        const Mat3 O = -h * f.dfdvEdge[e] * Mat3::Identity() - h2 * f.dfdxEdge[e];
-        if (rank_[i] < rank_[j]) add(edgeBlock_[e], O);
-        else add(edgeBlock_[e], O.transpose());
-        b_.segment<3>(3 * i) += h2 * (f.dfdxEdge[e] * bub.v[j]);
-        b_.segment<3>(3 * j) += h2 * (f.dfdxEdge[e].transpose() * bub.v[i]);
+        // Block (i, j) = block (j, i): symmetric (central pair forces; the
+        // mean of the two halves keeps it so against round-off).
+        const Mat3& K = f.dfdxEdge[e];
+        const double c = -h * f.dfdvEdge[e];
+        double* v = A_.off.data() + 6 * std::size_t(edgeBlock_[e]);
+        v[0] += c - h2 * K(0, 0);
+        v[1] -= 0.5 * h2 * (K(0, 1) + K(1, 0));
+        v[2] -= 0.5 * h2 * (K(0, 2) + K(2, 0));
+        v[3] += c - h2 * K(1, 1);
+        v[4] -= 0.5 * h2 * (K(1, 2) + K(2, 1));
+        v[5] += c - h2 * K(2, 2);
+        b_.segment<3>(3 * i) += h2 * (K * bub.v[j]);
+        b_.segment<3>(3 * j) += h2 * (K.transpose() * bub.v[i]);
     }
 }
 
@@ -162,58 +109,68 @@ void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const
 {
     const std::size_t n = b.size();
     z_.resize(0);
-    std::vector<Mat3> S(n, Mat3::Identity());
-    bool any = false;
+    A_.filters.clear();
     Vector z = Vector::Zero(3 * Eigen::Index(n));
     for (std::size_t i = 0; i < n; ++i)
         if (P[i].squaredNorm() > 0)
         {
-            S[i] -= P[i];
+            SymmetricBlockMatrix::Filter F;
+            F.row = std::int32_t(i);
+            Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{F.S} = Mat3::Identity() - P[i];
+            F.m = mass[i];
+            A_.filters.push_back(F);
             z.segment<3>(3 * i) = -(P[i] * b.v[i]);
-            any = true;
         }
-    if (!any) return;
+    if (A_.filters.empty()) return;
     csrValid_ = false;
-    Vector zm, wm(3 * Eigen::Index(n));
-    toMorton(order_, z, zm);
-    A_.multiply(zm.data(), wm.data());
-    Vector w;
-    fromMorton(order_, wm, w);
+    // Right-hand side S (b - A z), with the stored (unfiltered) A.
+    Vector w(3 * Eigen::Index(n));
+    A_.multiply(z.data(), w.data());
     w = b_ - w;
-    typedef Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Block;
-    for (std::size_t k = 0; k < n; ++k)
-        for (std::int32_t s = A_.rowStart[k]; s < A_.rowStart[k + 1]; ++s)
-        {
-            const std::size_t l = std::size_t(A_.col[std::size_t(s)]);
-            const std::size_t i = std::size_t(order_[k]), j = std::size_t(order_[l]);
-            Block B(A_.val.data() + 9 * std::size_t(s));
-            const Mat3 C = S[i] * Mat3(B) * S[j];
-            B = C;
-            if (j == i) B += mass[i] * (Mat3::Identity() - S[i]);
-        }
-    for (std::size_t i = 0; i < n; ++i) b_.segment<3>(3 * i) = S[i] * w.segment<3>(3 * i);
+    b_ = w;
+    for (const auto& F : A_.filters)
+        b_.segment<3>(3 * Eigen::Index(F.row)) = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(F.S) *
+                                                 w.segment<3>(3 * Eigen::Index(F.row));
     z_ = z;
 }
 
 const SparseMatrix& LinearSystem::matrix() const
 {
     if (csrValid_) return csr_;
+    typedef Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> ConstBlock;
     const std::size_t n = A_.blockRows();
+    // The operator: S_i B S_j on every block, m (I - S) on filtered diagonals.
+    std::vector<Mat3> S(n, Mat3::Identity());
+    std::vector<Scalar> filterMass(n, -1); // the filtered rows' masses
+    for (const auto& F : A_.filters)
+    {
+        S[std::size_t(F.row)] = ConstBlock(F.S);
+        filterMass[std::size_t(F.row)] = F.m;
+    }
     std::vector<Eigen::Triplet<Scalar>> T;
-    T.reserve(9 * (2 * A_.col.size()));
-    for (std::size_t k = 0; k < n; ++k)
-        for (std::int32_t s = A_.rowStart[k]; s < A_.rowStart[k + 1]; ++s)
+    T.reserve(9 * (n + 2 * A_.col.size()));
+    auto put = [&](std::size_t i, std::size_t j, const Mat3& B) {
+        for (int a = 0; a < 3; ++a)
+            for (int c = 0; c < 3; ++c)
+            {
+                T.emplace_back(int(3 * i) + a, int(3 * j) + c, B(a, c));
+                if (j != i) T.emplace_back(int(3 * j) + c, int(3 * i) + a, B(a, c));
+            }
+    };
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Mat3 D = ConstBlock(A_.diag.data() + 9 * i);
+        if (filterMass[i] >= 0) D = S[i] * D * S[i] + filterMass[i] * (Mat3::Identity() - S[i]);
+        put(i, i, D);
+        for (std::int32_t k = A_.rowStart[i]; k < A_.rowStart[i + 1]; ++k)
         {
-            const std::size_t l = std::size_t(A_.col[std::size_t(s)]);
-            const int i = order_[k], j = order_[l];
-            const double* v = A_.val.data() + 9 * std::size_t(s);
-            for (int a = 0; a < 3; ++a)
-                for (int c = 0; c < 3; ++c)
-                {
-                    T.emplace_back(3 * i + a, 3 * j + c, v[3 * a + c]);
-                    if (j != i) T.emplace_back(3 * j + c, 3 * i + a, v[3 * a + c]);
-                }
+            const double* v = A_.off.data() + 6 * std::size_t(k);
+            Mat3 B;
+            B << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+            const std::size_t j = std::size_t(A_.col[std::size_t(k)]);
+            put(i, j, S[i] * B * S[j]);
         }
+    }
     csr_.resize(3 * Eigen::Index(n), 3 * Eigen::Index(n));
     csr_.setFromTriplets(T.begin(), T.end());
     csrValid_ = true;
@@ -234,15 +191,10 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
     case Preconditioner::jacobi:
     case Preconditioner::blockJacobi:
     {
-        Vector bm, dvm;
-        toMorton(order_, b_, bm);
-        if (p.warmStart && guess.size() == b_.size()) toMorton(order_, guess, dvm);
-        else dvm = Vector::Zero(b_.size());
-        const SolveReport r = conjugateGradient(
-            A_, blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi), bm, p.pcgTolerance,
-            p.pcgMaxIterations, dvm);
-        fromMorton(order_, dvm, dv);
-        return r;
+        if (p.warmStart && guess.size() == b_.size()) dv = guess;
+        else dv = Vector::Zero(b_.size());
+        return conjugateGradient(A_, blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi), b_,
+                                 p.pcgTolerance, p.pcgMaxIterations, dv);
     }
     case Preconditioner::incompleteCholesky:
     {

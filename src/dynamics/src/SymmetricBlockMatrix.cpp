@@ -8,6 +8,12 @@
 
 namespace froth {
 
+namespace {
+
+typedef Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> ConstBlock;
+
+} // namespace
+
 double SymmetricBlockMatrix::multiply(const double* x, double* y) const
 {
     const std::size_t nb = blockRows();
@@ -16,22 +22,22 @@ double SymmetricBlockMatrix::multiply(const double* x, double* y) const
     for (std::size_t i = 0; i < nb; ++i)
     {
         const double* xi = x + 3 * i;
-        const double* B = val.data() + 9 * std::size_t(rowStart[i]);
+        const double* D = diag.data() + 9 * i;
         // y_i already holds the transposed blocks of the rows above.
-        double y0 = y[3 * i] + B[0] * xi[0] + B[1] * xi[1] + B[2] * xi[2];
-        double y1 = y[3 * i + 1] + B[3] * xi[0] + B[4] * xi[1] + B[5] * xi[2];
-        double y2 = y[3 * i + 2] + B[6] * xi[0] + B[7] * xi[1] + B[8] * xi[2];
-        for (std::int32_t k = rowStart[i] + 1; k < rowStart[i + 1]; ++k)
+        double y0 = y[3 * i] + D[0] * xi[0] + D[1] * xi[1] + D[2] * xi[2];
+        double y1 = y[3 * i + 1] + D[3] * xi[0] + D[4] * xi[1] + D[5] * xi[2];
+        double y2 = y[3 * i + 2] + D[6] * xi[0] + D[7] * xi[1] + D[8] * xi[2];
+        const double* B = off.data() + 6 * std::size_t(rowStart[i]);
+        for (std::int32_t k = rowStart[i]; k < rowStart[i + 1]; ++k, B += 6)
         {
-            B += 9;
             const double* xj = x + 3 * std::size_t(col[k]);
             double* yj = y + 3 * std::size_t(col[k]);
             y0 += B[0] * xj[0] + B[1] * xj[1] + B[2] * xj[2];
-            y1 += B[3] * xj[0] + B[4] * xj[1] + B[5] * xj[2];
-            y2 += B[6] * xj[0] + B[7] * xj[1] + B[8] * xj[2];
-            yj[0] += B[0] * xi[0] + B[3] * xi[1] + B[6] * xi[2];
-            yj[1] += B[1] * xi[0] + B[4] * xi[1] + B[7] * xi[2];
-            yj[2] += B[2] * xi[0] + B[5] * xi[1] + B[8] * xi[2];
+            y1 += B[1] * xj[0] + B[3] * xj[1] + B[4] * xj[2];
+            y2 += B[2] * xj[0] + B[4] * xj[1] + B[5] * xj[2];
+            yj[0] += B[0] * xi[0] + B[1] * xi[1] + B[2] * xi[2];
+            yj[1] += B[1] * xi[0] + B[3] * xi[1] + B[4] * xi[2];
+            yj[2] += B[2] * xi[0] + B[4] * xi[1] + B[5] * xi[2];
         }
         y[3 * i] = y0;
         y[3 * i + 1] = y1;
@@ -42,29 +48,58 @@ double SymmetricBlockMatrix::multiply(const double* x, double* y) const
     return xy;
 }
 
+double SymmetricBlockMatrix::multiplyFiltered(double* x, double* y) const
+{
+    if (filters.empty()) return multiply(x, y);
+    std::vector<Vec3> saved(filters.size());
+    for (std::size_t f = 0; f < filters.size(); ++f)
+    {
+        Eigen::Map<Vec3> xi(x + 3 * std::size_t(filters[f].row));
+        saved[f] = xi;
+        xi = ConstBlock(filters[f].S) * saved[f];
+    }
+    double xy = multiply(x, y);
+    for (std::size_t f = 0; f < filters.size(); ++f)
+    {
+        const Filter& F = filters[f];
+        const ConstBlock S(F.S);
+        const Vec3& t = saved[f];
+        Eigen::Map<Vec3> yi(y + 3 * std::size_t(F.row));
+        const Vec3 rest = F.m * (t - S * t);
+        yi = S * yi + rest;
+        // multiply counted (S t) . y_i = t . (S y_i); the mass term is new.
+        xy += t.dot(rest);
+        Eigen::Map<Vec3>(x + 3 * std::size_t(F.row)) = t;
+    }
+    return xy;
+}
+
 std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly)
 {
     const std::size_t nb = A.blockRows();
     std::vector<double> inv(9 * nb, 0.0);
-    for (std::size_t i = 0; i < nb; ++i)
-    {
-        const double* B = A.val.data() + 9 * std::size_t(A.rowStart[i]);
-        double* M = inv.data() + 9 * i;
+    auto invert = [&](const Mat3& D, double* M) {
         bool ok = false;
         if (!diagonalOnly)
         {
-            const Mat3 D = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(B);
             Mat3 Di;
             D.computeInverseWithCheck(Di, ok);
             ok = ok && Di.allFinite();
-            if (ok)
-            {
-                Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Mi(M);
-                Mi = Di;
-            }
+            if (ok) Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{M} = Di;
         }
         if (!ok)
-            for (int a = 0; a < 3; ++a) M[4 * a] = B[4 * a] != 0.0 ? 1.0 / B[4 * a] : 1.0;
+            for (int a = 0; a < 3; ++a)
+            {
+                for (int c = 0; c < 3; ++c) M[3 * a + c] = 0.0;
+                M[4 * a] = D(a, a) != 0.0 ? 1.0 / D(a, a) : 1.0;
+            }
+    };
+    for (std::size_t i = 0; i < nb; ++i) invert(ConstBlock(A.diag.data() + 9 * i), inv.data() + 9 * i);
+    for (const SymmetricBlockMatrix::Filter& F : A.filters)
+    {
+        const ConstBlock S(F.S);
+        const Mat3 D = S * ConstBlock(A.diag.data() + 9 * std::size_t(F.row)) * S + F.m * (Mat3::Identity() - S);
+        invert(D, inv.data() + 9 * std::size_t(F.row));
     }
     return inv;
 }
@@ -85,7 +120,7 @@ SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<d
     const double threshold = std::max(tolerance * tolerance * rhsNorm2, std::numeric_limits<double>::min());
     const Eigen::Index N = Eigen::Index(n);
     Vector r(N), z(N), p(N), q(N);
-    A.multiply(dv.data(), q.data());
+    A.multiplyFiltered(dv.data(), q.data());
     r = b - q;
     double rr = r.squaredNorm();
     auto precondition = [&](const double* in, double* out) { // out = M^-1 in, returns in . out
@@ -108,7 +143,7 @@ SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<d
         double rz = precondition(r.data(), p.data());
         while (it < maxIterations)
         {
-            const double pq = A.multiply(p.data(), q.data());
+            const double pq = A.multiplyFiltered(p.data(), q.data());
             const double alpha = rz / pq;
             rr = 0.0;
             for (std::size_t k = 0; k < n; ++k)

@@ -4,11 +4,11 @@
 // contacts, upper half: SymmetricBlockMatrix.h) that is built from the
 // contact list and filled in place, and its PCG solve with a choice of
 // preconditioner and a warm start: Jacobi and block-Jacobi on the blocks
-// (2.4x less memory traffic than a scalar CSR of both halves), incomplete
-// Cholesky through Eigen on a CSR copy made for it.  The unknowns are
-// numbered along a Morton curve of the bubble centres, not in bubble order:
-// a block's neighbours are then near it in memory (the product misses the
-// cache on every contact otherwise).
+// (symmetric off-diagonal blocks: 4x less memory traffic than a scalar CSR of
+// both halves), incomplete Cholesky through Eigen on a CSR copy made for it.
+// The unknowns are in bubble order, which the foam keeps spatial for large
+// foams (froth/SpatialOrder.h): a block's neighbours are then near it in
+// memory.
 #pragma once
 
 #include <vector>
@@ -48,11 +48,10 @@ public:
 private:
     SolveReport solveFiltered(const Parameters& p, const Vector& guess, Vector& dv) const;
     void buildPattern(const Bubbles& b, const Topology& t);
-    SymmetricBlockMatrix A_;  // in the Morton numbering
-    Vector b_;                // in bubble order
-    std::vector<std::int32_t> order_, rank_; // Morton position -> bubble, bubble -> position
+    SymmetricBlockMatrix A_;
+    Vector b_;
     std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
-    std::vector<std::int32_t> edgeBlock_; // block of contact e (in the row of its smaller end)
+    std::vector<std::int32_t> edgeBlock_; // off-diagonal block of contact e (in the row of its smaller end)
     bool rebuilt_ = false;
     Vector z_; // the constrained part of Δv (empty: none)
     mutable SparseMatrix csr_;  // matrix()'s copy

@@ -1,12 +1,18 @@
 // froth dynamics — the Baraff–Witkin matrix as 3×3 blocks, upper half only,
 // and its preconditioned conjugate gradients.
 //
-// The solve is bound by memory traffic: Eigen's scalar CSR with both halves
+// The solve is bound by memory traffic.  Eigen's scalar CSR with both halves
 // reads 12 bytes per entry (value and column) of 9 (n + 2 contacts) entries
-// per iteration; the upper blocks read 76 bytes per block of n + contacts
-// blocks, 2.4 times less.  Same algorithm as Eigen's ConjugateGradient
-// (same stopping rule: |r| <= tol |b|, same iteration count up to round-off),
-// with the block-Jacobi or Jacobi preconditioner.
+// per iteration.  Here a diagonal block is 9 values, and an off-diagonal one,
+// which is symmetric (the pair forces are central: their Jacobians are
+// a I + b n n^T), is 6 values and a column: 52 bytes per contact, 4 times less
+// than the scalar CSR.  Same algorithm as Eigen's ConjugateGradient (same
+// stopping rule: |r| <= tol |b|, same iteration count up to round-off), with
+// the block-Jacobi or Jacobi preconditioner.
+//
+// Walls enter as Baraff and Witkin's filter: for the rows in `filters`, the
+// operator is S A S + m (I - S) (S = I - P, P the projector on the blocked
+// directions), applied around the product; the stored blocks stay those of A.
 #pragma once
 
 #include <cstdint>
@@ -30,24 +36,37 @@ struct SolveReport
 
 struct SymmetricBlockMatrix
 {
-    // Block row i holds blocks rowStart[i] .. rowStart[i + 1] - 1, the
-    // diagonal block first, then the blocks (i, col[k]) with col[k] > i.
+    // Block row i: its diagonal block diag[9 i ..] (row-major), and the blocks
+    // (i, col[k]) with col[k] > i for k in rowStart[i] .. rowStart[i + 1] - 1,
+    // each symmetric, off[6 k ..] = (xx, xy, xz, yy, yz, zz).
     std::vector<std::int32_t> rowStart;
     std::vector<std::int32_t> col;
-    std::vector<double> val; // 9 per block, row-major
+    std::vector<double> diag;
+    std::vector<double> off;
+    /// A constrained row: S = I - P (symmetric, row-major) and the mass m.
+    struct Filter
+    {
+        std::int32_t row;
+        double S[9];
+        double m;
+    };
+    std::vector<Filter> filters;
 
     std::size_t blockRows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
-
-    /// y = A x; returns x . y (the product CG needs next).
+    /// y = A x with the stored blocks (no filter); returns x . y.
     double multiply(const double* x, double* y) const;
+    /// y = (S A S + m (I - S)) x on the filtered rows, A x elsewhere; returns
+    /// x . y.  x is changed during the call and restored.
+    double multiplyFiltered(double* x, double* y) const;
 };
 
-/// Inverse of each diagonal block (blockJacobi) or of its diagonal (jacobi),
-/// 9 values per block row; a singular block falls back to its diagonal, a
-/// zero diagonal entry to 1 (as Eigen's DiagonalPreconditioner).
+/// Inverse of each diagonal block of the operator (blockJacobi) or of its
+/// diagonal (jacobi), 9 values per block row; a singular block falls back to
+/// its diagonal, a zero diagonal entry to 1 (as Eigen's DiagonalPreconditioner).
 std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly);
 
-/// PCG from dv (the guess when warm, else zero) to |b - A dv| <= tol |b|.
+/// PCG on the operator (filters applied) from dv (the guess when warm, else
+/// zero) to |b - A dv| <= tol |b|.
 SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
                               Scalar tolerance, int maxIterations, Vector& dv);
 
