@@ -137,8 +137,8 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
         U.rowStart.push_back(0);
         for (Eigen::Index i = 0; i < nb; ++i)
         {
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) U.diag.push_back(A.coeff(3 * i + a, 3 * i + b));
+            for (auto [a, b] : {std::pair{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}})
+                U.diag.push_back(A.coeff(3 * i + a, 3 * i + b));
             for (SparseMatrix::InnerIterator it(A, 3 * i); it; ++it)
             {
                 const Eigen::Index j = it.index() / 3;

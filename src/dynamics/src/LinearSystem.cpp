@@ -63,7 +63,7 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
         }
         A_.rowStart[i + 1] = std::int32_t(A_.col.size());
     }
-    A_.diag.resize(9 * n);
+    A_.diag.resize(6 * n);
     A_.off.resize(6 * A_.col.size());
     patternContacts_ = t.contacts;
 }
@@ -82,8 +82,7 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
     const Scalar h2 = h * h;
     for (std::size_t i = 0; i < n; ++i)
     {
-        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(A_.diag.data() + 9 * i) =
-            mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i];
+        storeSymmetric(mass[i] * Mat3::Identity() - h * f.dfdv[i] - h2 * f.dfdx[i], A_.diag.data() + 6 * i);
         b_.segment<3>(3 * i) = h * (f.f[i] + h * (f.dfdx[i] * bub.v[i]));
     }
     for (std::size_t e = 0; e < t.contacts.size(); ++e)
@@ -159,16 +158,13 @@ const SparseMatrix& LinearSystem::matrix() const
     };
     for (std::size_t i = 0; i < n; ++i)
     {
-        Mat3 D = ConstBlock(A_.diag.data() + 9 * i);
+        Mat3 D = symmetricBlock(A_.diag.data() + 6 * i);
         if (filterMass[i] >= 0) D = S[i] * D * S[i] + filterMass[i] * (Mat3::Identity() - S[i]);
         put(i, i, D);
         for (std::int32_t k = A_.rowStart[i]; k < A_.rowStart[i + 1]; ++k)
         {
-            const double* v = A_.off.data() + 6 * std::size_t(k);
-            Mat3 B;
-            B << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
             const std::size_t j = std::size_t(A_.col[std::size_t(k)]);
-            put(i, j, S[i] * B * S[j]);
+            put(i, j, S[i] * symmetricBlock(A_.off.data() + 6 * std::size_t(k)) * S[j]);
         }
     }
     csr_.resize(3 * Eigen::Index(n), 3 * Eigen::Index(n));

@@ -22,11 +22,11 @@ double SymmetricBlockMatrix::multiply(const double* x, double* y) const
     for (std::size_t i = 0; i < nb; ++i)
     {
         const double* xi = x + 3 * i;
-        const double* D = diag.data() + 9 * i;
+        const double* D = diag.data() + 6 * i;
         // y_i already holds the transposed blocks of the rows above.
         double y0 = y[3 * i] + D[0] * xi[0] + D[1] * xi[1] + D[2] * xi[2];
-        double y1 = y[3 * i + 1] + D[3] * xi[0] + D[4] * xi[1] + D[5] * xi[2];
-        double y2 = y[3 * i + 2] + D[6] * xi[0] + D[7] * xi[1] + D[8] * xi[2];
+        double y1 = y[3 * i + 1] + D[1] * xi[0] + D[3] * xi[1] + D[4] * xi[2];
+        double y2 = y[3 * i + 2] + D[2] * xi[0] + D[4] * xi[1] + D[5] * xi[2];
         const double* B = off.data() + 6 * std::size_t(rowStart[i]);
         for (std::int32_t k = rowStart[i]; k < rowStart[i + 1]; ++k, B += 6)
         {
@@ -74,10 +74,28 @@ double SymmetricBlockMatrix::multiplyFiltered(double* x, double* y) const
     return xy;
 }
 
+Mat3 symmetricBlock(const double* v)
+{
+    Mat3 B;
+    B << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+    return B;
+}
+
+void storeSymmetric(const Mat3& B, double* v)
+{
+    // The mean of the two halves: symmetric against round-off.
+    v[0] = B(0, 0);
+    v[1] = 0.5 * (B(0, 1) + B(1, 0));
+    v[2] = 0.5 * (B(0, 2) + B(2, 0));
+    v[3] = B(1, 1);
+    v[4] = 0.5 * (B(1, 2) + B(2, 1));
+    v[5] = B(2, 2);
+}
+
 std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly)
 {
     const std::size_t nb = A.blockRows();
-    std::vector<double> inv(9 * nb, 0.0);
+    std::vector<double> inv(6 * nb, 0.0);
     auto invert = [&](const Mat3& D, double* M) {
         bool ok = false;
         if (!diagonalOnly)
@@ -85,21 +103,23 @@ std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diago
             Mat3 Di;
             D.computeInverseWithCheck(Di, ok);
             ok = ok && Di.allFinite();
-            if (ok) Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{M} = Di;
+            if (ok) storeSymmetric(Di, M);
         }
         if (!ok)
-            for (int a = 0; a < 3; ++a)
-            {
-                for (int c = 0; c < 3; ++c) M[3 * a + c] = 0.0;
-                M[4 * a] = D(a, a) != 0.0 ? 1.0 / D(a, a) : 1.0;
-            }
+        {
+            const double d[3] = {D(0, 0), D(1, 1), D(2, 2)};
+            M[0] = d[0] != 0.0 ? 1.0 / d[0] : 1.0;
+            M[3] = d[1] != 0.0 ? 1.0 / d[1] : 1.0;
+            M[5] = d[2] != 0.0 ? 1.0 / d[2] : 1.0;
+            M[1] = M[2] = M[4] = 0.0;
+        }
     };
-    for (std::size_t i = 0; i < nb; ++i) invert(ConstBlock(A.diag.data() + 9 * i), inv.data() + 9 * i);
+    for (std::size_t i = 0; i < nb; ++i) invert(symmetricBlock(A.diag.data() + 6 * i), inv.data() + 6 * i);
     for (const SymmetricBlockMatrix::Filter& F : A.filters)
     {
         const ConstBlock S(F.S);
-        const Mat3 D = S * ConstBlock(A.diag.data() + 9 * std::size_t(F.row)) * S + F.m * (Mat3::Identity() - S);
-        invert(D, inv.data() + 9 * std::size_t(F.row));
+        const Mat3 D = S * symmetricBlock(A.diag.data() + 6 * std::size_t(F.row)) * S + F.m * (Mat3::Identity() - S);
+        invert(D, inv.data() + 6 * std::size_t(F.row));
     }
     return inv;
 }
@@ -123,38 +143,39 @@ SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<d
     A.multiplyFiltered(dv.data(), q.data());
     r = b - q;
     double rr = r.squaredNorm();
-    auto precondition = [&](const double* in, double* out) { // out = M^-1 in, returns in . out
-        double s = 0.0;
-        for (std::size_t i = 0; i < nb; ++i)
-        {
-            const double* M = Minv.data() + 9 * i;
-            const double* v = in + 3 * i;
-            double* o = out + 3 * i;
-            o[0] = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
-            o[1] = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
-            o[2] = M[6] * v[0] + M[7] * v[1] + M[8] * v[2];
-            s += v[0] * o[0] + v[1] * o[1] + v[2] * o[2];
-        }
-        return s;
+    auto precondition = [&](std::size_t i, const double* v, double* o) { // o = M_i^-1 v, returns v . o
+        const double* M = Minv.data() + 6 * i;
+        o[0] = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
+        o[1] = M[1] * v[0] + M[3] * v[1] + M[4] * v[2];
+        o[2] = M[2] * v[0] + M[4] * v[1] + M[5] * v[2];
+        return v[0] * o[0] + v[1] * o[1] + v[2] * o[2];
     };
     int it = 0;
     if (rr >= threshold)
     {
-        double rz = precondition(r.data(), p.data());
+        double rz = 0.0;
+        for (std::size_t i = 0; i < nb; ++i) rz += precondition(i, r.data() + 3 * i, p.data() + 3 * i);
         while (it < maxIterations)
         {
             const double pq = A.multiplyFiltered(p.data(), q.data());
             const double alpha = rz / pq;
+            // One pass: the update, the residual and the preconditioned
+            // residual (memory traffic is the cost, not arithmetic).
             rr = 0.0;
-            for (std::size_t k = 0; k < n; ++k)
+            const double rzOld = rz;
+            rz = 0.0;
+            for (std::size_t i = 0; i < nb; ++i)
             {
-                dv[k] += alpha * p[k];
-                r[k] -= alpha * q[k];
-                rr += r[k] * r[k];
+                double* ri = r.data() + 3 * i;
+                for (std::size_t c = 0; c < 3; ++c)
+                {
+                    dv[3 * i + c] += alpha * p[3 * i + c];
+                    ri[c] -= alpha * q[3 * i + c];
+                    rr += ri[c] * ri[c];
+                }
+                rz += precondition(i, ri, z.data() + 3 * i);
             }
             if (rr < threshold) break;
-            const double rzOld = rz;
-            rz = precondition(r.data(), z.data());
             const double beta = rz / rzOld;
             for (std::size_t k = 0; k < n; ++k) p[k] = z[k] + beta * p[k];
             ++it;

@@ -3,10 +3,11 @@
 //
 // The solve is bound by memory traffic.  Eigen's scalar CSR with both halves
 // reads 12 bytes per entry (value and column) of 9 (n + 2 contacts) entries
-// per iteration.  Here a diagonal block is 9 values, and an off-diagonal one,
-// which is symmetric (the pair forces are central: their Jacobians are
-// a I + b n n^T), is 6 values and a column: 52 bytes per contact, 4 times less
-// than the scalar CSR.  Same algorithm as Eigen's ConjugateGradient (same
+// per iteration.  Here every block is symmetric (the pair forces are
+// central: their Jacobians are a I + b n n^T; the per-bubble ones are
+// Hessians and multiples of I) and stored as its 6 distinct values, an
+// off-diagonal one with its column: 52 bytes per contact, 4 times less than
+// the scalar CSR.  Same algorithm as Eigen's ConjugateGradient (same
 // stopping rule: |r| <= tol |b|, same iteration count up to round-off), with
 // the block-Jacobi or Jacobi preconditioner.
 //
@@ -36,9 +37,9 @@ struct SolveReport
 
 struct SymmetricBlockMatrix
 {
-    // Block row i: its diagonal block diag[9 i ..] (row-major), and the blocks
-    // (i, col[k]) with col[k] > i for k in rowStart[i] .. rowStart[i + 1] - 1,
-    // each symmetric, off[6 k ..] = (xx, xy, xz, yy, yz, zz).
+    // Block row i: its diagonal block diag[6 i ..], and the blocks (i, col[k])
+    // with col[k] > i for k in rowStart[i] .. rowStart[i + 1] - 1 at
+    // off[6 k ..]; every block symmetric, stored as (xx, xy, xz, yy, yz, zz).
     std::vector<std::int32_t> rowStart;
     std::vector<std::int32_t> col;
     std::vector<double> diag;
@@ -60,8 +61,12 @@ struct SymmetricBlockMatrix
     double multiplyFiltered(double* x, double* y) const;
 };
 
+/// A block stored as 6 values, and back (store: the mean of the two halves).
+Mat3 symmetricBlock(const double* v);
+void storeSymmetric(const Mat3& B, double* v);
+
 /// Inverse of each diagonal block of the operator (blockJacobi) or of its
-/// diagonal (jacobi), 9 values per block row; a singular block falls back to
+/// diagonal (jacobi), 6 values per block row; a singular block falls back to
 /// its diagonal, a zero diagonal entry to 1 (as Eigen's DiagonalPreconditioner).
 std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly);
 
