@@ -465,7 +465,7 @@ struct PowerDiagram::Impl
     template <bool Contacts, bool Volumes, bool Films>
     void sweepRange(const Cell_handle* begin, const Cell_handle* end, std::uint32_t parity, bool threaded,
                     SweepOut& out);
-    void collectCells();
+    void collectCells(bool clearFlags);
     template <bool Contacts, bool Volumes, bool Films>
     void sweepLow();
     void hullWedges(std::vector<double>* acc, bool withFilms);
@@ -474,7 +474,7 @@ struct PowerDiagram::Impl
     // `regular`, `inverted`, or the facet (0-3) that is not locally regular.
     static constexpr int regular = -2, inverted = -1;
     int failingFacet(Cell_handle c, bool once) const;
-    void remap(std::size_t nBubbles);
+    void remap(std::size_t nBubbles, bool fresh);
     void findDuplicates(const double* x, const double* y, const double* z, const double* r);
     void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);
 
@@ -767,15 +767,17 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
 
 // The finite cells as an array, so that a sweep can be split between
 // threads.  (Sorting them by vertex address for locality was tried: no gain,
-// CGAL's containers are coherent enough.)  Their flags are cleared here.
-void PowerDiagram::Impl::collectCells()
+// CGAL's containers are coherent enough.)  Their flags are cleared here when
+// asked: a fresh build's cells are constructed with none, and not writing
+// them spares a pass over the cells' memory (about 80 bytes each).
+void PowerDiagram::Impl::collectCells(bool clearFlags)
 {
     cells.clear();
     if (rt.dimension() != 3) return;
     cells.reserve(rt.number_of_cells()); // O(1); number_of_finite_cells() walks all cells
     for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
     {
-        c->info() = 0;
+        if (clearFlags) c->info() = 0;
         cells.push_back(c);
     }
 }
@@ -1076,7 +1078,7 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
     }
     std::vector<Item>().swap(items);
 
-    m.remap(n);
+    m.remap(n, true);
     m.findDuplicates(x, y, z, r);
     m.built = true;
 }
@@ -1168,7 +1170,7 @@ int PowerDiagram::Impl::failingFacet(Cell_handle c, bool once) const
     return regular;
 }
 
-void PowerDiagram::Impl::remap(std::size_t nBubbles)
+void PowerDiagram::Impl::remap(std::size_t nBubbles, bool fresh)
 {
     const std::size_t nv = rt.number_of_vertices();
     vertexOfSeq.resize(nv);
@@ -1186,7 +1188,7 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles)
     }
     // Hull facets, marked once so that sweeps need not look at neighbours.
     sweeps = 0;
-    collectCells();
+    collectCells(!fresh);
     infiniteCells.clear();
     if (rt.dimension() == 3)
     {
@@ -1329,7 +1331,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
             ++unhidden;
         }
     }
-    if (!kept || inserted) m.remap(n);
+    if (!kept || inserted) m.remap(n, false);
     m.findDuplicates(x, y, z, r);
     m.backoff = 0;
     m.repairs = moved.size() + unhidden;

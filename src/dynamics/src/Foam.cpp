@@ -584,7 +584,8 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     // would push their neighbours against a wall it does not know about).
     // Normals: the sampled grad psi and those the last wall pass met (a
     // corner has several).
-    std::vector<Mat3> wallP;
+    std::vector<Mat3>& wallP = wallP_;
+    wallP.clear();
     if (s_.hasSolid && p_.walls)
     {
         wallP.assign(n, Mat3::Zero());

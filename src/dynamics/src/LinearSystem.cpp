@@ -189,8 +189,8 @@ SolveReport LinearSystem::solveFiltered(const Parameters& p, const Vector& guess
     {
         if (p.warmStart && guess.size() == b_.size()) dv = guess;
         else dv = Vector::Zero(b_.size());
-        return conjugateGradient(A_, blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi), b_,
-                                 p.pcgTolerance, p.pcgMaxIterations, dv);
+        blockJacobiInverse(A_, p.preconditioner == Preconditioner::jacobi, minv_);
+        return conjugateGradient(A_, minv_, b_, p.pcgTolerance, p.pcgMaxIterations, dv, work_);
     }
     case Preconditioner::incompleteCholesky:
     {

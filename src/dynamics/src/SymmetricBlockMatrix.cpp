@@ -94,8 +94,15 @@ void storeSymmetric(const Mat3& B, double* v)
 
 std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly)
 {
+    std::vector<double> inv;
+    blockJacobiInverse(A, diagonalOnly, inv);
+    return inv;
+}
+
+void blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly, std::vector<double>& inv)
+{
     const std::size_t nb = A.blockRows();
-    std::vector<double> inv(6 * nb, 0.0);
+    inv.resize(6 * nb); // every value is written below
     auto invert = [&](const Mat3& D, double* M) {
         bool ok = false;
         if (!diagonalOnly)
@@ -121,11 +128,17 @@ std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diago
         const Mat3 D = S * symmetricBlock(A.diag.data() + 6 * std::size_t(F.row)) * S + F.m * (Mat3::Identity() - S);
         invert(D, inv.data() + 6 * std::size_t(F.row));
     }
-    return inv;
 }
 
 SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
                               Scalar tolerance, int maxIterations, Vector& dv)
+{
+    PcgWorkspace work;
+    return conjugateGradient(A, Minv, b, tolerance, maxIterations, dv, work);
+}
+
+SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
+                              Scalar tolerance, int maxIterations, Vector& dv, PcgWorkspace& work)
 {
     SolveReport rep;
     const std::size_t nb = A.blockRows(), n = 3 * nb;
@@ -139,7 +152,11 @@ SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<d
     }
     const double threshold = std::max(tolerance * tolerance * rhsNorm2, std::numeric_limits<double>::min());
     const Eigen::Index N = Eigen::Index(n);
-    Vector r(N), z(N), p(N), q(N);
+    Vector &r = work.r, &z = work.z, &p = work.p, &q = work.q;
+    r.resize(N);
+    z.resize(N);
+    p.resize(N);
+    q.resize(N);
     A.multiplyFiltered(dv.data(), q.data());
     r = b - q;
     double rr = r.squaredNorm();

@@ -151,6 +151,7 @@ private:
     Scalar hNext_ = 0, lastH_ = 0;
     std::vector<Vec3> directions_;
     std::vector<WallNormals> wallNormals_;
+    std::vector<Mat3> wallP_; // a sub-step's wall projectors (kept: 72 bytes a bubble)
 };
 
 } // namespace froth

@@ -54,6 +54,8 @@ private:
     std::vector<std::int32_t> edgeBlock_; // off-diagonal block of contact e (in the row of its smaller end)
     bool rebuilt_ = false;
     Vector z_; // the constrained part of Δv (empty: none)
+    mutable std::vector<double> minv_; // the block-Jacobi inverse and the PCG vectors, reused
+    mutable PcgWorkspace work_;
     mutable SparseMatrix csr_;  // matrix()'s copy
     mutable bool csrValid_ = false;
 };

@@ -69,10 +69,21 @@ void storeSymmetric(const Mat3& B, double* v);
 /// diagonal (jacobi), 6 values per block row; a singular block falls back to
 /// its diagonal, a zero diagonal entry to 1 (as Eigen's DiagonalPreconditioner).
 std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly);
+/// The same into inv (its memory reused from call to call).
+void blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly, std::vector<double>& inv);
+
+/// The vectors of a PCG solve, kept by a caller that solves every step (at
+/// 1M bubbles each is 24 MB: fresh ones cost page faults every solve).
+struct PcgWorkspace
+{
+    Vector r, z, p, q;
+};
 
 /// PCG on the operator (filters applied) from dv (the guess when warm, else
 /// zero) to |b - A dv| <= tol |b|.
 SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
                               Scalar tolerance, int maxIterations, Vector& dv);
+SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
+                              Scalar tolerance, int maxIterations, Vector& dv, PcgWorkspace& work);
 
 } // namespace froth
