@@ -553,11 +553,12 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     for (std::size_t i = 0; i < n; ++i)
     {
         Scalar gap = inf;
-        for (auto k = adj_.offset[i]; k < adj_.offset[i + 1]; ++k)
+        for (auto k = adj_.offset[i]; k < adj_.offset[i + 1] && gap >= 0; ++k)
         {
             const auto j = adj_.index[k];
             gap = std::min(gap, (b_.x[i] - b_.x[j]).norm() - b_.r[i] - b_.r[j]);
         }
+        // An overlap (gap < 0, every contact) settles it: maxDisplacement radii.
         reach[i] = std::max(p_.maxDisplacement * b_.r[i], 0.5 * gap);
     }
     T.forces += since(t0);
