@@ -447,6 +447,8 @@ struct PowerDiagram::Impl
     std::vector<std::uint8_t> sentBack;
     std::vector<std::int32_t> moved;
     std::vector<Cell_handle> work;
+    std::vector<std::int32_t> insertion; // the last sorted build's insertion order (bubble indices)
+    int reuses = 0;                      // builds in that order since
     std::vector<BubblePair> contacts, weak;
     std::vector<double> volumes, films;
 
@@ -1035,6 +1037,12 @@ void checkBubbles(std::size_t n, const double* x, const double* y, const double*
 
 void PowerDiagram::build(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
+    rebuild(n, x, y, z, r, false);
+}
+
+void PowerDiagram::rebuild(std::size_t n, const double* x, const double* y, const double* z, const double* r,
+                           bool lastOrder)
+{
     checkBubbles(n, x, y, z, r);
     // CGAL's range insert with info sorts indices and then reads the points
     // through them, at random (a cache miss per point at 1M); sorting the
@@ -1046,19 +1054,34 @@ void PowerDiagram::build(std::size_t n, const double* x, const double* y, const 
         double w;
         cgal::VertexInfo info;
     };
+    //
+    // The same bubbles a step later (lastOrder) are inserted in the order of
+    // the last build: they moved by less than a radius, so that order is
+    // still spatially coherent (CGAL's spatial_sort, a biased randomised
+    // order along Hilbert curves), and the sort is not paid again.
+    Impl& m = *impl_;
     std::vector<Item> items;
     items.reserve(n);
-    for (std::size_t i = 0; i < n; ++i)
+    // Sorted again every 32 builds all the same: over many steps a rising
+    // foam moves far.
+    const bool reuse = lastOrder && m.insertion.size() == n && m.reuses < 32;
+    m.reuses = reuse ? m.reuses + 1 : 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        const std::size_t i = reuse ? std::size_t(m.insertion[k]) : k;
         items.push_back({cgal::Point(x[i], y[i], z[i]), r[i] * r[i], cgal::VertexInfo{std::int32_t(i), -1}});
-    Impl& m = *impl_;
+    }
     m.clearResults();
     m.rt.clear();
     m.n = n;
+    if (!reuse)
     {
         auto point = [](const Item& it) -> const cgal::Point& { return it.p; };
         typedef boost::function_property_map<decltype(point), Item, const cgal::Point&> PointMap;
         CGAL::spatial_sort(items.begin(), items.end(),
                            CGAL::Spatial_sort_traits_adapter_3<cgal::K, PointMap>(PointMap(point)));
+        m.insertion.resize(n);
+        for (std::size_t k = 0; k < n; ++k) m.insertion[k] = items[k].info.id;
     }
     Cell_handle hint;
     for (const Item& it : items)
@@ -1214,7 +1237,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     if (!m.built || n != m.n || m.rt.dimension() != 3 || m.wait > 0)
     {
         if (m.wait > 0) --m.wait;
-        build(n, x, y, z, r);
+        rebuild(n, x, y, z, r, m.built && n == m.n);
         return false;
     }
     checkBubbles(n, x, y, z, r);
@@ -1279,7 +1302,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     {
         m.backoff = std::min(std::max(1, 2 * m.backoff), 16);
         m.wait = m.backoff;
-        build(n, x, y, z, r);
+        rebuild(n, x, y, z, r, true);
         return false;
     }
     const bool kept = moved.empty();

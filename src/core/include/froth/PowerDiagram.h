@@ -98,8 +98,9 @@ public:
     /// way (then the next 1, 2, 4 .. 16 updates rebuild straight away), or
     /// for another n or a dimension below 3.  Returns true if the
     /// triangulation was kept (lastRepairs() says how many vertices were
-    /// reinserted), false if it was rebuilt.  The results equal a fresh
-    /// build's (round-off in the volumes aside).
+    /// reinserted), false if it was rebuilt (then in the last build's
+    /// insertion order, still spatially coherent, without sorting again).
+    /// The results equal a fresh build's (round-off in the volumes aside).
     bool update(std::size_t n, const double* x, const double* y, const double* z, const double* r);
     bool update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
 
@@ -144,6 +145,9 @@ public:
     const std::vector<double>& filmAreas() const;
 
 private:
+    // build(); lastOrder: the same bubbles as the last build, moved: insert
+    // them in that build's order instead of sorting them again.
+    void rebuild(std::size_t n, const double* x, const double* y, const double* z, const double* r, bool lastOrder);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
