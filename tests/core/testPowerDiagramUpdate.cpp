@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -106,11 +107,12 @@ TEST(PowerDiagramUpdate, LargeStepsRebuild)
     EXPECT_EQ(kept, 0); // most cells fail each time: rebuilt
 }
 
-TEST(PowerDiagramUpdate, MixedStepsAlwaysMatchAFreshBuild)
+void mixedSteps(bool inputOrder)
 {
     // Steps between the two regimes: some kept, some rebuilt; every one exact.
     Balls b = fromFoam(makeRandomFoam(1500, 9, 12.0));
     PowerDiagram pd;
+    pd.setInputOrder(inputOrder);
     pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
     std::mt19937_64 rng(10);
     std::size_t repairs = 0;
@@ -121,12 +123,22 @@ TEST(PowerDiagramUpdate, MixedStepsAlwaysMatchAFreshBuild)
         kept += pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
         repairs += pd.lastRepairs();
         expectSameAsFreshBuild(pd, b);
+        // In input order the contacts come by their first bubble.
+        if (inputOrder)
+            EXPECT_TRUE(std::is_sorted(pd.contacts().begin(), pd.contacts().end(),
+                                       [](const BubblePair& p, const BubblePair& q) { return p.i < q.i; }));
     }
     // The large steps rebuild, and so does the step after each (back-off);
     // the other small ones are repaired in place.
     EXPECT_EQ(kept, 4);
     EXPECT_GT(repairs, 0u); // and the repairs were exercised
 }
+
+TEST(PowerDiagramUpdate, MixedStepsAlwaysMatchAFreshBuild) { mixedSteps(false); }
+
+// Numbered in the input's order: the same results (the rebuilds also insert
+// in the last sorted build's order).
+TEST(PowerDiagramUpdate, MixedStepsMatchAFreshBuildInInputOrder) { mixedSteps(true); }
 
 TEST(PowerDiagramUpdate, HiddenBubbleThatGrowsOutIsSeen)
 {

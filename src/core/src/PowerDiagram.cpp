@@ -436,6 +436,7 @@ struct PowerDiagram::Impl
     bool haveContacts = false, haveVolumes = false, haveFilms = false;
     std::uint32_t sweeps = 0; // contact sweeps so far (parity marks visited cells)
     int threads = 1;          // threads of a sweep (1 or 2)
+    bool inputOrder = false;  // seq in bubble order, not the vertex container's
     std::vector<Cell_handle> cells; // finite cells in vertex-memory order (dimension 3)
     std::vector<Cell_handle> infiniteCells; // cells on the infinite vertex (dimension 3)
     std::vector<std::int32_t> seqOfBubble;  // bubble -> seq, -1 if hidden
@@ -1201,6 +1202,24 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles, bool fresh)
     radius.resize(nv);
     seqOfBubble.assign(nBubbles, -1);
     std::int32_t s = 0;
+    if (inputOrder)
+    {
+        // In the caller's order (see setInputOrder).
+        std::vector<Vertex_handle> byBubble(nBubbles);
+        for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) byBubble[v->info().id] = v;
+        for (std::size_t i = 0; i < nBubbles; ++i)
+        {
+            const Vertex_handle v = byBubble[i];
+            if (v == Vertex_handle()) continue;
+            v->info().seq = s;
+            vertexOfSeq[s] = v;
+            idOfSeq[s] = v->info().id;
+            radius[s] = std::sqrt(v->point().weight());
+            seqOfBubble[v->info().id] = s;
+            ++s;
+        }
+    }
+    else
     for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v, ++s)
     {
         v->info().seq = s;
@@ -1409,6 +1428,7 @@ void PowerDiagram::computeFilmAreas()
 }
 
 void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::min(threads, 2)); }
+void PowerDiagram::setInputOrder(bool inputOrder) { impl_->inputOrder = inputOrder; }
 
 std::size_t PowerDiagram::lastRepairs() const { return impl_->repairs; }
 std::size_t PowerDiagram::numBubbles() const { return impl_->n; }

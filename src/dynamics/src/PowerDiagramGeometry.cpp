@@ -49,7 +49,9 @@ public:
         addHiddenContacts(b, t);
     }
 
-    explicit PowerDiagramGeometry(bool keep) : keep_(keep) {}
+    // The foam keeps large foams in a spatial order (froth/SpatialOrder.h):
+    // the sweeps and the contact list follow it.
+    explicit PowerDiagramGeometry(bool keep) : keep_(keep) { pd_.setInputOrder(true); }
 
 private:
     PowerDiagram pd_;

@@ -124,6 +124,15 @@ public:
     /// on it beyond round-off in the volume sums.
     void setThreads(int threads);
 
+    /// Number the vertices for the sweeps (their scratch arrays, and the
+    /// order of contacts() and weakNeighbours()) in the order of the input
+    /// bubbles instead of CGAL's insertion order (a randomised one).  From
+    /// the next build or update on.  Faster when the input is in a spatial
+    /// order (the 100K step: forces and assembly 20 % faster), slower when
+    /// it is random (the 100K geometry benchmark: its sweep 12 % slower).
+    /// Default false.
+    void setInputOrder(bool inputOrder);
+
     /// Vertices that the last update() removed and reinserted.
     std::size_t lastRepairs() const;
 
