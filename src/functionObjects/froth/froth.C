@@ -555,7 +555,7 @@ void Foam::functionObjects::froth::syncReplicas()
         const std::uint64_t hi = std::uint64_t(buf[k++]);
         return (hi << 32) | std::uint64_t(buf[k++]);
     };
-    constexpr label header = 2*8 + 2, perBubble = 2 + 3 + 3 + 3 + 3 + 2;
+    constexpr label header = 2*8 + 3, perBubble = 2 + 3 + 3 + 3 + 3 + 2;
     List<scalar> buf;
     if (Pstream::master())
     {
@@ -572,6 +572,7 @@ void Foam::functionObjects::froth::syncReplicas()
         putU(buf, k, s.counters.killed);
         buf[k++] = s.time;
         buf[k++] = s.nextStep;
+        buf[k++] = s.lastStep;
         for (std::size_t i = 0; i < b.size(); ++i)
         {
             putU(buf, k, b.id[i]);
@@ -599,6 +600,7 @@ void Foam::functionObjects::froth::syncReplicas()
         s.counters.killed = getU(buf, k);
         s.time = buf[k++];
         s.nextStep = buf[k++];
+        s.lastStep = buf[k++];
         ::froth::Bubbles& b = s.bubbles;
         b.clear();
         b.reserve(n);
@@ -798,6 +800,7 @@ void Foam::functionObjects::froth::readRestart()
         all.empty() ? 0 : std::get<0>(all.back()) + 1
     );
     s.nextStep = props.getOrDefault<scalar>("nextStep", 0);
+    s.lastStep = props.getOrDefault<scalar>("lastStep", 0);
     injectedTo_ = props.getOrDefault<scalar>("injectedTo", s.time);
     if (props.isDict("injectors"))
     {
@@ -1356,6 +1359,7 @@ bool Foam::functionObjects::froth::write()
     const ::froth::Foam::State state(foam_->state());
     setProperty("nextId", label(state.nextId));
     setProperty("nextStep", state.nextStep);
+    setProperty("lastStep", state.lastStep);
     setProperty("injectedTo", injectedTo_);
     dictionary injState;
     for (const bubbleInjector& inj : injectors_)

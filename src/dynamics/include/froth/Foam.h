@@ -112,7 +112,8 @@ public:
 
     /// Everything a restart needs: bubbles (ids, ages, V0, velocities, radii,
     /// classes, touchedSolid, hints, last Δv), counters, the step counter that
-    /// keys the random numbers, the next id, the time and the step suggestion.
+    /// keys the random numbers, the next id, the time, the step suggestion
+    /// and the last step's length.
     struct State
     {
         Bubbles bubbles;
@@ -121,6 +122,7 @@ public:
         BubbleId nextId = 0;
         Scalar time = 0;
         Scalar nextStep = 0; ///< adaptive step suggestion (0: maxStep)
+        Scalar lastStep = 0; ///< the last sub-step's length, which dv belongs to (0: none)
     };
     State state() const;
     void restore(const State& s);
@@ -149,6 +151,7 @@ private:
     BubbleId nextId_ = 0;
     Scalar time_ = 0;
     Scalar hNext_ = 0, lastH_ = 0;
+    Scalar lastStep_ = 0; // the last accepted sub-step (its dv is the warm start)
     std::vector<Vec3> directions_;
     std::vector<WallNormals> wallNormals_;
     std::vector<Mat3> wallP_; // a sub-step's wall projectors (kept: 72 bytes a bubble)
