@@ -1202,32 +1202,24 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles, bool fresh)
     radius.resize(nv);
     seqOfBubble.assign(nBubbles, -1);
     std::int32_t s = 0;
-    if (inputOrder)
-    {
-        // In the caller's order (see setInputOrder).
-        std::vector<Vertex_handle> byBubble(nBubbles);
-        for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) byBubble[v->info().id] = v;
-        for (std::size_t i = 0; i < nBubbles; ++i)
-        {
-            const Vertex_handle v = byBubble[i];
-            if (v == Vertex_handle()) continue;
-            v->info().seq = s;
-            vertexOfSeq[s] = v;
-            idOfSeq[s] = v->info().id;
-            radius[s] = std::sqrt(v->point().weight());
-            seqOfBubble[v->info().id] = s;
-            ++s;
-        }
-    }
-    else
-    for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v, ++s)
-    {
+    auto number = [&](Vertex_handle v) {
         v->info().seq = s;
         vertexOfSeq[s] = v;
         idOfSeq[s] = v->info().id;
         radius[s] = std::sqrt(v->point().weight());
         seqOfBubble[v->info().id] = s;
+        ++s;
+    };
+    if (inputOrder)
+    {
+        // In the caller's order (see setInputOrder).
+        std::vector<Vertex_handle> byBubble(nBubbles);
+        for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) byBubble[v->info().id] = v;
+        for (const Vertex_handle v : byBubble)
+            if (v != Vertex_handle()) number(v);
     }
+    else
+        for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) number(v);
     // Hull facets, marked once so that sweeps need not look at neighbours.
     sweeps = 0;
     collectCells(!fresh);
