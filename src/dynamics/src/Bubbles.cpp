@@ -1,4 +1,5 @@
 #include "froth/Bubbles.h"
+#include "froth/SpatialOrder.h"
 
 #include <cmath>
 #include <sstream>
@@ -53,22 +54,12 @@ void Bubbles::compact(const std::vector<std::uint8_t>& keep)
     compactOne(touchedSolid, keep); compactOne(hint, keep); compactOne(dv, keep);
 }
 
-namespace {
-template <class T>
-void permuteOne(std::vector<T>& a, const std::vector<std::int32_t>& order)
-{
-    std::vector<T> p(a.size());
-    for (std::size_t k = 0; k < order.size(); ++k) p[k] = a[order[k]];
-    a.swap(p);
-}
-} // namespace
-
 void Bubbles::permute(const std::vector<std::int32_t>& order)
 {
     if (order.size() != size()) throw InvalidInput("Bubbles::permute: the order must hold every bubble once");
-    permuteOne(id, order); permuteOne(x, order); permuteOne(v, order); permuteOne(r, order);
-    permuteOne(V0, order); permuteOne(age, order); permuteOne(cls, order);
-    permuteOne(touchedSolid, order); permuteOne(hint, order); permuteOne(dv, order);
+    applyOrder(id, order); applyOrder(x, order); applyOrder(v, order); applyOrder(r, order);
+    applyOrder(V0, order); applyOrder(age, order); applyOrder(cls, order);
+    applyOrder(touchedSolid, order); applyOrder(hint, order); applyOrder(dv, order);
 }
 
 void Bubbles::check(const char* where) const

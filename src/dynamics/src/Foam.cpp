@@ -757,12 +757,7 @@ void Foam::reorder()
     const std::vector<std::int32_t> order = spatialOrder(b_.x);
     if (isIdentity(order)) return;
     b_.permute(order);
-    if (wallNormals_.size() == order.size())
-    {
-        std::vector<WallNormals> w(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k) w[k] = wallNormals_[order[k]];
-        wallNormals_.swap(w);
-    }
+    if (wallNormals_.size() == order.size()) applyOrder(wallNormals_, order);
     // The geometry of the last sub-step stays valid under new indices.
     if (topoValid_)
     {

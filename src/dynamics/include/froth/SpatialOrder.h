@@ -23,4 +23,13 @@ std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& x);
 /// True if order is 0, 1, .. n-1.
 bool isIdentity(const std::vector<std::int32_t>& order);
 
+/// Stores a[order[k]] at k, for every k (order: a permutation of the indices of a).
+template <class T>
+void applyOrder(std::vector<T>& a, const std::vector<std::int32_t>& order)
+{
+    std::vector<T> p(a.size());
+    for (std::size_t k = 0; k < order.size(); ++k) p[k] = a[std::size_t(order[k])];
+    a.swap(p);
+}
+
 } // namespace froth
