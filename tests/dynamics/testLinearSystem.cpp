@@ -1,5 +1,6 @@
 // The Baraff-Witkin system: assembled in place equals a dense reference,
 // is SPD, and every preconditioner solves it.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -83,7 +84,14 @@ TEST(LinearSystem, MatchesDenseReference)
     }
     rhs += h * h * Kx * v0;
     const Eigen::MatrixXd As = Eigen::MatrixXd(sys.matrix());
-    EXPECT_LT((As - A).norm(), 1e-12 * A.norm());
+    // Diagonal blocks in double; off-diagonal ones in float (half the
+    // solve's memory traffic): each entry to its float rounding, 2^-24.
+    for (int r = 0; r < N; ++r)
+        for (int k = 0; k < N; ++k)
+        {
+            const double tol = r / 3 == k / 3 ? 1e-12 * A.norm() : std::ldexp(std::abs(A(r, k)), -24);
+            EXPECT_LE(std::abs(As(r, k) - A(r, k)), tol) << r << ", " << k;
+        }
     EXPECT_LT((sys.rhs() - rhs).norm(), 1e-12 * rhs.norm());
     EXPECT_LT((A - A.transpose()).norm(), 1e-14 * A.norm());
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
@@ -158,6 +166,11 @@ TEST(LinearSystem, UpperBlockPCGMatchesEigen)
     const Vector ref = A * x;
     EXPECT_LT((y - ref).norm(), 1e-14 * ref.norm());
     EXPECT_NEAR(xy, x.dot(ref), 1e-12 * std::abs(x.dot(ref)));
+    // The portable kernel (the vector one is chosen where the CPU has AVX2).
+    Vector yp(A.rows());
+    const double xyp = U.multiplyPortable(x.data(), yp.data());
+    EXPECT_LT((yp - ref).norm(), 1e-14 * ref.norm());
+    EXPECT_NEAR(xyp, x.dot(ref), 1e-12 * std::abs(x.dot(ref)));
 
     const Scalar tol = 1e-8;
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Scalar>> cg;

@@ -77,7 +77,7 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
     csrValid_ = false;
     rebuilt_ = !(A_.blockRows() == n && patternContacts_ == t.contacts);
     if (rebuilt_) buildPattern(bub, t);
-    std::fill(A_.off.begin(), A_.off.end(), 0.0);
+    std::fill(A_.off.begin(), A_.off.end(), 0.0f);
     b_.resize(3 * Eigen::Index(n));
     const Scalar h2 = h * h;
     for (std::size_t i = 0; i < n; ++i)
@@ -92,13 +92,13 @@ void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAc
         // mean of the two halves keeps it so against round-off).
         const Mat3& K = f.dfdxEdge[e];
         const double c = -h * f.dfdvEdge[e];
-        double* v = A_.off.data() + 6 * std::size_t(edgeBlock_[e]);
-        v[0] += c - h2 * K(0, 0);
-        v[1] -= 0.5 * h2 * (K(0, 1) + K(1, 0));
-        v[2] -= 0.5 * h2 * (K(0, 2) + K(2, 0));
-        v[3] += c - h2 * K(1, 1);
-        v[4] -= 0.5 * h2 * (K(1, 2) + K(2, 1));
-        v[5] += c - h2 * K(2, 2);
+        float* v = A_.off.data() + 6 * std::size_t(edgeBlock_[e]);
+        v[0] += float(c - h2 * K(0, 0));
+        v[1] -= float(0.5 * h2 * (K(0, 1) + K(1, 0)));
+        v[2] -= float(0.5 * h2 * (K(0, 2) + K(2, 0)));
+        v[3] += float(c - h2 * K(1, 1));
+        v[4] -= float(0.5 * h2 * (K(1, 2) + K(2, 1)));
+        v[5] += float(c - h2 * K(2, 2));
         b_.segment<3>(3 * i) += h2 * (K * bub.v[j]);
         b_.segment<3>(3 * j) += h2 * (K.transpose() * bub.v[i]);
     }

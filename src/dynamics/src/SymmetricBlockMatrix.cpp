@@ -6,6 +6,14 @@
 
 #include <Eigen/LU>
 
+// An AVX2 kernel for the product, chosen at run time (GCC and Clang on x86-64).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FROTH_AVX2_KERNEL 1
+#include <immintrin.h>
+#else
+#define FROTH_AVX2_KERNEL 0
+#endif
+
 namespace froth {
 
 namespace {
@@ -14,7 +22,7 @@ typedef Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> ConstBloc
 
 } // namespace
 
-double SymmetricBlockMatrix::multiply(const double* x, double* y) const
+double SymmetricBlockMatrix::multiplyPortable(const double* x, double* y) const
 {
     const std::size_t nb = blockRows();
     for (std::size_t k = 0; k < 3 * nb; ++k) y[k] = 0.0;
@@ -27,7 +35,7 @@ double SymmetricBlockMatrix::multiply(const double* x, double* y) const
         double y0 = y[3 * i] + D[0] * xi[0] + D[1] * xi[1] + D[2] * xi[2];
         double y1 = y[3 * i + 1] + D[1] * xi[0] + D[3] * xi[1] + D[4] * xi[2];
         double y2 = y[3 * i + 2] + D[2] * xi[0] + D[4] * xi[1] + D[5] * xi[2];
-        const double* B = off.data() + 6 * std::size_t(rowStart[i]);
+        const float* B = off.data() + 6 * std::size_t(rowStart[i]);
         for (std::int32_t k = rowStart[i]; k < rowStart[i + 1]; ++k, B += 6)
         {
             const double* xj = x + 3 * std::size_t(col[k]);
@@ -46,6 +54,91 @@ double SymmetricBlockMatrix::multiply(const double* x, double* y) const
         xy += xi[0] * y0 + xi[1] * y1 + xi[2] * y2;
     }
     return xy;
+}
+
+#if FROTH_AVX2_KERNEL
+namespace {
+
+// The product with AVX2 and FMA: a block's three columns as 4-lane vectors
+// (lane 3 unused), six FMAs per block instead of 36 scalar operations.  The
+// scalar kernel was bound by instructions, not by memory (perf: 30 cycles a
+// block); this one is selected at run time where the CPU has both.
+constexpr std::int32_t kAhead = 64;
+
+__attribute__((target("avx2,fma"))) double multiplyAvx2(const SymmetricBlockMatrix& A, const double* x, double* y)
+{
+    const std::size_t nb = A.blockRows();
+    for (std::size_t k = 0; k < 3 * nb; ++k) y[k] = 0.0;
+    double xy = 0.0;
+    const std::int32_t* rowStart = A.rowStart.data();
+    const std::int32_t* col = A.col.data();
+    const std::int32_t m = nb ? rowStart[nb] : 0;
+    for (std::size_t i = 0; i < nb; ++i)
+    {
+        const double* xi = x + 3 * i;
+        const double* D = A.diag.data() + 6 * i;
+        // y_i already holds the transposed blocks of the rows above.
+        const double d0 = y[3 * i] + D[0] * xi[0] + D[1] * xi[1] + D[2] * xi[2];
+        const double d1 = y[3 * i + 1] + D[1] * xi[0] + D[3] * xi[1] + D[4] * xi[2];
+        const double d2 = y[3 * i + 2] + D[2] * xi[0] + D[4] * xi[1] + D[5] * xi[2];
+        __m256d acc = _mm256_set_pd(0.0, d2, d1, d0);
+        const __m256d xi0 = _mm256_set1_pd(xi[0]), xi1 = _mm256_set1_pd(xi[1]), xi2 = _mm256_set1_pd(xi[2]);
+        const float* B = A.off.data() + 6 * std::size_t(rowStart[i]);
+        const std::int32_t end = rowStart[i + 1];
+        for (std::int32_t k = rowStart[i]; k < end; ++k, B += 6)
+        {
+            // (xx, xy, xz, yy) and (yz, zz, 0, 0): exactly the block's 6 floats.
+            const __m128 lo = _mm_loadu_ps(B);
+            const __m128 hi = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(B + 4)));
+            const __m128 mid = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(1, 0, 3, 2)); // (xz, yy, yz, zz)
+            const __m256d c0 = _mm256_cvtps_pd(lo);                                        // (xx, xy, xz, .)
+            const __m256d c1 = _mm256_cvtps_pd(_mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 3, 1))); // (xy, yy, yz, .)
+            const __m256d c2 = _mm256_cvtps_pd(_mm_shuffle_ps(mid, hi, _MM_SHUFFLE(2, 1, 2, 0))); // (xz, yz, zz, .)
+            const double* xj = x + 3 * std::size_t(col[k]);
+            double* yj = y + 3 * std::size_t(col[k]);
+            // The columns' bubbles are scattered over arrays larger than L2:
+            // fetch those of a later block now (64 blocks ahead: 7.9 against
+            // 10.3 ns a block at 100K, the in-cache speed being 7.1).
+            const std::size_t ahead = 3 * std::size_t(col[std::min(k + kAhead, m - 1)]);
+            _mm_prefetch(reinterpret_cast<const char*>(x + ahead), _MM_HINT_T0);
+            _mm_prefetch(reinterpret_cast<const char*>(y + ahead), _MM_HINT_T0);
+            __m256d ti = _mm256_mul_pd(c0, _mm256_broadcast_sd(xj));
+            ti = _mm256_fmadd_pd(c1, _mm256_broadcast_sd(xj + 1), ti);
+            ti = _mm256_fmadd_pd(c2, _mm256_broadcast_sd(xj + 2), ti);
+            acc = _mm256_add_pd(acc, ti);
+            __m256d tj = _mm256_mul_pd(c0, xi0);
+            tj = _mm256_fmadd_pd(c1, xi1, tj);
+            tj = _mm256_fmadd_pd(c2, xi2, tj);
+            // Three lanes back: the fourth is the next bubble's.
+            _mm_storeu_pd(yj, _mm_add_pd(_mm_loadu_pd(yj), _mm256_castpd256_pd128(tj)));
+            _mm_store_sd(yj + 2, _mm_add_sd(_mm_load_sd(yj + 2), _mm256_extractf128_pd(tj, 1)));
+        }
+        alignas(32) double yi[4];
+        _mm256_store_pd(yi, acc);
+        y[3 * i] = yi[0];
+        y[3 * i + 1] = yi[1];
+        y[3 * i + 2] = yi[2];
+        // Rows below add only to later rows: y_i is final here.
+        xy += xi[0] * yi[0] + xi[1] * yi[1] + xi[2] * yi[2];
+    }
+    return xy;
+}
+
+bool cpuHasAvx2Fma()
+{
+    static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return has;
+}
+
+} // namespace
+#endif
+
+double SymmetricBlockMatrix::multiply(const double* x, double* y) const
+{
+#if FROTH_AVX2_KERNEL
+    if (cpuHasAvx2Fma()) return multiplyAvx2(*this, x, y);
+#endif
+    return multiplyPortable(x, y);
 }
 
 double SymmetricBlockMatrix::multiplyFiltered(double* x, double* y) const
@@ -75,6 +168,13 @@ double SymmetricBlockMatrix::multiplyFiltered(double* x, double* y) const
 }
 
 Mat3 symmetricBlock(const double* v)
+{
+    Mat3 B;
+    B << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+    return B;
+}
+
+Mat3 symmetricBlock(const float* v)
 {
     Mat3 B;
     B << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];

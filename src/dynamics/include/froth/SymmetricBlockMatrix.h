@@ -6,8 +6,11 @@
 // per iteration.  Here every block is symmetric (the pair forces are
 // central: their Jacobians are a I + b n n^T; the per-bubble ones are
 // Hessians and multiples of I) and stored as its 6 distinct values, an
-// off-diagonal one with its column: 52 bytes per contact, 4 times less than
-// the scalar CSR.  Same algorithm as Eigen's ConjugateGradient (same
+// off-diagonal one in float with its column: 28 bytes per contact, 7 times
+// less than the scalar CSR.  Float is enough for the matrix (not for the
+// vectors, which stay double): it only steers the linearised step, the
+// forces are in the right-hand side, and its rounding (2^-24 relative) is
+// far below the PCG tolerance (doc/method.md §5).  Same algorithm as Eigen's ConjugateGradient (same
 // stopping rule: |r| <= tol |b|, same iteration count up to round-off), with
 // the block-Jacobi or Jacobi preconditioner.
 //
@@ -43,7 +46,7 @@ struct SymmetricBlockMatrix
     std::vector<std::int32_t> rowStart;
     std::vector<std::int32_t> col;
     std::vector<double> diag;
-    std::vector<double> off;
+    std::vector<float> off; // single precision: see below
     /// A constrained row: S = I - P (symmetric, row-major) and the mass m.
     struct Filter
     {
@@ -54,8 +57,11 @@ struct SymmetricBlockMatrix
     std::vector<Filter> filters;
 
     std::size_t blockRows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
-    /// y = A x with the stored blocks (no filter); returns x . y.
+    /// y = A x with the stored blocks (no filter); returns x . y.  An AVX2
+    /// kernel where the CPU has it, else multiplyPortable.
     double multiply(const double* x, double* y) const;
+    /// The same in plain C++ (the reference for the vector kernel).
+    double multiplyPortable(const double* x, double* y) const;
     /// y = (S A S + m (I - S)) x on the filtered rows, A x elsewhere; returns
     /// x . y.  x is changed during the call and restored.
     double multiplyFiltered(double* x, double* y) const;
@@ -63,6 +69,7 @@ struct SymmetricBlockMatrix
 
 /// A block stored as 6 values, and back (store: the mean of the two halves).
 Mat3 symmetricBlock(const double* v);
+Mat3 symmetricBlock(const float* v);
 void storeSymmetric(const Mat3& B, double* v);
 
 /// Inverse of each diagonal block of the operator (blockJacobi) or of its
