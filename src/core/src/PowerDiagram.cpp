@@ -27,6 +27,7 @@
 #include <froth/PowerDiagram.h>
 
 #include <froth/BallGeometry.h>
+#include <froth/CpuClones.h>
 
 #include "Atan2.h"
 #include "DiskClip.h"
@@ -97,7 +98,7 @@ struct CellGeometry
 // exact kernel only when the tetrahedron is nearly flat.
 // Returns false when the tetrahedron is nearly flat: then y comes from the
 // exact kernel and the caller must also derive the frames exactly.
-bool orthocentre(const CellGeometry& g, double* y, double (&cr)[3][3], double& det)
+FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, double (&cr)[3][3], double& det)
 {
     double d[3][3], q[3];
     for (int k = 0; k < 3; ++k)
@@ -188,7 +189,7 @@ void exactFrames(CellGeometry& g)
     }
 }
 
-void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
+FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
 {
     for (int v = 0; v < 4; ++v)
     {
@@ -335,7 +336,7 @@ struct AngleProduct
 // the edge (same disk for both end points); solid angles go into each
 // bubble's running complex product (AngleProduct: one atan2 per bubble and
 // sweep), their r^3/3 factor applied once at the end of the sweep.
-void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc, std::vector<AngleProduct>& halfOmega)
+FROTH_CPU_CLONES void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc, std::vector<AngleProduct>& halfOmega)
 {
     double R3[4];
     for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
@@ -494,7 +495,7 @@ struct PowerDiagram::Impl
 
 // One pass over the finite cells (dimension 3).
 template <bool Contacts, bool Volumes, bool Films>
-void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, const Cell_handle* end, std::uint32_t parity,
+FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, const Cell_handle* end, std::uint32_t parity,
                                     bool threaded, SweepOut& out)
 {
     CellGeometry g;
