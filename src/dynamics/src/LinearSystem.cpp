@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include <Eigen/IterativeLinearSolvers>
+#include <froth/CpuClones.h>
 
 namespace froth {
 
@@ -68,7 +69,7 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
     patternContacts_ = t.contacts;
 }
 
-void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAccumulator& f,
+FROTH_CPU_CLONES void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAccumulator& f,
                             const std::vector<Scalar>& mass, Scalar h)
 {
     const std::size_t n = bub.size();

@@ -10,6 +10,7 @@
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FROTH_AVX2_KERNEL 1
 #include <immintrin.h>
+#include <froth/CpuClones.h>
 #else
 #define FROTH_AVX2_KERNEL 0
 #endif
@@ -199,7 +200,7 @@ std::vector<double> blockJacobiInverse(const SymmetricBlockMatrix& A, bool diago
     return inv;
 }
 
-void blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly, std::vector<double>& inv)
+FROTH_CPU_CLONES void blockJacobiInverse(const SymmetricBlockMatrix& A, bool diagonalOnly, std::vector<double>& inv)
 {
     const std::size_t nb = A.blockRows();
     inv.resize(6 * nb); // every value is written below
@@ -237,7 +238,7 @@ SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<d
     return conjugateGradient(A, Minv, b, tolerance, maxIterations, dv, work);
 }
 
-SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
+FROTH_CPU_CLONES SolveReport conjugateGradient(const SymmetricBlockMatrix& A, const std::vector<double>& Minv, const Vector& b,
                               Scalar tolerance, int maxIterations, Vector& dv, PcgWorkspace& work)
 {
     SolveReport rep;

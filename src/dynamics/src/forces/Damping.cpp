@@ -2,10 +2,11 @@
 // Laplacian of the contact graph, (L v)_i = v_i - sum_j v_j / sqrt(|N_i||N_j|).
 // Implicit in v (L is symmetric positive semi-definite).
 #include "froth/Forces.h"
+#include <froth/CpuClones.h>
 
 namespace froth {
 
-void addDamping(const ForceInput& in, ForceAccumulator& out)
+FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
 {
     const Bubbles& b = in.b;
     const Scalar cv = in.p.viscousDamping, cl = in.p.laplacianDamping;

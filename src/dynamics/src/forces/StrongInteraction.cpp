@@ -9,6 +9,7 @@
 // is O(r / drainageHeight) of the spring term and would make the matrix
 // unsymmetric (n grad(phi)^T).
 #include "froth/Forces.h"
+#include <froth/CpuClones.h>
 
 namespace froth {
 
@@ -25,7 +26,7 @@ Vec3 fallbackDirection(BubbleId a, BubbleId b)
 }
 } // namespace
 
-void addStrongInteraction(const ForceInput& in, ForceAccumulator& out)
+FROTH_CPU_CLONES void addStrongInteraction(const ForceInput& in, ForceAccumulator& out)
 {
     const Bubbles& b = in.b;
     const Scalar k = in.p.stiffness;

@@ -3,10 +3,11 @@
 // sin(theta_ij) = r_j / |x_i - x_j| (capped at 1).  Explicit.  Scaled by both
 // surface weights so that it fades as a bubble leaves the surface class.
 #include "froth/Forces.h"
+#include <froth/CpuClones.h>
 
 namespace froth {
 
-void addWeakInteraction(const ForceInput& in, ForceAccumulator& out)
+FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator& out)
 {
     const Bubbles& b = in.b;
     const auto& w = in.s.surfaceWeight;
