@@ -255,3 +255,40 @@ TEST(LinearSystem, WallFilterMatchesDenseReference)
             EXPECT_NEAR(a.dot(c.b.v[i] + dv.segment<3>(3 * i)), 0.0, 1e-9) << int(pc) << " bubble " << i;
     }
 }
+
+// The off-diagonal blocks are stored in float: what that does to the step,
+// on the hardest stiffness (k = 8 N/m on 0.15 mm bubbles, whose mass
+// with added mass is 7e-9 kg) at h = 0.02 s and 1 ms.  The step from the
+// stored matrix against a double dense solve of the exact one: measured
+// 1.5e-5 relative at most, and a residual in the exact matrix of 6e-7 at
+// most, both below the default PCG tolerance (1e-4) that bounds the solve's
+// own error.
+TEST(LinearSystem, FloatBlocksMoveTheStepLessThanTheTolerance)
+{
+    for (double h : {0.001, 0.02})
+        for (int n : {30, 300})
+        {
+            Chain c(n);
+            for (auto& K : c.f.dfdxEdge) K *= 2; // Chain's 4 N/m -> 8 N/m
+            for (auto& K : c.f.dfdx) K *= 2;
+            c.mass.assign(std::size_t(n), 1000 * 4.0 / 3.0 * 3.141592653589793 * std::pow(1.5e-4, 3) * 0.5);
+            LinearSystem sys;
+            sys.assemble(c.b, c.t, c.f, c.mass, h);
+            const int N = 3 * n;
+            Eigen::MatrixXd A = Eigen::MatrixXd::Zero(N, N);
+            for (int i = 0; i < n; ++i)
+                A.block<3, 3>(3 * i, 3 * i) = c.mass[std::size_t(i)] * Mat3::Identity() - h * c.f.dfdv[std::size_t(i)] -
+                                              h * h * c.f.dfdx[std::size_t(i)];
+            for (std::size_t e = 0; e < c.t.contacts.size(); ++e)
+            {
+                const auto [i, j] = c.t.contacts[e];
+                const Mat3 O = -h * c.f.dfdvEdge[e] * Mat3::Identity() - h * h * c.f.dfdxEdge[e];
+                A.block<3, 3>(3 * i, 3 * j) = O;
+                A.block<3, 3>(3 * j, 3 * i) = O.transpose();
+            }
+            const Vector exact = A.ldlt().solve(sys.rhs());
+            const Vector stored = Eigen::MatrixXd(sys.matrix()).ldlt().solve(sys.rhs());
+            EXPECT_LT((stored - exact).norm(), 0.25e-4 * exact.norm()) << "h " << h << " n " << n;
+            EXPECT_LT((sys.rhs() - A * stored).norm(), 1e-5 * sys.rhs().norm()) << "h " << h << " n " << n;
+        }
+}
