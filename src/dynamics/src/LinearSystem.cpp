@@ -4,7 +4,8 @@
 #include <cstdint>
 
 #include <Eigen/IterativeLinearSolvers>
-#include <froth/CpuClones.h>
+
+#include "froth/CpuClones.h"
 
 namespace froth {
 

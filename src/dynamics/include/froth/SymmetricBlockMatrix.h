@@ -68,8 +68,14 @@ struct SymmetricBlockMatrix
 };
 
 /// A block stored as 6 values, and back (store: the mean of the two halves).
-Mat3 symmetricBlock(const double* v);
-Mat3 symmetricBlock(const float* v);
+template <class T>
+Mat3 symmetricBlock(const T* v)
+{
+    Mat3 B;
+    B << Scalar(v[0]), Scalar(v[1]), Scalar(v[2]), Scalar(v[1]), Scalar(v[3]), Scalar(v[4]), Scalar(v[2]),
+        Scalar(v[4]), Scalar(v[5]);
+    return B;
+}
 void storeSymmetric(const Mat3& B, double* v);
 
 /// Inverse of each diagonal block of the operator (blockJacobi) or of its

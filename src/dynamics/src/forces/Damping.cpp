@@ -1,8 +1,8 @@
 // Damping (method.md §4.8): f = -c_vis v - c_lap L v, L the normalised graph
 // Laplacian of the contact graph, (L v)_i = v_i - sum_j v_j / sqrt(|N_i||N_j|).
 // Implicit in v (L is symmetric positive semi-definite).
+#include "froth/CpuClones.h"
 #include "froth/Forces.h"
-#include <froth/CpuClones.h>
 
 namespace froth {
 

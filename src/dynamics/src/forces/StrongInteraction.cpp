@@ -8,8 +8,8 @@
 // integrated.  The neglected coupling dl/dx = dl/dlambda dlambda/dphi grad(phi)
 // is O(r / drainageHeight) of the spring term and would make the matrix
 // unsymmetric (n grad(phi)^T).
+#include "froth/CpuClones.h"
 #include "froth/Forces.h"
-#include <froth/CpuClones.h>
 
 namespace froth {
 

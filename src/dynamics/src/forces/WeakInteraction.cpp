@@ -2,8 +2,8 @@
 // neighbours without a film attract, f_i = alpha sin(theta_ij) (x_j - x_i)/|x_j - x_i|,
 // sin(theta_ij) = r_j / |x_i - x_j| (capped at 1).  Explicit.  Scaled by both
 // surface weights so that it fades as a bubble leaves the surface class.
+#include "froth/CpuClones.h"
 #include "froth/Forces.h"
-#include <froth/CpuClones.h>
 
 namespace froth {
 
