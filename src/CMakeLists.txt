@@ -11,6 +11,12 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Off: the hot loops also get an x86-64-v3 (AVX2, FMA) copy, chosen at load
+# time (froth/CpuClones.h).  On: baseline code only.
+option(FROTH_PORTABLE "baseline x86-64 code only (no AVX2 copies chosen at run time)" OFF)
+if(FROTH_PORTABLE)
+  add_compile_definitions(FROTH_PORTABLE)
+endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

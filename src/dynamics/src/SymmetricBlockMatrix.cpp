@@ -8,8 +8,9 @@
 
 #include "froth/CpuClones.h"
 
-// An AVX2 kernel for the product, chosen at run time (GCC and Clang on x86-64).
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// An AVX2 kernel for the product, chosen at run time (GCC and Clang on x86-64;
+// not in a FROTH_PORTABLE build).
+#if !defined(FROTH_PORTABLE) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FROTH_AVX2_KERNEL 1
 #include <immintrin.h>
 #else

@@ -7,10 +7,11 @@
 // (a cluster's login node is not always its compute nodes) and mixes Eigen
 // ABIs with the function object, which OpenFOAM compiles for the baseline.
 // GCC's target_clones compiles the marked function for both and picks one
-// through an ifunc when the library loads; elsewhere the macro is empty.
+// through an ifunc when the library loads; elsewhere, and in a build with
+// FROTH_PORTABLE (./Allwmake --portable), the macro is empty.
 #pragma once
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12 && defined(__ELF__)
+#if !defined(FROTH_PORTABLE) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12 && defined(__ELF__)
 #define FROTH_CPU_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define FROTH_CPU_CLONES
