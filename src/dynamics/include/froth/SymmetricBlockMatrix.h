@@ -10,9 +10,10 @@
 // less than the scalar CSR.  Float is enough for the matrix (not for the
 // vectors, which stay double): it only steers the linearised step, the
 // forces are in the right-hand side, and its rounding (2^-24 relative) is
-// far below the PCG tolerance (doc/method.md §5).  Same algorithm as Eigen's ConjugateGradient (same
-// stopping rule: |r| <= tol |b|, same iteration count up to round-off), with
-// the block-Jacobi or Jacobi preconditioner.
+// far below the PCG tolerance (doc/method.md §5).  Same algorithm as
+// Eigen's ConjugateGradient (same stopping rule: |r| <= tol |b|, same
+// iteration count up to round-off), with the block-Jacobi or Jacobi
+// preconditioner.
 //
 // Walls enter as Baraff and Witkin's filter: for the rows in `filters`, the
 // operator is S A S + m (I - S) (S = I - P, P the projector on the blocked
@@ -46,7 +47,7 @@ struct SymmetricBlockMatrix
     std::vector<std::int32_t> rowStart;
     std::vector<std::int32_t> col;
     std::vector<double> diag;
-    std::vector<float> off; // single precision: see below
+    std::vector<float> off; // single precision: see the top of this file
     /// A constrained row: S = I - P (symmetric, row-major) and the mass m.
     struct Filter
     {
