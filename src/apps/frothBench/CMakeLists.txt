@@ -1,4 +1,4 @@
-add_executable(frothBench frothBench.cpp)
+add_executable(frothBench frothBench.cpp SceneBenchmark.cpp)
 target_link_libraries(frothBench PRIVATE frothCore CGAL::CGAL)
 # --phase step lives in the dynamics library (froth::runStepBenchmark).
 if(TARGET frothDynamics)

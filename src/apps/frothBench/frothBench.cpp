@@ -2,6 +2,7 @@
 //
 //   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T] [--jitter J]
 //   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
+//   frothBench --scene soap4k|coke16k|coke100k ...   (the paper's scenes, SceneBenchmark.h)
 //
 // Foam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
 // over a 12x range, random sequential addition with overlapping hard cores:
@@ -30,6 +31,7 @@
 #include <froth/RandomFoam.h>
 #ifdef FROTH_HAVE_DYNAMICS
 #include <froth/StepBenchmark.h>
+#include "SceneBenchmark.h"
 #endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -75,7 +77,8 @@ double median(std::vector<double> v)
     std::fprintf(stderr,
                  "frothBench: %s\n"
                  "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2] [--jitter RADII]\n"
-                 "       frothBench --phase step --bubbles N [options of the step benchmark]\n",
+                 "       frothBench --phase step --bubbles N [options of the step benchmark]\n"
+                 "       frothBench --scene soap4k|coke16k|coke100k [options of the scene benchmark]\n",
                  error.c_str());
     std::exit(2);
 }
@@ -102,6 +105,16 @@ int main(int argc, char** argv)
             return froth::runStepBenchmark(argc, argv);
 #else
             usage("phase 'step' is not built (no frothDynamics)");
+#endif
+        }
+    // --scene: the paper's timing scenes (SceneBenchmark.h).
+    for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]) == "--scene")
+        {
+#ifdef FROTH_HAVE_DYNAMICS
+            return froth::runSceneBenchmark(argc, argv);
+#else
+            usage("--scene is not built (no frothDynamics)");
 #endif
         }
     std::string phase;

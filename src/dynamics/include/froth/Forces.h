@@ -91,6 +91,12 @@ void addDamping(const ForceInput& in, ForceAccumulator& out);
 Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar submerged);
 Scalar inertialMass(const Parameters& p, Scalar V, Scalar submerged);
 
+/// Terminal rise velocity [m/s] of a submerged bubble of radius r in a still
+/// liquid: the speed at which drag and viscous damping balance buoyancy
+/// minus the gas weight under the configured laws (inf if nothing resists;
+/// 0 if nothing lifts).
+Scalar terminalVelocity(const Parameters& p, Scalar r);
+
 /// Calls every configured force.
 void computeForces(const ForceInput& in, ForceAccumulator& out);
 

@@ -2,6 +2,8 @@
 #include "froth/Forces.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace froth {
 
@@ -38,6 +40,17 @@ Scalar inertialMass(const Parameters& p, Scalar V, Scalar s)
 {
     if (!(V > 0)) V = 0;
     return V * (p.rhoGas + p.rhoLiquid * (p.addedMass * s + p.filmMassFraction * (1 - s)));
+}
+
+Scalar terminalVelocity(const Parameters& p, Scalar r)
+{
+    const Scalar V = 4.0 / 3.0 * 3.14159265358979323846 * r * r * r, g = p.g.norm();
+    const Scalar lift = ((p.buoyancy ? p.rhoLiquid * V : 0) - (p.gravity ? gravitationalMass(p, V, 1) : 0)) * g;
+    if (!(lift > 0)) return 0;
+    // c_drag r^2 v^2 + c_vis v = lift.
+    const Scalar a = p.dragFactor() * r * r, b = p.viscousDamping;
+    if (a > 0) return (-b + std::sqrt(b * b + 4 * a * lift)) / (2 * a);
+    return b > 0 ? lift / b : std::numeric_limits<Scalar>::infinity();
 }
 
 void computeForces(const ForceInput& in, ForceAccumulator& out)
