@@ -41,7 +41,7 @@ TEST(Topology, HiddenBubblesTouchEveryBallTheyOverlap)
         const bool outlier = set > 0, flat = set == 2;
         const Bubbles b = randomBubbles(flat ? 1500 : 3000, 7, outlier, flat);
         Topology t;
-        makePowerDiagramGeometry(false)->compute(b, false, t);
+        makePowerDiagramGeometry(false)->compute(b, false, false, t);
         ASSERT_GT(t.hidden.size(), flat ? 5u : 20u) << "the test set must have hidden bubbles";
         std::vector<std::uint8_t> isHidden(b.size(), 0);
         for (auto h : t.hidden) isHidden[h] = 1;

@@ -37,6 +37,7 @@
 
 #include "froth/AnalyticFields.h"
 #include "froth/Foam.h"
+#include "froth/PowerDiagram.h"
 
 namespace froth {
 
@@ -135,6 +136,8 @@ double median(std::vector<double> v)
 
 struct FrameCheck
 {
+    Scalar fastestHeight = 0, fastestRadius = 0; ///< of the bubble with the largest speed_ratio: centre above the surface
+    int fastestClass = 0;
     Scalar speedRatio = 0, restless = 0, volP50 = 0, volP99 = 0, volMax = 0, layers = 0;
     std::size_t belowHalf = 0, hidden = 0;
 };
@@ -150,9 +153,16 @@ FrameCheck check(const Foam& foam, const Scene& sc, bool volumes)
     std::vector<Scalar> tops, diam;
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Scalar s = b.v[i].norm();
-        c.speedRatio = std::max(c.speedRatio, s / terminalVelocity(p, b.r[i]));
-        restless += s > b.r[i]; // 1 radius per second
+        const Scalar s = b.v[i].norm(), req = std::cbrt(3 * b.V0[i] / (4 * pi));
+        const Scalar q = s / terminalVelocity(p, req);
+        if (q > c.speedRatio)
+        {
+            c.speedRatio = q;
+            c.fastestHeight = b.x[i].z() - sc.level;
+            c.fastestRadius = b.r[i];
+            c.fastestClass = int(b.cls[i]);
+        }
+        restless += s > req; // 1 radius per second
         if (b.x[i].z() > sc.level - b.r[i])
         {
             tops.push_back(b.x[i].z() + b.r[i] - sc.level);
@@ -164,7 +174,7 @@ FrameCheck check(const Foam& foam, const Scene& sc, bool volumes)
     if (volumes)
     {
         Topology t;
-        makePowerDiagramGeometry(false)->compute(b, true, t);
+        makePowerDiagramGeometry(false)->compute(b, true, false, t);
         std::vector<Scalar> err(n);
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -172,6 +182,22 @@ FrameCheck check(const Foam& foam, const Scene& sc, bool volumes)
             c.belowHalf += t.volumes[i] < 0.5 * b.V0[i];
         }
         c.hidden = t.hidden.size();
+        PowerDiagram pd;
+        if (std::getenv("FROTH_DEBUG_FAST")) { pd.build(b.x, b.r); pd.computeVolumes(); }
+        if (std::getenv("FROTH_DEBUG_FAST"))
+            for (std::size_t i = 0; i < n; ++i)
+                if (err[i] > 0.2)
+                {
+                    int nc = 0;
+                    for (auto [a, d] : t.contacts) nc += a == std::int32_t(i) || d == std::int32_t(i);
+                    const Topology& ft = foam.topology();
+                    std::fprintf(stderr, "pdV/V0 %.3f ", pd.volumes()[i] / b.V0[i]);
+                    std::fprintf(stderr, "foamV/V0 %.3f hasV %d ", ft.hasVolumes && ft.volumes.size() == n ? ft.volumes[i] / b.V0[i] : -1.0, int(ft.hasVolumes));
+                    std::fprintf(stderr, "vol id %llu cls %s phi %.3g r/req %.3f V/V0 %.3f contacts %d touched %d psi? z %.4g x %.4g y %.4g\n",
+                                 (unsigned long long)b.id[i], toString(b.cls[i]), b.x[i].z() - sc.level,
+                                 b.r[i] / std::cbrt(3 * b.V0[i] / (4 * pi)), t.volumes[i] / b.V0[i], nc, int(b.touchedSolid[i]),
+                                 b.x[i].z(), b.x[i].x(), b.x[i].y());
+                }
         c.volP50 = percentile(err, 0.5);
         c.volP99 = percentile(err, 0.99);
         c.volMax = *std::max_element(err.begin(), err.end());
@@ -293,6 +319,21 @@ int runSceneBenchmark(int argc, char** argv)
         }
         const StepStats st = foam.advance(&liquid, &box, frame);
         const bool lastFrame = f + 1 == frames;
+        if (std::getenv("FROTH_DEBUG_FAST"))
+        {
+            const Bubbles& b = foam.bubbles();
+            const Parameters& pp = foam.parameters();
+            for (std::size_t i = 0; i < b.size(); ++i)
+            {
+                const Scalar q = b.v[i].norm() / terminalVelocity(pp, b.r[i]);
+                if (q < 1.5) continue;
+                int nc = 0; Scalar vmaxN = 0, rmaxN = 0;
+                for (auto [a, c] : foam.topology().contacts)
+                    if (a == std::int32_t(i) || c == std::int32_t(i)) { ++nc; vmaxN = std::max(vmaxN, b.v[a == std::int32_t(i) ? c : a].norm()); rmaxN = std::max(rmaxN, b.r[a == std::int32_t(i) ? c : a]); }
+                std::fprintf(stderr, "f%ld id %llu cls %s phi %.3g r %.3g v (%.3g %.3g %.3g) q %.2f contacts %d vmaxN %.3g rmaxN %.3g\n", f,
+                             (unsigned long long)b.id[i], toString(b.cls[i]), b.x[i].z() - sc.level, b.r[i], b.v[i].x(), b.v[i].y(), b.v[i].z(), q, nc, vmaxN, rmaxN);
+            }
+        }
         const FrameCheck c = check(foam, sc, volumes == "every" || lastFrame);
         last = c;
         worstSpeed = std::max(worstSpeed, c.speedRatio);
@@ -306,11 +347,11 @@ int runSceneBenchmark(int argc, char** argv)
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
                     "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
                     "\"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, \"contacts\": %zu, "
-                    "\"speed_ratio\": %.3f, \"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, "
+                    "\"speed_ratio\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], \"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, "
                     "\"below_half\": %zu, \"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, foam.time(), resting ? "rest" : "entry", st.seconds.total, st.seconds.geometry,
                     st.seconds.solve, st.substeps, st.retries, st.pcgIterations, st.alive, st.liquid, st.surface, st.air,
-                    st.contacts, c.speedRatio, c.restless, c.volP50, c.volP99, c.volMax, c.belowHalf, c.hidden, c.layers,
+                    st.contacts, c.speedRatio, toString(BubbleClass(c.fastestClass)), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax, c.belowHalf, c.hidden, c.layers,
                     st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
                     (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);
         std::fflush(stdout);

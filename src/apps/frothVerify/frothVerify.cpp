@@ -71,7 +71,7 @@ Parameters bare()
 // viscous damping: steady state c r^2 v^2 + c_vis v = (rho_l - rho_g) V g.
 // With quadratic drag alone v(t) = v_t tanh(t / tau), tau = m / (c r^2 v_t);
 // backward Euler's error at a fixed time is O(h).
-void terminalVelocity()
+void terminalRise()
 {
     const Scalar r = 1e-3, V = 4.0 / 3.0 * pi * r * r * r;
     Parameters p = bare();
@@ -779,7 +779,7 @@ int main(int argc, char** argv)
         return 2;
     }
     const std::vector<std::pair<std::string, std::function<void()>>> cases = {
-        {"terminal_velocity", terminalVelocity},
+        {"terminal_velocity", terminalRise},
         {"two_bubble_plateau", twoBubblePlateau},
         {"surface_equilibrium", surfaceEquilibrium},
         {"volume_squeezed_cluster", volumeSqueezedCluster},

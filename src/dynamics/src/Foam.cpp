@@ -212,13 +212,12 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
         };
         remap(topo_.contacts);
         remap(topo_.weakNeighbours);
-        if (topo_.hasVolumes)
-        {
-            std::size_t m = 0;
-            for (std::size_t i = 0; i < b_.size(); ++i)
-                if (keep[i]) topo_.volumes[m++] = topo_.volumes[i];
-            topo_.volumes.resize(m);
-        }
+        // The cells of a removed bubble's neighbours grow: their volumes
+        // and films are measured again.
+        topo_.volumes.clear();
+        topo_.hasVolumes = false;
+        topo_.filmAreas.clear();
+        topo_.hasFilms = false;
         std::size_t m = 0;
         for (auto h : topo_.hidden)
             if (to[h] >= 0) topo_.hidden[m++] = to[h];
@@ -517,10 +516,23 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     sampleCentres(liquid, solid, st);
     T.sampling += since(t0);
 
+    // One geometry per step, of the state the last step handed out (so that
+    // a restart or a replica repeats the step): contacts for the forces, and
+    // volumes and films for the volume correction after the move.
     t0 = Clock::now();
-    if (!topoValid_) computeGeometry(false, st);
+    const int passes = p_.volumeCorrection > 0 ? p_.volumePasses : 0;
+    const bool withVolumes = passes > 0 || p_.measureVolumes;
+    if (!topoValid_ || (withVolumes && !topo_.hasVolumes)) computeGeometry(withVolumes, st);
     topoValid_ = true;
     T.geometry += since(t0);
+    if (withVolumes && !p_.measureVolumes)
+    {
+        const VolumeError e = volumeError(b_, topo_, solidFactors());
+        st.maxVolumeError = std::max(st.maxVolumeError, e.max);
+        st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
+    }
+    std::vector<Vec3> xMeasured;
+    if (passes > 0) xMeasured = b_.x;
 
     t0 = Clock::now();
     const FieldNeeds need = needs();
@@ -698,47 +710,19 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     for (std::size_t i = 0; i < n; ++i)
         if (b_.cls[i] != BubbleClass::liquid) b_.age[i] += h;
     topoValid_ = false;
+    if (passes > 0) correctVolumePasses(xMeasured, h, passes, st);
 
-    // Volume correction: passes on the moved foam.  The error reported is
-    // that of the state the step hands out (measured after the passes, one
-    // more geometry that the next step reuses exactly); without
-    // measureVolumes it is the error before the last pass.
-    t0 = Clock::now();
-    double geometryInVolume = 0; // counted under geometry
-    const int passes = p_.volumeCorrection > 0 ? p_.volumePasses : 0;
-    std::vector<Scalar> factor(n, 1.0);
-    if (p_.solidVolumeFactor != 1 && s_.hasSolid)
-        for (std::size_t i = 0; i < n; ++i)
-            if (s_.psi[i] < b_.r[i]) factor[i] = p_.solidVolumeFactor;
-    for (int k = 0; k < passes; ++k)
-    {
-        auto tg = Clock::now();
-        computeGeometry(true, st);
-        T.geometry += since(tg);
-        geometryInVolume += since(tg);
-        const VolumeError e = volumeError(b_, topo_, factor);
-        if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, e.max);
-        if (!p_.measureVolumes && k == passes - 1)
-        {
-            st.maxVolumeError = std::max(st.maxVolumeError, e.max);
-            st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
-        }
-        correctVolumes(b_, topo_, factor, p_.volumeCorrection * h);
-        topoValid_ = p_.reuseTopology; // contacts of radii one small pass ago
-    }
     if (p_.measureVolumes)
     {
-        auto tg = Clock::now();
+        // The state handed out, measured; the next step reuses this geometry.
+        t0 = Clock::now();
         computeGeometry(true, st);
-        T.geometry += since(tg);
-        geometryInVolume += since(tg);
-        topoValid_ = true; // exactly the current state
-        const VolumeError e = volumeError(b_, topo_, factor);
+        topoValid_ = true;
+        T.geometry += since(t0);
+        const VolumeError e = volumeError(b_, topo_, solidFactors());
         st.maxVolumeError = std::max(st.maxVolumeError, e.max);
         st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
-        if (passes == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, e.max);
     }
-    T.volume += since(t0) - geometryInVolume;
 
     t0 = Clock::now();
     topologyChanges(h, st);
@@ -750,6 +734,41 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     st.minSubstep = std::min(st.minSubstep, h);
     st.maxSubstep = std::max(st.maxSubstep, h);
     hNext_ = std::max(p_.minStep, std::min(p_.maxStep, grow * h));
+}
+
+std::vector<Scalar> Foam::solidFactors() const
+{
+    std::vector<Scalar> factor(b_.size(), 1.0);
+    if (p_.solidVolumeFactor != 1 && s_.hasSolid)
+        for (std::size_t i = 0; i < b_.size(); ++i)
+            if (s_.psi[i] < b_.r[i]) factor[i] = p_.solidVolumeFactor;
+    return factor;
+}
+
+void Foam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int passes, StepStats& st)
+{
+    PhaseTimes& T = st.seconds;
+    const std::vector<Scalar> factor = solidFactors();
+    for (int k = 0; k < passes; ++k)
+    {
+        // The first pass corrects the moved foam with the geometry measured
+        // before the move, its volumes carried along the move to first order;
+        // a further pass measures the moved foam.
+        if (k > 0)
+        {
+            const auto tg = Clock::now();
+            computeGeometry(true, st);
+            T.geometry += since(tg);
+        }
+        const auto t0 = Clock::now();
+        const std::vector<Vec3>& at = k == 0 ? xMeasured : b_.x;
+        const std::vector<Scalar> V = k == 0 ? movedVolumes(b_, topo_, at) : topo_.volumes;
+        if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, volumeError(b_, V, factor).max);
+        if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, at, V, factor, p_.volumeCorrection * h);
+        else correctVolumes(b_, V, factor, p_.volumeCorrection * h);
+        T.volume += since(t0);
+    }
+    topoValid_ = false; // radii changed
 }
 
 void Foam::reorder()
@@ -769,7 +788,8 @@ void Foam::reorder()
 
 void Foam::computeGeometry(bool withVolumes, StepStats& st)
 {
-    geometry_->compute(b_, withVolumes, topo_);
+    const bool films = withVolumes && p_.volumeCorrection > 0; // the Jacobian and the move's prediction
+    geometry_->compute(b_, withVolumes, films, topo_);
     ++st.geometries;
     st.triangulationsKept += topo_.keptTriangulation;
     st.triangulationRepairs += topo_.repairs;

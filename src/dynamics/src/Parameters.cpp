@@ -45,6 +45,8 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     positive("rhoLiquid", q.rhoLiquid);
     nonNegative("rhoGas", q.rhoGas);
     nonNegative("muGas", q.muGas);
+    nonNegative("muLiquid", q.muLiquid);
+    positive("filmThickness", q.filmThickness);
     positive("bubbleRadius", q.bubbleRadius);
     nonNegative("liquidFraction", q.liquidFraction);
     positive("referenceStep", q.referenceStep);
@@ -60,10 +62,18 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     // Meniscus restoring force of the same scale for a floating bubble.
     p.liquidAdhesion = 2 * pi * q.sigma;
     p.solidAdhesion = 0; // hydrophilic walls are a scene choice (presets)
-    // Capillary (flotation) attraction between floating spheres, small-Bond
-    // limit: F ~ 2 pi sigma r Bo^2 (r / d).
-    const Scalar Bo = q.rhoLiquid * g * r * r / q.sigma;
-    p.weakAttraction = 2 * pi * q.sigma * r * Bo * Bo;
+    // Lateral capillary (flotation) attraction of two floating bubbles: each
+    // presses on the surface with the buoyancy of its submerged half,
+    // W = rho_l g V / 2, and two such menisci attract with
+    // F(d) = W_i W_j K1(d / l_c) / (2 pi sigma l_c), l_c the capillary length
+    // (Kralchevsky & Nagayama; doc/parameters.md).  The paper's law
+    // alpha r_j / d matches it at the contact of two reference bubbles, d = 2 r.
+    p.weakAttraction = 0;
+    if (g > 0)
+    {
+        const Scalar lc = std::sqrt(q.sigma / (q.rhoLiquid * g)), W = 0.5 * q.rhoLiquid * g * V;
+        p.weakAttraction = W * W * std::cyl_bessel_k(1.0, 2 * r / lc) / (pi * q.sigma * lc);
+    }
     p.solidAttraction = p.weakAttraction * r;
     p.solidAttractionRange = 5 * r;
     p.dragCoefficient = 0.5;
@@ -72,6 +82,9 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     p.viscousDamping = 6 * pi * q.muGas * r;
     const Scalar m = (q.rhoGas + p.addedMass * q.rhoLiquid) * V;
     p.laplacianDamping = 2 * 0.5 * std::sqrt(p.stiffness * m);
+    // Two bubbles in contact squeeze or shear the liquid of their film:
+    // Reynolds lubrication between spheres, 6 pi mu R*^2 / h (doc/parameters.md).
+    p.filmDamping = 6 * pi * q.muLiquid / q.filmThickness;
     p.maxStep = 2 * q.referenceStep;
     p.volumeCorrection = 1.0 / q.referenceStep; // gamma h = 1 at the reference step
     p.burstRate = 0.1;
@@ -174,6 +187,7 @@ void Parameters::validate() const
     positive("solidAttractionRange", solidAttractionRange);
     nonNegative("viscousDamping", viscousDamping);
     nonNegative("laplacianDamping", laplacianDamping);
+    nonNegative("filmDamping", filmDamping);
     nonNegative("addedMass", addedMass);
     nonNegative("filmMassFraction", filmMassFraction);
     if (!(rhoGas > 0 || addedMass > 0 || filmMassFraction > 0))

@@ -15,7 +15,7 @@ namespace {
 class PowerDiagramGeometry : public Geometry
 {
 public:
-    void compute(const Bubbles& b, bool withVolumes, Topology& t) override
+    void compute(const Bubbles& b, bool withVolumes, bool withFilms, Topology& t) override
     {
         t.clear();
         // The same bubbles in the same order as last time: keep the
@@ -45,8 +45,15 @@ public:
         {
             t.volumes = pd_.volumes();
             t.hasVolumes = true;
+            if (withFilms)
+            {
+                pd_.computeFilmAreas();
+                t.filmAreas = pd_.filmAreas();
+                t.hasFilms = true;
+            }
         }
         addHiddenContacts(b, t);
+        if (t.hasFilms) t.filmAreas.resize(t.contacts.size(), 0.0); // hidden bubbles' contacts: no film
     }
 
     // The foam keeps large foams in a spatial order (froth/SpatialOrder.h):

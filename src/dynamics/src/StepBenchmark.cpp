@@ -134,7 +134,7 @@ int runStepBenchmark(int argc, char** argv)
     // hidden bubbles keep a mass).
     {
         Topology t;
-        makePowerDiagramGeometry()->compute(foam.bubbles(), true, t);
+        makePowerDiagramGeometry()->compute(foam.bubbles(), true, false, t);
         Foam::State s = foam.state();
         for (long i = 0; i < n; ++i)
             s.bubbles.V0[i] = std::max(t.volumes[i], 0.05 * s.bubbles.V0[i]);

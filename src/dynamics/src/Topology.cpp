@@ -11,8 +11,10 @@ void Topology::clear()
     contacts.clear();
     weakNeighbours.clear();
     volumes.clear();
+    filmAreas.clear();
     hidden.clear();
     hasVolumes = false;
+    hasFilms = false;
     keptTriangulation = false;
     repairs = 0;
 }

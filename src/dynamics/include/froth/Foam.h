@@ -133,6 +133,10 @@ private:
     void enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats& st);
     void topologyChanges(Scalar h, StepStats& st);
     void computeGeometry(bool withVolumes, StepStats& st);
+    /// The volume correction's passes on the current geometry (method.md §6).
+    void correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int passes, StepStats& st);
+    /// Per-bubble solid volume factor (Parameters::solidVolumeFactor near a solid).
+    std::vector<Scalar> solidFactors() const;
     void removeIndices(const std::vector<std::uint8_t>& keep);
     void reorder();
 

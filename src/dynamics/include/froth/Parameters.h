@@ -17,6 +17,8 @@ struct PhysicalProperties
     Scalar rhoLiquid = 998.0;       ///< [kg/m^3]
     Scalar rhoGas = 1.2;            ///< [kg/m^3]
     Scalar muGas = 1.8e-5;          ///< gas dynamic viscosity [Pa s]
+    Scalar muLiquid = 1e-3;         ///< liquid dynamic viscosity [Pa s]
+    Scalar filmThickness = 1e-6;    ///< thickness of a draining film [m]
     Vec3 g = Vec3(0, 0, -9.81);     ///< gravity [m/s^2]
     Scalar bubbleRadius = 1e-3;     ///< reference bubble radius [m]
     Scalar liquidFraction = 0.05;   ///< liquid volume fraction of the foam
@@ -28,6 +30,9 @@ enum class Preconditioner { jacobi, blockJacobi, incompleteCholesky };
 /// (Baraff–Witkin, the default), or symplectic (semi-implicit) Euler as an
 /// explicit baseline: no linear solve, sub-stepped to its stability limit.
 enum class Integrator { implicitEuler, symplecticEuler };
+/// Volume correction (method.md §6): a Newton step on all the power weights
+/// at once (the default), or the paper's per-bubble relaxation of the radii.
+enum class VolumeMethod { newton, relaxation };
 /// Bursting law (method.md §7).
 enum class BurstLaw { hazard, paper };
 /// Where classification gets phi on a bubble's sphere: from the liquid field
@@ -61,6 +66,10 @@ struct Parameters
     Scalar solidAttractionRange = 5e-3; ///< beta acts where psi < range [m]
     Scalar viscousDamping = 0;      ///< c_vis [kg/s]
     Scalar laplacianDamping = 0;    ///< c_lap [kg/s]
+    /// Film friction of a contact (Durian's bubble model): f_i = -b_ij (v_i - v_j)
+    /// with b_ij = filmDamping R*^2, R* = r_i r_j / (r_i + r_j); from
+    /// Reynolds lubrication of the film, filmDamping = 6 pi mu_l / h_film.
+    Scalar filmDamping = 0;         ///< [kg/(m^2 s)]
 
     // Mass.
     Scalar addedMass = 0.5;         ///< C_m for submerged volume
@@ -90,15 +99,13 @@ struct Parameters
 
     // §6 volume correction.
     Scalar volumeCorrection = 20.0; ///< gamma [1/s]; gamma h is clamped to 1
+    VolumeMethod volumeMethod = VolumeMethod::newton;
     int volumePasses = 1;
     Scalar solidVolumeFactor = 1.0; ///< paper: 2 (see doc/parameters.md)
-    /// Measure volumes after the last correction pass, for the statistics:
-    /// one more geometry per step.  Off, the error reported is the one
-    /// before the last pass (an upper bound as long as the passes correct).
+    /// Measure volumes after the move, for the statistics: one more geometry
+    /// per step, which the next step reuses.  Off, the error reported is the
+    /// one before the last pass.
     bool measureVolumes = false;
-    /// The next step's contacts come from the last volume pass (radii differ
-    /// by that pass's small correction) instead of a fresh build.
-    bool reuseTopology = true;
 
     // §7 bursting and coalescing.
     BurstLaw burstLaw = BurstLaw::hazard;

@@ -17,8 +17,12 @@ struct Topology
     std::vector<std::pair<std::int32_t, std::int32_t>> contacts;
     std::vector<std::pair<std::int32_t, std::int32_t>> weakNeighbours;
     std::vector<Scalar> volumes;
+    /// Film area of each contact (power face inside the lens; 0 for the
+    /// contacts of hidden bubbles), when computed with the volumes.
+    std::vector<Scalar> filmAreas;
     std::vector<std::int32_t> hidden;
     bool hasVolumes = false;
+    bool hasFilms = false;
     bool keptTriangulation = false; ///< the geometry moved last step's triangulation (not rebuilt)
     std::size_t repairs = 0;        ///< vertices it reinserted to do so
     void clear();
@@ -32,8 +36,9 @@ class Geometry
 {
 public:
     virtual ~Geometry() = default;
-    /// withVolumes: also the exact volumes.
-    virtual void compute(const Bubbles& b, bool withVolumes, Topology& t) = 0;
+    /// withVolumes: also the exact volumes; withFilms (with volumes only):
+    /// also the film areas.
+    virtual void compute(const Bubbles& b, bool withVolumes, bool withFilms, Topology& t) = 0;
 };
 
 /// The power diagram of the geometry core (froth/PowerDiagram.h).  Hidden

@@ -17,9 +17,34 @@ struct VolumeError
 
 /// Relative error |f_i V_i - V0_i| / V0_i, f_i the solid factor per bubble.
 VolumeError volumeError(const Bubbles& b, const Topology& t, const std::vector<Scalar>& factor);
+VolumeError volumeError(const Bubbles& b, const std::vector<Scalar>& volumes, const std::vector<Scalar>& factor);
 
-/// One correction pass on the radii (needs t.hasVolumes).
-void correctVolumes(Bubbles& b, const Topology& t, const std::vector<Scalar>& factor, Scalar gammaH);
+/// The volumes of t (measured with the bubbles at x0 and the current radii)
+/// carried to the current centres to first order: a film of area A_ij whose
+/// plane, at a_ij = (d^2 + w_i - w_j) / (2 d) from x_i, moves with the
+/// centre distance d gives V_i += A_ij (da_ij/dd) delta d (the tilt of the
+/// plane is left out: second order for a film centred on the axis).  Needs
+/// t.hasFilms; without films the measured volumes.
+std::vector<Scalar> movedVolumes(const Bubbles& b, const Topology& t, const std::vector<Vec3>& x0);
+
+/// One correction pass on the radii from the volumes V_i: the paper's
+/// per-bubble relaxation above.
+void correctVolumes(Bubbles& b, const std::vector<Scalar>& volumes, const std::vector<Scalar>& factor, Scalar gammaH);
+
+/// One Newton step on the power weights w_i = r_i^2 (method.md §6, "Volume
+/// correction as a solve") from the volumes V_i, with the Jacobian of the
+/// geometry t (films, hidden bubbles) measured with the centres at x:
+///     J dw = gamma h (V0_i / f_i - V_i),
+///     J_ij = -A_ij / (2 d_ij),  J_ii = sum_j A_ij / (2 d_ij) + S_i / (2 r_i),
+/// A_ij the film areas, S_i the free sphere area of bubble i (from the
+/// divergence theorem, 3 V_i = r_i S_i + sum_j a_ij A_ij, a_ij the distance
+/// of the power plane).  J is a graph Laplacian plus a positive diagonal:
+/// SPD, solved by CG.  A bubble grows only by the volume its neighbours give
+/// up or its free surface can take, so a squeezed bubble is not inflated
+/// past what its cell can hold.  Hidden bubbles (no cell) grow by the
+/// per-pass bound until they show.  Returns the CG iterations.
+int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& volumes,
+                         const std::vector<Scalar>& factor, Scalar gammaH);
 
 /// Bound on the per-pass cube-root ratio (a radius changes by at most 25 %
 /// per pass).

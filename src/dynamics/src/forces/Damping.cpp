@@ -1,6 +1,12 @@
 // Damping (method.md §4.8): f = -c_vis v - c_lap L v, L the normalised graph
 // Laplacian of the contact graph, (L v)_i = v_i - sum_j v_j / sqrt(|N_i||N_j|).
 // Implicit in v (L is symmetric positive semi-definite).
+//
+// Film friction (Durian's bubble model): on every contact
+// f_i = -b_ij (v_i - v_j), b_ij = filmDamping R*^2.  It dissipates relative
+// motion only, so a raft that moves as one feels none of it, and it cannot
+// feed energy when a contact forms or ends; implicit, so an overdamped
+// contact costs no stability.
 #include "froth/CpuClones.h"
 #include "froth/Forces.h"
 
@@ -9,13 +15,25 @@ namespace froth {
 FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
 {
     const Bubbles& b = in.b;
-    const Scalar cv = in.p.viscousDamping, cl = in.p.laplacianDamping;
+    const Scalar cv = in.p.viscousDamping, cl = in.p.laplacianDamping, cf = in.p.filmDamping;
     const Mat3 I = Mat3::Identity();
     if (cv > 0)
         for (std::size_t i = 0; i < b.size(); ++i)
         {
             out.f[i] -= cv * b.v[i];
             out.dfdv[i] -= cv * I;
+        }
+    if (cf > 0)
+        for (std::size_t e = 0; e < in.topo.contacts.size(); ++e)
+        {
+            const auto [i, j] = in.topo.contacts[e];
+            const Scalar R = b.r[i] * b.r[j] / (b.r[i] + b.r[j]), c = cf * R * R;
+            const Vec3 f = -c * (b.v[i] - b.v[j]);
+            out.f[i] += f;
+            out.f[j] -= f;
+            out.dfdv[i] -= c * I;
+            out.dfdv[j] -= c * I;
+            out.dfdvEdge[e] += c;
         }
     if (cl > 0 && !in.topo.contacts.empty())
     {

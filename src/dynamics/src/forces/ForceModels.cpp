@@ -65,7 +65,7 @@ void computeForces(const ForceInput& in, ForceAccumulator& out)
     if (p.solidAdhesion > 0 && in.s.hasSolid) addSolidAdhesion(in, out);
     if (p.solidAttraction > 0 && in.s.hasSolid && in.s.hasLiquid) addSolidAttraction(in, out);
     if (p.gravity) addGravity(in, out);
-    if (p.viscousDamping > 0 || p.laplacianDamping > 0) addDamping(in, out);
+    if (p.viscousDamping > 0 || p.laplacianDamping > 0 || p.filmDamping > 0) addDamping(in, out);
 }
 
 } // namespace froth
