@@ -12,6 +12,7 @@ add_library(frothDynamics STATIC
   src/PowerDiagramGeometry.cpp
   src/SpatialOrder.cpp
   src/StepBenchmark.cpp
+  src/StepLimits.cpp
   src/Topology.cpp
   src/VolumeCorrection.cpp
   src/forces/Buoyancy.cpp

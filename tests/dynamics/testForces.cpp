@@ -296,8 +296,17 @@ TEST(Forces, WeakInteractionAttractsSurfaceNeighbours)
     sc.t.weakNeighbours = {{0, 1}};
     sc.fields(0);
     sc.run();
-    EXPECT_NEAR(sc.out.f[0].x(), 1e-5 * 0.5e-3 / 4e-3, 1e-15);
-    EXPECT_NEAR(sc.out.f[1].x(), -1e-5 * 1e-3 / 4e-3, 1e-15);
+    // The flotation law: alpha (s_i V_i)(s_j V_j) / (V_ref/2)^2 K1(d/l_c) / K1(2 r_ref/l_c),
+    // equal and opposite.
+    const Scalar pi = 3.14159265358979323846, lc = sc.p.capillaryLength, rr = sc.p.referenceRadius;
+    auto V = [&](Scalar r) { return 4.0 / 3.0 * pi * r * r * r; };
+    const Scalar s0 = sc.s.submerged[0], s1 = sc.s.submerged[1];
+    const Scalar F = 1e-5 * (s0 * V(1e-3)) * (s1 * V(0.5e-3)) / std::pow(V(rr) / 2, 2) * std::cyl_bessel_k(1.0, 4e-3 / lc) /
+                     std::cyl_bessel_k(1.0, 2 * rr / lc) * sc.s.surfaceWeight[0] * sc.s.surfaceWeight[1];
+    EXPECT_GT(F, 0);
+    EXPECT_NEAR(sc.out.f[0].x(), F, 1e-12 * F);
+    EXPECT_NEAR(sc.out.f[1].x(), -F, 1e-12 * F);
+    EXPECT_EQ((sc.out.f[0] + sc.out.f[1]).norm(), 0.0);
     // Not surface bubbles: nothing.
     Scene deep = sc;
     deep.fields(1.0);
@@ -315,14 +324,20 @@ TEST(Forces, SolidForces)
     sc.add(Vec3(1, 0, 0), 1e-3);
     sc.fields(0);
     sc.s.hasSolid = true;
-    sc.s.psi = {2e-3, 2e-3};
+    sc.s.psi = {1.5e-3, 1.5e-3};
     sc.s.gradPsi = {Vec3::UnitX(), Vec3::UnitX()};
     sc.b.touchedSolid = {1, 0};
     sc.run();
-    const Scalar att = 1e-8 / std::sqrt(4e-6 + 1e-6) * (1 - 0.4) * (1 - 0.4);
-    EXPECT_NEAR(sc.out.f[0].x(), -0.3 * 2e-3 - att, 1e-15);
+    const Scalar att = 1e-8 / std::sqrt(2.25e-6 + 1e-6) * (1 - 0.3) * (1 - 0.3);
+    const Scalar w = solidWindow(1.5e-3, 1e-3); // half a radius beyond touching
+    EXPECT_NEAR(w, (1 - 0.25) * (1 - 0.25), 1e-15);
+    EXPECT_NEAR(sc.out.f[0].x(), -0.3 * w * 1.5e-3 - att, 1e-15);
     EXPECT_NEAR(sc.out.f[1].x(), -att, 1e-15);   // never touched: attraction only
-    EXPECT_NEAR(sc.out.dfdx[0](0, 0), -0.3, 1e-15);
+    EXPECT_NEAR(sc.out.dfdx[0](0, 0), -0.3 * w, 1e-15);
+    // Beyond the reach of the wall film (a diameter off the wall): no adhesion.
+    sc.s.psi = {2e-3, 2e-3};
+    sc.run();
+    EXPECT_NEAR(sc.out.f[0].x(), sc.out.f[1].x(), 1e-18);
 }
 
 TEST(Forces, LaplacianDampingOfTheContactGraph)

@@ -138,6 +138,7 @@ struct FrameCheck
 {
     Scalar fastestHeight = 0, fastestRadius = 0; ///< of the bubble with the largest speed_ratio: centre above the surface
     int fastestClass = 0;
+    Scalar speedRatioTouching = 0; ///< |v| over the largest terminal velocity of the bubble and those it touches
     Scalar speedRatio = 0, restless = 0, volP50 = 0, volP99 = 0, volMax = 0, layers = 0;
     std::size_t belowHalf = 0, hidden = 0;
 };
@@ -151,10 +152,21 @@ FrameCheck check(const Foam& foam, const Scene& sc, bool volumes)
     const Parameters& p = foam.parameters();
     std::size_t restless = 0;
     std::vector<Scalar> tops, diam;
+    // A bubble carried by a larger one it touches rises at the pair's speed.
+    std::vector<Scalar> vt(n);
+    for (std::size_t i = 0; i < n; ++i) vt[i] = terminalVelocity(p, std::cbrt(3 * b.V0[i] / (4 * pi)));
+    std::vector<Scalar> vtTouching(vt);
+    for (const auto& [i, j] : foam.topology().contacts)
+        if (std::size_t(std::max(i, j)) < n)
+        {
+            vtTouching[i] = std::max(vtTouching[i], vt[j]);
+            vtTouching[j] = std::max(vtTouching[j], vt[i]);
+        }
     for (std::size_t i = 0; i < n; ++i)
     {
         const Scalar s = b.v[i].norm(), req = std::cbrt(3 * b.V0[i] / (4 * pi));
-        const Scalar q = s / terminalVelocity(p, req);
+        const Scalar q = s / vt[i];
+        c.speedRatioTouching = std::max(c.speedRatioTouching, s / vtTouching[i]);
         if (q > c.speedRatio)
         {
             c.speedRatio = q;
@@ -279,7 +291,7 @@ int runSceneBenchmark(int argc, char** argv)
     const Scalar frame = 1.0 / 30;
     const long entryFrames = long(std::lround(sc.entry / frame)), frames = entryFrames + long(std::lround(sc.rest / frame));
     std::vector<double> seconds, substeps, substepsLater, pcg;
-    Scalar worstSpeed = 0, worstVolume = 0;
+    Scalar worstSpeed = 0, worstSpeedTouching = 0, worstVolume = 0;
     double keptEntry = 0, geomEntry = 0, keptRest = 0, geomRest = 0;
     FrameCheck last;
     std::size_t fed = 0;
@@ -337,6 +349,7 @@ int runSceneBenchmark(int argc, char** argv)
         const FrameCheck c = check(foam, sc, volumes == "every" || lastFrame);
         last = c;
         worstSpeed = std::max(worstSpeed, c.speedRatio);
+        worstSpeedTouching = std::max(worstSpeedTouching, c.speedRatioTouching);
         worstVolume = std::max(worstVolume, c.volMax);
         seconds.push_back(st.seconds.total);
         substeps.push_back(st.substeps);
@@ -347,11 +360,11 @@ int runSceneBenchmark(int argc, char** argv)
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
                     "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
                     "\"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, \"contacts\": %zu, "
-                    "\"speed_ratio\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], \"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, "
+                    "\"speed_ratio\": %.3f, \"speed_ratio_touching\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], \"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, "
                     "\"below_half\": %zu, \"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, foam.time(), resting ? "rest" : "entry", st.seconds.total, st.seconds.geometry,
                     st.seconds.solve, st.substeps, st.retries, st.pcgIterations, st.alive, st.liquid, st.surface, st.air,
-                    st.contacts, c.speedRatio, toString(BubbleClass(c.fastestClass)), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax, c.belowHalf, c.hidden, c.layers,
+                    st.contacts, c.speedRatio, c.speedRatioTouching, toString(BubbleClass(c.fastestClass)), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax, c.belowHalf, c.hidden, c.layers,
                     st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
                     (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);
         std::fflush(stdout);
@@ -360,12 +373,12 @@ int runSceneBenchmark(int argc, char** argv)
     const double maxSub = substeps.empty() ? 0 : *std::max_element(substeps.begin(), substeps.end());
     std::printf("{\"scene\": \"%s\", \"summary\": true, \"bubbles\": %zu, \"frames\": %ld, \"seconds_median\": %.4f, "
                 "\"seconds_max\": %.4f, \"substeps_median\": %.1f, \"substeps_median_after_1s\": %.1f, \"substeps_max\": %.0f, "
-                "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"restless_end\": %.4f, "
+                "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_touching_max\": %.3f, \"restless_end\": %.4f, "
                 "\"vol_p50_end\": %.4g, \"vol_p99_end\": %.4g, \"vol_max_end\": %.4g, \"vol_max_run\": %.4g, "
                 "\"below_half_end\": %zu, \"hidden_end\": %zu, \"layers_end\": %.2f, \"kept_entry\": %.3f, \"kept_rest\": %.3f, "
                 "\"alive_end\": %zu, \"balanced\": %s}\n",
                 sc.name.c_str(), sc.bubbles, frames, median(seconds), maxSeconds, median(substeps), median(substepsLater), maxSub,
-                substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, last.restless, last.volP50, last.volP99,
+                substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, worstSpeedTouching, last.restless, last.volP50, last.volP99,
                 last.volMax, worstVolume, last.belowHalf, last.hidden, last.layers, geomEntry ? keptEntry / geomEntry : 0.0,
                 geomRest ? keptRest / geomRest : 0.0, foam.bubbles().size(), foam.balanced() ? "true" : "false");
     return foam.balanced() ? 0 : 1;

@@ -21,7 +21,7 @@ namespace {
 constexpr Scalar pi = 3.14159265358979323846;
 constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
 typedef std::chrono::steady_clock Clock;
-// The step controller aims at 0.9 of a bubble's reach, for a retry and for
+// The step controller aims at 0.9 of the step's limits, for a retry and for
 // the next step.  The next step's prediction counts half of this step's
 // velocity change: counting all of it (a bubble that keeps accelerating)
 // took 15 sub-steps per 0.01 s in the 16K step benchmark, ignoring it
@@ -68,29 +68,6 @@ Scalar explicitStableStep(const ForceAccumulator& f, const Topology& t, const st
         else if (lc[i] > 0) h = std::min(h, 2 / lc[i]);
     }
     return h;
-}
-// Whether every bubble, at velocity u + dvWeight dv, covers at most
-// `target` of its reach in a step of h.
-bool fits(const std::vector<Vec3>& u, const Vector& dv, Scalar dvWeight, const std::vector<Scalar>& reach, Scalar h,
-          Scalar target)
-{
-    for (std::size_t i = 0; i < u.size(); ++i)
-        if (h * (u[i] + dvWeight * dv.segment<3>(3 * i)).norm() > target * reach[i]) return false;
-    return true;
-}
-
-// The step controller's factor: the largest candidate s (descending) for
-// which no bubble, starting at velocity u and changing it by s dv (a
-// velocity change that scales with the step), moves farther than `target`
-// of its reach in a step of s h; the last candidate if none qualifies.
-// Predicting the step this way replaces blind halving and doubling, which
-// threw away about every other solve.
-Scalar stepFactor(const std::vector<Vec3>& u, const Vector& dv, Scalar dvWeight, const std::vector<Scalar>& reach, Scalar h,
-                  Scalar target, std::initializer_list<Scalar> candidates)
-{
-    for (Scalar c : candidates)
-        if (fits(u, dv, c * dvWeight, reach, c * h, target)) return c;
-    return *(candidates.end() - 1);
 }
 } // namespace
 
@@ -559,21 +536,9 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     computeForces(in, forces_);
     std::vector<Scalar> mass(n);
     for (std::size_t i = 0; i < n; ++i) mass[i] = inertialMass(p_, b_.V0[i], s_.submerged[i]);
-    // How far a bubble may move in one step: maxDisplacement radii, or half
-    // the gap to its nearest Delaunay neighbour if that is larger (a free
-    // bubble rising through the liquid is not held back).
-    std::vector<Scalar> reach(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        Scalar gap = inf;
-        for (auto k = adj_.offset[i]; k < adj_.offset[i + 1] && gap >= 0; ++k)
-        {
-            const auto j = adj_.index[k];
-            gap = std::min(gap, (b_.x[i] - b_.x[j]).norm() - b_.r[i] - b_.r[j]);
-        }
-        // An overlap (gap < 0, every contact) settles it: maxDisplacement radii.
-        reach[i] = std::max(p_.maxDisplacement * b_.r[i], 0.5 * gap);
-    }
+    // How far the step may move the foam (froth/StepLimits.h): relative
+    // motion of neighbours, crossings of the surface and the walls.
+    limits_.build(b_, topo_, s_, p_.maxDisplacement);
     T.forces += since(t0);
 
     // Solve; shrink h while the solve fails (by half) or a bubble in contact
@@ -588,12 +553,11 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
     if (lastStep_ > 0) guess *= h / lastStep_;
     const Scalar hFirst = h;
-    // No bubble may move farther than its reach in a step of size h.
-    const bool limited = std::isfinite(p_.maxDisplacement);
-    auto withinReach = [&](Scalar h) { return !limited || fits(b_.v, dv, 1, reach, h, 1); };
+    const bool limited = !limits_.empty();
+    auto withinReach = [&](Scalar h) { return !limited || limits_.fits(b_.v, dv, 1, h, 1); };
     // Factor of the retry after a step of size h that moved too far.
     auto shrink = [&](Scalar h) {
-        return stepFactor(b_.v, dv, 1, reach, h, retryMargin, {0.9, 0.8, 0.7, 0.6, 0.5, 0.35, 0.25, 0.1});
+        return limits_.factor(b_.v, dv, 1, h, retryMargin, {0.9, 0.8, 0.7, 0.6, 0.5, 0.35, 0.25, 0.1});
     };
     // Bubbles whose centre rests on a wall and that are pushed into it: the
     // wall becomes a constraint of the solve (else the implicit coupling
@@ -699,7 +663,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     // this step's change allows (at most doubled), never larger after a retry.
     Scalar grow = 2;
     if (limited)
-        grow = stepFactor(b_.v, dv, growVelocityChange, reach, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5});
+        grow = limits_.factor(b_.v, dv, growVelocityChange, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5});
     if (retries) grow = std::min<Scalar>(grow, 1);
     if (s_.hasSolid && p_.walls)
     {

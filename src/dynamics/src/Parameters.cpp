@@ -69,9 +69,12 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     // (Kralchevsky & Nagayama; doc/parameters.md).  The paper's law
     // alpha r_j / d matches it at the contact of two reference bubbles, d = 2 r.
     p.weakAttraction = 0;
+    p.referenceRadius = r;
+    p.capillaryLength = 1; // no gravity: no menisci (and no attraction)
     if (g > 0)
     {
         const Scalar lc = std::sqrt(q.sigma / (q.rhoLiquid * g)), W = 0.5 * q.rhoLiquid * g * V;
+        p.capillaryLength = lc;
         p.weakAttraction = W * W * std::cyl_bessel_k(1.0, 2 * r / lc) / (pi * q.sigma * lc);
     }
     p.solidAttraction = p.weakAttraction * r;
@@ -180,6 +183,8 @@ void Parameters::validate() const
     nonNegative("drainageHeight", drainageHeight);
     nonNegative("stiffness", stiffness);
     nonNegative("weakAttraction", weakAttraction);
+    positive("referenceRadius", referenceRadius);
+    positive("capillaryLength", capillaryLength);
     nonNegative("dragCoefficient", dragCoefficient);
     nonNegative("liquidAdhesion", liquidAdhesion);
     nonNegative("solidAdhesion", solidAdhesion);

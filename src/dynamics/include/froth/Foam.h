@@ -18,6 +18,7 @@
 #include "froth/LinearSystem.h"
 #include "froth/Parameters.h"
 #include "froth/Sampling.h"
+#include "froth/StepLimits.h"
 #include "froth/Topology.h"
 
 namespace froth {
@@ -159,6 +160,7 @@ private:
     std::vector<Vec3> directions_;
     std::vector<WallNormals> wallNormals_;
     std::vector<Mat3> wallP_; // a sub-step's wall projectors (kept: 72 bytes a bubble)
+    StepLimits limits_;
 };
 
 } // namespace froth

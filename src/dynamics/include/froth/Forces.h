@@ -70,6 +70,10 @@ inline Scalar pairWetness(Scalar lambdaI, Scalar lambdaJ) { return 0.5 * (lambda
 Scalar submergedFraction(Scalar phi, Scalar r);
 /// Window that fades surface forces to zero at |phi| = r: (1 - (phi/r)^2)^2.
 Scalar surfaceWindow(Scalar phi, Scalar r);
+/// Window of a bubble's contact with a solid at distance psi: 1 while the
+/// ball touches it (psi <= r), fading as (1 - ((psi - r)/r)^2)^2 to 0 at
+/// psi = 2 r (the film on the wall reaches out as far as the bubble's own).
+Scalar solidWindow(Scalar psi, Scalar r);
 
 // §4.1 strong interaction (implicit in x), §4.2 weak interaction (explicit).
 void addStrongInteraction(const ForceInput& in, ForceAccumulator& out);

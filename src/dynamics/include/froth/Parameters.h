@@ -56,7 +56,14 @@ struct Parameters
     Scalar dryWetness = 0.0;        ///< lambda high in the foam, [0, 1]
     Scalar drainageHeight = 0;      ///< [m]; 0: constant wetness
     Scalar stiffness = 0.45;        ///< k [N/m]
-    Scalar weakAttraction = 0;      ///< alpha [N]
+    /// alpha [N]: the capillary attraction of two floating reference bubbles
+    /// at contact.  Between surface bubbles i, j at distance d it is
+    /// alpha (s_i V_i)(s_j V_j) / (V_ref / 2)^2 K1(d / l_c) / K1(2 r_ref / l_c)
+    /// (s the submerged fraction): the flotation force of two menisci,
+    /// equal and opposite.
+    Scalar weakAttraction = 0;
+    Scalar referenceRadius = 1e-3;  ///< r_ref of weakAttraction [m]
+    Scalar capillaryLength = 2.7e-3; ///< l_c = sqrt(sigma / (rho_l g)) [m]
     Scalar dragCoefficient = 0.5;   ///< C_D [-]; c_drag = pi/2 C_D rho_l
     bool buoyancy = true;
     bool gravity = true;

@@ -7,6 +7,14 @@
 // motion only, so a raft that moves as one feels none of it, and it cannot
 // feed energy when a contact forms or ends; implicit, so an overdamped
 // contact costs no stability.
+//
+// A surface bubble drains a film against the free surface as well: the
+// surface is a bubble of infinite radius (R* = r), and the friction acts on
+// the velocity normal to it relative to the liquid,
+// f = -filmDamping r^2 W ((v - u).n) n, n = grad(phi), W the surface weight
+// (the meniscus carries the bubble along the surface: no tangential part).
+// A bubble whose ball meets a solid (psi < r) drains its film on the wall
+// the same way, faded in by the surface window W(psi / r).
 #include "froth/CpuClones.h"
 #include "froth/Forces.h"
 
@@ -34,6 +42,31 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             out.dfdv[i] -= c * I;
             out.dfdv[j] -= c * I;
             out.dfdvEdge[e] += c;
+        }
+    if (cf > 0 && in.s.hasLiquid)
+        for (std::size_t i = 0; i < b.size(); ++i)
+        {
+            const Scalar w = in.s.surfaceWeight[i];
+            if (!(w > 0)) continue;
+            const Vec3& n = in.s.gradPhi[i];
+            const Scalar c = cf * b.r[i] * b.r[i] * w;
+            const Vec3 rel = in.s.hasVelocity ? Vec3(b.v[i] - in.s.u[i]) : b.v[i];
+            out.f[i] -= c * rel.dot(n) * n;
+            out.dfdv[i] -= c * n * n.transpose();
+        }
+    if (cf > 0 && in.s.hasSolid)
+        for (std::size_t i = 0; i < b.size(); ++i)
+        {
+            const Scalar psi = in.s.psi[i], r = b.r[i];
+            const Scalar wall = psi > 0 ? surfaceWindow(psi, r) : psi <= 0 ? 1 : 0;
+            if (!(wall > 0)) continue;
+            const Vec3& g = in.s.gradPsi[i];
+            const Scalar gn = g.norm();
+            if (!(gn > 0)) continue;
+            const Vec3 n = g / gn;
+            const Scalar c = cf * r * r * wall;
+            out.f[i] -= c * b.v[i].dot(n) * n;
+            out.dfdv[i] -= c * n * n.transpose();
         }
     if (cl > 0 && !in.topo.contacts.empty())
     {

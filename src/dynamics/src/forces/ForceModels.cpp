@@ -31,6 +31,12 @@ Scalar surfaceWindow(Scalar phi, Scalar r)
     return (1 - s * s) * (1 - s * s);
 }
 
+Scalar solidWindow(Scalar psi, Scalar r)
+{
+    if (!(psi > r)) return psi <= r ? 1 : 0; // NaN: 0
+    return psi < 2 * r ? surfaceWindow(psi - r, r) : 0;
+}
+
 Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar s)
 {
     return V * (p.rhoGas + p.filmMassFraction * p.rhoLiquid * (1 - s));

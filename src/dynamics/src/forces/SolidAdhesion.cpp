@@ -1,5 +1,9 @@
-// Solid adhesion (method.md §4.6): f = -sigma_sad psi grad(psi) on every
-// bubble that has ever touched a solid.  Implicit in x.
+// Solid adhesion (method.md §4.6): f = -sigma_sad W psi grad(psi) on every
+// bubble that has ever touched a solid, within the reach of its wall film:
+// the window W = solidWindow(psi, r) ends it a radius beyond touching, so that
+// the well is as deep as the film on the wall can make it, not a spring of
+// unbounded reach.  Implicit in x (the window's derivative left out, as
+// for the liquid adhesion).
 #include "froth/Forces.h"
 
 namespace froth {
@@ -9,10 +13,12 @@ void addSolidAdhesion(const ForceInput& in, ForceAccumulator& out)
     const Scalar ss = in.p.solidAdhesion;
     for (std::size_t i = 0; i < in.b.size(); ++i)
     {
-        if (!in.b.touchedSolid[i] || !std::isfinite(in.s.psi[i])) continue;
+        const Scalar psi = in.s.psi[i];
+        const Scalar w = in.b.touchedSolid[i] ? solidWindow(psi, in.b.r[i]) : 0;
+        if (!(w > 0)) continue;
         const Vec3& gp = in.s.gradPsi[i];
-        out.f[i] -= ss * in.s.psi[i] * gp;
-        out.dfdx[i] -= ss * gp * gp.transpose();
+        out.f[i] -= ss * w * psi * gp;
+        out.dfdx[i] -= ss * w * gp * gp.transpose();
     }
 }
 

@@ -1,7 +1,15 @@
 // Weak interaction (method.md §4.2): surface bubbles that are Delaunay
-// neighbours without a film attract, f_i = alpha sin(theta_ij) (x_j - x_i)/|x_j - x_i|,
-// sin(theta_ij) = r_j / |x_i - x_j| (capped at 1).  Explicit.  Scaled by both
-// surface weights so that it fades as a bubble leaves the surface class.
+// neighbours without a film attract by the flotation (lateral capillary)
+// force of their menisci, each pressing on the surface with the buoyancy of
+// its submerged part W_i = rho_l g s_i V_i:
+//     F_ij = W_i W_j K1(d / l_c) / (2 pi sigma l_c)
+// (Kralchevsky & Nagayama), scaled so that two reference bubbles at contact
+// feel alpha.  Equal and opposite: a pair cannot propel itself (the paper's
+// alpha r_j / d on i and alpha r_i / d on j does, when r_i != r_j).
+// Explicit.  Scaled by both surface weights so that it fades as a bubble
+// leaves the surface class.
+#include <cmath>
+
 #include "froth/CpuClones.h"
 #include "froth/Forces.h"
 
@@ -11,6 +19,9 @@ FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator&
 {
     const Bubbles& b = in.b;
     const auto& w = in.s.surfaceWeight;
+    const Scalar lc = in.p.capillaryLength, rr = in.p.referenceRadius;
+    const Scalar Vhalf = 2.0 / 3.0 * 3.14159265358979323846 * rr * rr * rr;
+    const Scalar scale = in.p.weakAttraction / (Vhalf * Vhalf * std::cyl_bessel_k(1.0, 2 * rr / lc));
     for (const auto& [i, j] : in.topo.weakNeighbours)
     {
         const Scalar wij = w[i] * w[j];
@@ -18,9 +29,12 @@ FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator&
         const Vec3 d = b.x[j] - b.x[i];
         const Scalar len = d.norm();
         if (!(len > 0)) continue;
-        const Vec3 n = d / len;
-        out.f[i] += in.p.weakAttraction * wij * std::min<Scalar>(1, b.r[j] / len) * n;
-        out.f[j] -= in.p.weakAttraction * wij * std::min<Scalar>(1, b.r[i] / len) * n;
+        const Scalar Wij = in.s.submerged[i] * in.volume[i] * in.s.submerged[j] * in.volume[j];
+        // K1(x) ~ 1/x as x -> 0; bubbles closer than a hundredth of l_c are
+        // in contact anyway (films, not menisci).
+        const Scalar F = scale * wij * Wij * std::cyl_bessel_k(1.0, std::max(len, 1e-2 * lc) / lc);
+        out.f[i] += F * (d / len);
+        out.f[j] -= F * (d / len);
     }
 }
 

@@ -1,0 +1,46 @@
+// froth dynamics — how far a step may move the foam (method.md §5, adaptive
+// step).  What a step must not do is let two neighbours pass through each
+// other or a contact change go unnoticed, or a centre cross the liquid
+// surface or a wall unseen.  So the limits are on
+//   - the relative motion of every pair of Delaunay neighbours:
+//         h |v_i - v_j| <= maxDisplacement min(r_i, r_j) + gap_ij,
+//     gap_ij = max(0, |x_i - x_j| - r_i - r_j) (two bubbles may close their
+//     gap and overlap by maxDisplacement radii in one step: a raft that
+//     moves as one is not limited, an arriving bubble arrives);
+//   - the motion normal to the liquid surface of a bubble near it, and
+//     normal to a wall of a bubble near one:
+//         h |v_i . n| <= maxDisplacement r_i + max(0, dist_i - r_i) / 2;
+// and not on the absolute displacement of any bubble.  A lone bubble in the
+// liquid has no limit but maxStep.
+#pragma once
+
+#include <initializer_list>
+#include <vector>
+
+#include "froth/LinearSystem.h"
+#include "froth/Topology.h"
+
+namespace froth {
+
+class StepLimits
+{
+public:
+    /// The constraints of the current geometry and samples.
+    void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement);
+    /// Whether every constraint holds, scaled by target, for a step of h at
+    /// the velocities v + w dv (dv: 3n, a velocity change that scales with h).
+    bool fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target) const;
+    /// The largest candidate c (descending) for which fits(v, dv, c w, c h,
+    /// target); the last candidate if none.
+    Scalar factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                  std::initializer_list<Scalar> candidates) const;
+    bool empty() const { return pairs_.empty() && normals_.empty(); }
+
+private:
+    struct Pair { std::int32_t i, j; Scalar allowance; };
+    struct Normal { std::int32_t i; Vec3 n; Scalar allowance; };
+    std::vector<Pair> pairs_;
+    std::vector<Normal> normals_;
+};
+
+} // namespace froth

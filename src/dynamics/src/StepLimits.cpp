@@ -1,0 +1,54 @@
+#include "froth/StepLimits.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace froth {
+
+void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement)
+{
+    pairs_.clear();
+    normals_.clear();
+    if (!std::isfinite(maxDisplacement)) return;
+    auto addPairs = [&](const auto& pairs) {
+        for (const auto& [i, j] : pairs)
+        {
+            const Scalar gap = (b.x[i] - b.x[j]).norm() - b.r[i] - b.r[j];
+            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap)});
+        }
+    };
+    addPairs(t.contacts);
+    addPairs(t.weakNeighbours);
+    // Near the liquid surface or a wall: within a few diameters, where a
+    // step could carry the centre across unseen.
+    auto addNormal = [&](std::size_t i, Scalar dist, const Vec3& g) {
+        const Scalar r = b.r[i], gn = g.norm();
+        if (!(std::abs(dist) < 4 * r) || !(gn > 0)) return;
+        normals_.push_back({std::int32_t(i), g / gn, maxDisplacement * r + 0.5 * std::max<Scalar>(0, std::abs(dist) - r)});
+    };
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        if (s.hasLiquid && i < s.phi.size()) addNormal(i, s.phi[i], s.gradPhi[i]);
+        if (s.hasSolid && i < s.wall.size()) addNormal(i, s.wall[i], s.gradWall[i]);
+    }
+}
+
+bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target) const
+{
+    auto vel = [&](std::int32_t i) -> Vec3 { return v[i] + w * dv.segment<3>(3 * std::size_t(i)); };
+    for (const Pair& p : pairs_)
+        if (h * (vel(p.i) - vel(p.j)).norm() > target * p.allowance) return false;
+    for (const Normal& q : normals_)
+        if (h * std::abs(vel(q.i).dot(q.n)) > target * q.allowance) return false;
+    return true;
+}
+
+Scalar StepLimits::factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                          std::initializer_list<Scalar> candidates) const
+{
+    for (Scalar c : candidates)
+        if (fits(v, dv, c * w, c * h, target)) return c;
+    return *(candidates.end() - 1);
+}
+
+} // namespace froth
