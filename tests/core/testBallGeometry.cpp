@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Closed forms of BallGeometry.h against tilings with known volumes and
 // against direct quadrature.
 #include <froth/BallGeometry.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // PowerDiagram on small and degenerate sets, against closed forms (method.md
 // §3 and §9).  Tolerances 1e-12 relative: every expected value is a closed
 // form evaluated in double; the code under test sums a handful of closed-form

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // PowerDiagram::update keeps the triangulation across steps only when it is
 // still the regular one.  Whatever it decides, every result must equal that of
 // a fresh build of the same bubbles: contacts and weak neighbours pair for

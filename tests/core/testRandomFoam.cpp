@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // PowerDiagram on random dense polydisperse foams (froth/RandomFoam.h,
 // radius spread 10x) against independent references:
 //   contacts  == CGAL Fixed_alpha_shape_3 at alpha 0 (edges not EXTERIOR);

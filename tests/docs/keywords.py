@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright froth authors
 """Every documented keyword is read by the code, every read keyword is
 documented: the Usage tables in the function object's headers against the
 keywords its sources read.

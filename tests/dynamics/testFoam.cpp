@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // The Foam driver: injection and removal, bookkeeping, ids and hints,
 // restart, keyed random numbers, which fields are sampled, walls, bursting
 // and coalescing.

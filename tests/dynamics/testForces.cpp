@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Force models of method.md §4 against their formulas, Jacobians against
 // finite differences, continuity across class changes.
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // The explicit baseline integrator (Parameters::integrator =
 // symplecticEuler): terminal velocity, first order, sub-stepping to its
 // stability limit, and the error when that limit is below minStep.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // The Baraff-Witkin system: assembled in place equals a dense reference,
 // is SPD, and every preconditioner solves it.
 #include <cmath>

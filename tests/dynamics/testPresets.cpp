@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Each scene preset produces its effect at realistic speeds.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Stability on hard cases (reduced size; FROTH_TEST_FULL=1 for full size).
 // For each: no NaN or Inf, no centre outside a wall, PCG converged every
 // step (a failed solve is retried smaller inside advance(); a step left

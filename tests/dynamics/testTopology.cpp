@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // The dynamics' view of the geometry: hidden bubbles get a contact with every
 // ball they overlap, and nothing else changes.
 #include <gtest/gtest.h>

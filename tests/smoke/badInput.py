@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright froth authors
 """Bad input to the froth function object: each dictionary below must stop
 interFoam with a FOAM FATAL (IO) ERROR that names the offending keyword,
 value, patch or field -- never a crash, a hang, a NaN or a silent run.

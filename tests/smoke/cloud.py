@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright froth authors
 """Read OpenFOAM ASCII lagrangian fields of a cloud and compare two clouds.
 
 usage: cloud.py count DIR                      number of bubbles

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright froth authors
 # Shared by the smoke tests: make OpenFOAM's damBreak with a given froth
 # entry, and read lagrangian fields.
 

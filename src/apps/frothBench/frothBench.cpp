@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // frothBench — timings of the foam core.
 //
 //   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T] [--jitter J]

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // frothVerify — the foam dynamics against the reference solutions of
 // method.md §9.  One JSON object per line per case (case, metric, value,
 // target, pass, and details); exits non-zero if any case fails.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — atan2 for the sweep's angle sums.
 //
 // glibc's atan2 is correctly rounded and costs about 60 cycles here; the

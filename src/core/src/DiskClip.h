@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — a disk clipped by a convex polygon, in the plane of a film.
 //
 // The film of a contact is its power face (a convex polygon) inside the lens,

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — the Delaunay edges, gathered from the tetrahedra.
 //
 // CGAL has no edge objects; an edge is seen once from every cell around it.

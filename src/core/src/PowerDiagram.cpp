@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — power diagram, contacts, exact bubble volumes and films.
 //
 // Everything below is derived from one sweep over the finite tetrahedra of

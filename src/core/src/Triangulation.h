@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — the CGAL types behind PowerDiagram (private to the core: includers
 // of <froth/PowerDiagram.h> never see CGAL).
 #pragma once

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 #include "froth/Foam.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Defaults from physical properties; the derivation is doc/parameters.md.
 #include "froth/Parameters.h"
 

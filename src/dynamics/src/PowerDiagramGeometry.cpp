@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // The one adapter between the geometry core (froth/PowerDiagram.h) and the
 // dynamics' Topology.
 #include "froth/Topology.h"

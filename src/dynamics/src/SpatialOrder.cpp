@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 #include "froth/SpatialOrder.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

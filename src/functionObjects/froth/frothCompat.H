@@ -1,4 +1,7 @@
 /*---------------------------------------------------------------------------*\
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Copyright froth authors
+-------------------------------------------------------------------------------
 Description
     Everything in froth that depends on the OpenFOAM version, in one place.
 

@@ -1,4 +1,7 @@
 /*---------------------------------------------------------------------------*\
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Copyright froth authors
+-------------------------------------------------------------------------------
 Description
     Stop on keywords a froth dictionary does not know: OpenFOAM ignores
     unknown entries, so a typo would otherwise silently fall back to a

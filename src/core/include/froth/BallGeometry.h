@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — closed-form pieces of a ball cut by planes.
 //
 // The exact bubble volume vol(B_i ∩ P_i) is assembled from signed

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — one hot function compiled twice, and the copy chosen at load time.
 //
 // The sweep and the force loops are floating-point bound; with FMA and AVX2

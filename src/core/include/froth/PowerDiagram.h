@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — the power diagram of a bubble foam.
 //
 // Bubbles are balls B_i = B(x_i, r_i).  Their power (weighted Voronoi)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth — the random polydisperse foam used by the tests and by frothBench.
 //
 // Radii: log-normal about the geometric middle of [rMin, spread * rMin] with

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth core version.
 #ifndef FROTH_VERSION_H
 #define FROTH_VERSION_H

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — bursting and coalescing (method.md §7).
 //
 // Paper law: each step, P = 1 - exp(-tau r e), e the age: the number of draws,

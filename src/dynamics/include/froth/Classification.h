@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — liquid / surface / air bubbles (method.md §4): a bubble is
 // a liquid bubble if phi < -r; a surface bubble if -r <= phi <= r and some
 // sample of phi < 0 on its sphere is not inside a neighbouring ball; else an

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — the foam: state, injection, removal, and the step of
 // method.md §5–§7 (geometry, classification, forces, implicit solve, walls,
 // volume correction, bursting and coalescing) with adaptive sub-stepping.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — the forces of method.md §4, one model per source file
 // (src/forces/).  Each adds its force and, when treated implicitly, its
 // Jacobian blocks; a model is called only when the scene configures it.

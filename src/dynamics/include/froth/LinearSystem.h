@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — the Baraff–Witkin system of method.md §5,
 //     (M - h ∂f/∂v - h^2 ∂f/∂x) Δv = h (f_0 + h (∂f/∂x) v_0),
 // on a block sparsity pattern (3×3 blocks on the diagonal and on the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — SI parameters (method.md §4–§7), defaults derived from
 // physical properties (doc/parameters.md), scene presets.
 #pragma once

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — counter-based random numbers (method.md §7): a draw is a
 // pure function of (seed, bubble id, step), so results do not depend on the
 // order of bubbles, on decomposition or on restarts.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — how the core sees the liquid and the solids (method.md §8).
 //
 // Queries are batched: the core asks once per step for all bubbles, so an

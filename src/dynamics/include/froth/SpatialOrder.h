@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — a spatial order of the bubbles, for memory locality.
 //
 // Every per-contact loop (forces, assembly, the matrix product, adjacency)

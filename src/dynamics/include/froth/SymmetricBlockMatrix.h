@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — the Baraff–Witkin matrix as 3×3 blocks, upper half only,
 // and its preconditioned conjugate gradients.
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — what the dynamics needs from the geometry (method.md §2–§3),
 // and the geometry behind it.
 #pragma once

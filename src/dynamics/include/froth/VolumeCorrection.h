@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — volume correction (method.md §6):
 //     r_i <- r_i (1 + gamma h ((V0_i / V_i)^(1/3) - 1)),
 // gamma h clamped to 1 and the ratio clamped so that a hidden bubble

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Buoyancy (method.md §4.4): f = -rho_l V_sub g on the submerged part of the
 // ball, so that the force is continuous as a bubble crosses the surface.
 #include "froth/Forces.h"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Damping (method.md §4.8): f = -c_vis v - c_lap L v, L the normalised graph
 // Laplacian of the contact graph, (L v)_i = v_i - sum_j v_j / sqrt(|N_i||N_j|).
 // Implicit in v (L is symmetric positive semi-definite).

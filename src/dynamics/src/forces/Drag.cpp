@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Drag (method.md §4.3): f = c_drag r^2 |u - v| (u - v), c_drag = pi/2 C_D rho_l,
 // faded by the submerged fraction.  Implicit in v:
 // ∂f/∂v = -c (|w| I + w wᵀ/|w|), w = u - v.

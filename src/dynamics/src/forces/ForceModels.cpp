@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Shared pieces of the force models and the dispatcher.
 #include "froth/Forces.h"
 

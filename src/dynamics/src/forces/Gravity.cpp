@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Gravity (method.md §4.8): f = m_g g, m_g the weight of the gas and, out of
 // the liquid, of the film liquid an air bubble carries.
 #include "froth/Forces.h"

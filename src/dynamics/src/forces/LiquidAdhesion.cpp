@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Liquid adhesion (method.md §4.5): f = -sigma_lad phi grad(phi) on surface
 // bubbles, weighted by the surface weight.  Implicit in x with
 // ∂f/∂x ≈ -sigma_lad w grad(phi) grad(phi)ᵀ (the window's derivative is left

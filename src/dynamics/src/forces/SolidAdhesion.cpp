@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Solid adhesion (method.md §4.6): f = -sigma_sad psi grad(psi) on every
 // bubble that has ever touched a solid.  Implicit in x.
 #include "froth/Forces.h"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Solid attraction (method.md §4.7): f = -beta grad(psi) / |psi| on surface
 // bubbles near a solid.  |psi| is regularised as sqrt(psi^2 + r^2) (no
 // singularity at the wall) and the force fades smoothly to zero at

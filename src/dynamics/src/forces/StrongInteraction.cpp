@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Strong interaction (method.md §4.1): a spring of rest length l_ij on every
 // contact, implicit in x.  Jacobian after Choi & Ko 2002: the geometric term
 // is dropped while the spring is compressed so that the system stays SPD.

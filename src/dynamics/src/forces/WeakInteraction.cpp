@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Weak interaction (method.md §4.2): surface bubbles that are Delaunay
 // neighbours without a film attract, f_i = alpha sin(theta_ij) (x_j - x_i)/|x_j - x_i|,
 // sin(theta_ij) = r_j / |x_i - x_j| (capped at 1).  Explicit.  Scaled by both

@@ -1,4 +1,7 @@
 /*---------------------------------------------------------------------------*\
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Copyright froth authors
+-------------------------------------------------------------------------------
 Function
     Foam::frothSampling::interfaceSurface
 
