@@ -1,11 +1,12 @@
-# Unit and verification tests of the foam core.  Heavier variants run when
-# FROTH_HEAVY_TESTS=1 is set in the environment.
+# Unit and verification tests of the foam core.  Each GoogleTest case is a
+# ctest test of its own (Suite.Name), run in its own process.  Heavier
+# variants run when FROTH_HEAVY_TESTS=1 is set in the environment.
 include(GoogleTest)
 
 function(froth_core_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE frothCore GTest::gtest_main ${ARGN})
-  add_test(NAME ${name} COMMAND ${name})
+  gtest_discover_tests(${name})
 endfunction()
 
 froth_core_test(testBallGeometry)

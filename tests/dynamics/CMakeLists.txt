@@ -1,12 +1,15 @@
-# Unit tests of the foam dynamics (GoogleTest).  Full-size variants of the
-# stability suite run when FROTH_TEST_FULL=1 is set.
+# Unit tests of the foam dynamics (GoogleTest).  Each GoogleTest case is a
+# ctest test of its own (Suite.Name), run in its own process.  Full-size
+# variants of the stability suite run when FROTH_TEST_FULL=1 is set.
+include(GoogleTest)
+
 function(froth_dynamics_test name)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     return()
   endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE frothDynamics GTest::gtest_main)
-  add_test(NAME ${name} COMMAND ${name})
+  gtest_discover_tests(${name})
 endfunction()
 
 froth_dynamics_test(testForces)
