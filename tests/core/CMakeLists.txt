@@ -1,6 +1,6 @@
 # Unit and verification tests of the foam core.  Each GoogleTest case is a
-# ctest test of its own (Suite.Name), run in its own process.  Heavier
-# variants run when FROTH_HEAVY_TESTS=1 is set in the environment.
+# ctest test of its own (Suite.Name), run in its own process.  Full-size
+# variants run when FROTH_TEST_FULL=1 is set in the environment.
 include(GoogleTest)
 
 function(froth_core_test name)

@@ -8,7 +8,7 @@
 //                triangulation involved);
 //   Σ volumes ~= Monte Carlo union of balls;
 //   film area == -2 d ∂V_i/∂w_j (moving j's weight moves only that face of i).
-// FROTH_HEAVY_TESTS=1 runs larger sets with more samples.
+// FROTH_TEST_FULL=1 runs larger sets with more samples.
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
 
@@ -34,9 +34,9 @@ using namespace froth;
 
 namespace {
 
-bool heavy()
+bool full()
 {
-    const char* e = std::getenv("FROTH_HEAVY_TESTS");
+    const char* e = std::getenv("FROTH_TEST_FULL");
     return e && std::string(e) == "1";
 }
 
@@ -160,7 +160,7 @@ TEST(RandomFoam, ContactsEqualAlphaShape)
 {
     for (std::uint64_t seed : {1u, 2u, 3u})
     {
-        const std::size_t n = heavy() ? 20000 : 2000;
+        const std::size_t n = full() ? 20000 : 2000;
         const RandomFoam f = foam(n, seed);
         PowerDiagram pd;
         pd.build(n, f.x.data(), f.y.data(), f.z.data(), f.r.data());
@@ -203,8 +203,8 @@ TEST(RandomFoam, ContactsEqualAlphaShape)
 
 TEST(RandomFoam, VolumesAgainstMonteCarlo)
 {
-    const std::size_t n = heavy() ? 10000 : 1000;
-    const double samples = heavy() ? 1e8 : 1e7;
+    const std::size_t n = full() ? 10000 : 1000;
+    const double samples = full() ? 1e8 : 1e7;
     const RandomFoam f = foam(n, 7);
     EXPECT_GE(*std::max_element(f.r.begin(), f.r.end()) / *std::min_element(f.r.begin(), f.r.end()), 10.0);
     PowerDiagram pd;
