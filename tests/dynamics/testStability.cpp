@@ -4,8 +4,10 @@
 // For each: no NaN or Inf, no centre outside a wall, PCG converged every
 // step (a failed solve is retried smaller inside advance(); a step left
 // unconverged at minStep fails the case), kinetic energy bounded, bookkeeping
-// exact.  Prints a table: case, steps, max PCG iterations, max volume error,
-// max speed, time.
+// exact.  After the last test the program prints a table of the cases it ran
+// (case, steps, max PCG iterations, max volume error, max speed, time): the
+// whole suite in one run for doc/report/Allrun, a case's own rows under
+// ctest, which runs each case on its own.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -234,10 +236,21 @@ TEST(Stability, ZeroToThreeBubbles)
     }
 }
 
-TEST(Stability, ZTable)
+namespace {
+
+// The table is a report, not a test: each case asserts its bounds as it runs.
+class Table : public ::testing::Environment
 {
-    std::printf("\n%-34s %8s %6s %8s %10s %10s %8s\n", "case", "bubbles", "steps", "max PCG", "max dV/V", "max |v|", "time s");
-    for (const Row& r : table)
-        std::printf("%-34s %8d %6d %8d %10.3g %10.3g %8.2f\n", r.name.c_str(), r.bubbles, r.steps, r.pcgMax, r.volErr, r.speed, r.seconds);
-    SUCCEED();
-}
+public:
+    void TearDown() override
+    {
+        if (table.empty()) return;
+        std::printf("\n%-34s %8s %6s %8s %10s %10s %8s\n", "case", "bubbles", "steps", "max PCG", "max dV/V", "max |v|", "time s");
+        for (const Row& r : table)
+            std::printf("%-34s %8d %6d %8d %10.3g %10.3g %8.2f\n", r.name.c_str(), r.bubbles, r.steps, r.pcgMax, r.volErr, r.speed, r.seconds);
+        std::printf("\n");
+    }
+};
+[[maybe_unused]] ::testing::Environment* const tableReport = ::testing::AddGlobalTestEnvironment(new Table);
+
+} // namespace
