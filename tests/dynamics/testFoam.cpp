@@ -144,25 +144,55 @@ TEST(Foam, BookkeepingExactWithBurstMergeAndRemoval)
     Foam foam(p);
     const FlatLiquid liquid = FlatLiquid::still(0);
     cluster(foam, 300, 6e-3, 3, 1e-3, Vec3(0, 0, -2e-3));
-    Scalar V0 = 0;
-    for (Scalar v : foam.bubbles().V0) V0 += v;
-    Scalar burstVolume = 0;
     for (int s = 0; s < 60; ++s)
     {
-        const auto before = foam.bubbles();
+        std::unordered_map<BubbleId, Scalar> before; // id -> V0 at the step's start
+        for (std::size_t i = 0; i < foam.bubbles().size(); ++i) before[foam.bubbles().id[i]] = foam.bubbles().V0[i];
         const StepStats st = foam.advance(&liquid, nullptr, 0.01);
         ASSERT_TRUE(foam.balanced()) << "step " << s;
         ASSERT_EQ(st.total.injected, st.alive + st.total.burst + st.total.merged + st.total.left + st.total.killed);
-        // Volume: what disappeared equals the burst bubbles' V0.
-        for (std::size_t i = 0; i < before.size(); ++i)
-            if (foam.indexOf(before.id[i]) < 0 && st.delta.burst) { /* counted below */ }
-        Scalar now = 0;
-        for (Scalar v : foam.bubbles().V0) now += v;
-        if (s % 20 == 0) foam.remove({foam.bubbles().id[0]}, Removal::left);
-        (void)burstVolume;
-        ASSERT_LE(now, V0 * (1 + 1e-12));
-        for (std::size_t i = 0; i < foam.bubbles().size(); ++i)
-            ASSERT_TRUE(foam.bubbles().x[i].allFinite() && std::isfinite(foam.bubbles().r[i]));
+        // The survivors are bubbles of the step's start, each once; every
+        // bubble gone burst or merged.
+        const Bubbles& b = foam.bubbles();
+        std::unordered_map<BubbleId, Scalar> after;
+        for (std::size_t i = 0; i < b.size(); ++i)
+        {
+            ASSERT_EQ(before.count(b.id[i]), 1u) << "step " << s << ": bubble " << b.id[i] << " is new";
+            after[b.id[i]] = b.V0[i];
+        }
+        ASSERT_EQ(after.size(), b.size()) << "step " << s << ": an id is repeated";
+        ASSERT_EQ(before.size() - b.size(), st.delta.burst + st.delta.merged) << "step " << s;
+        // Gas volume: merges keep it; bursts lose the burst bubbles' volume
+        // (with what merged into them), so part of the volume of the bubbles
+        // gone, all of it without merges.
+        Scalar was = 0, now = 0, gone = 0;
+        for (const auto& [id, v] : before)
+        {
+            was += v;
+            if (!after.count(id)) gone += v;
+        }
+        for (const auto& [id, v] : after) now += v;
+        const Scalar lost = was - now, tol = 1e-12 * was;
+        if (st.delta.burst == 0) ASSERT_NEAR(lost, 0, tol) << "step " << s;
+        else if (st.delta.merged == 0) ASSERT_NEAR(lost, gone, tol) << "step " << s;
+        else
+        {
+            ASSERT_GT(lost, 0) << "step " << s;
+            ASSERT_LE(lost, gone + tol) << "step " << s;
+        }
+        for (std::size_t i = 0; i < b.size(); ++i)
+            ASSERT_TRUE(b.x[i].allFinite() && std::isfinite(b.r[i]));
+        // A removal is counted as left and takes exactly its bubble's volume.
+        if (s % 20 == 0)
+        {
+            const std::uint64_t left = foam.counters().left;
+            const Scalar V = b.V0[0];
+            ASSERT_EQ(foam.remove({b.id[0]}, Removal::left), 1u);
+            ASSERT_EQ(foam.counters().left, left + 1);
+            Scalar rest = 0;
+            for (Scalar v : foam.bubbles().V0) rest += v;
+            ASSERT_NEAR(rest, now - V, tol);
+        }
     }
     EXPECT_GT(foam.counters().burst, 0u);
     EXPECT_GT(foam.counters().merged, 0u);
@@ -171,32 +201,58 @@ TEST(Foam, BookkeepingExactWithBurstMergeAndRemoval)
 
 TEST(Foam, CoalescenceConservesGasVolumeAndMomentum)
 {
-    // Three bubbles in a row, in the liquid phase... but out of it (no
-    // liquid): the middle one is inside the cluster? Use a compact cluster
-    // and check sum of V0 over merges.
+    // A merged bubble takes the two bubbles' gas volume V0 and their
+    // volume-weighted velocity (Foam::topologyChanges): the foam's sums of V0
+    // and of V0 v do not change.  No forces, so that nothing else changes a
+    // velocity, and distinct velocities, so that a wrong weighting shows:
+    // in a step without bursts both sums stay to round-off; a burst loses
+    // gas.
     Parameters p = quiet();
-    p.burstRate = 500;
-    p.gravity = false;
+    p.stiffness = 0; p.weakAttraction = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false;
+    p.liquidAdhesion = 0; p.solidAdhesion = 0; p.solidAttraction = 0; p.viscousDamping = 0; p.laplacianDamping = 0;
+    p.burstRate = 100; // slow enough for steps with merges and no burst
     Foam foam(p);
-    cluster(foam, 200, 4e-3, 4);
-    Scalar V = 0;
-    for (Scalar v : foam.bubbles().V0) V += v;
-    for (int s = 0; s < 20; ++s)
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<Scalar> U(0, 1);
+    std::vector<Vec3> x, v;
+    std::vector<Scalar> r;
+    for (int k = 0; k < 200; ++k)
     {
-        const std::uint64_t burst0 = foam.counters().burst;
-        std::unordered_map<BubbleId, Scalar> vol;
-        for (std::size_t i = 0; i < foam.bubbles().size(); ++i) vol[foam.bubbles().id[i]] = foam.bubbles().V0[i];
-        foam.advance(nullptr, nullptr, 0.01);
-        Scalar lost = 0, now = 0;
-        for (Scalar v : foam.bubbles().V0) now += v;
-        // Merged volume stays; only bursts remove gas.
-        Scalar before = 0;
-        for (const auto& [id, v] : vol) before += v;
-        lost = before - now;
-        if (foam.counters().burst == burst0) EXPECT_NEAR(lost, 0, 1e-12 * before);
-        else EXPECT_GT(lost, 0);
+        x.push_back(Vec3(U(rng), U(rng), U(rng)) * 4e-3);
+        v.push_back((Vec3(U(rng), U(rng), U(rng)) - Vec3(0.5, 0.5, 0.5)) * 0.02); // < 0.25 radii a step
+        r.push_back(1e-3 * (0.7 + 0.6 * U(rng)));
+    }
+    foam.inject(x, v, r);
+    int mergeOnly = 0;
+    for (int s = 0; s < 60; ++s)
+    {
+        const Bubbles& b = foam.bubbles();
+        Scalar V = 0, scale = 0;
+        Vec3 P = Vec3::Zero();
+        for (std::size_t i = 0; i < b.size(); ++i)
+        {
+            V += b.V0[i];
+            P += b.V0[i] * b.v[i];
+            scale += b.V0[i] * b.v[i].norm();
+        }
+        const StepStats st = foam.advance(nullptr, nullptr, 0.01);
+        Scalar Vnow = 0;
+        Vec3 Pnow = Vec3::Zero();
+        for (std::size_t i = 0; i < b.size(); ++i)
+        {
+            Vnow += b.V0[i];
+            Pnow += b.V0[i] * b.v[i];
+        }
+        if (st.delta.burst == 0)
+        {
+            EXPECT_NEAR(Vnow, V, 1e-12 * V) << "step " << s;
+            EXPECT_LE((Pnow - P).norm(), 1e-12 * scale) << "step " << s << ": merges " << st.delta.merged;
+            if (st.delta.merged > 0) ++mergeOnly;
+        }
+        else EXPECT_LT(Vnow, V) << "step " << s;
     }
     EXPECT_GT(foam.counters().merged, 0u);
+    EXPECT_GT(mergeOnly, 0); // the momentum check saw merges
 }
 
 TEST(Foam, RandomNumbersAreKeyedNotOrdered)
