@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(frothCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
 # Position-independent (it is linked into libfroth.so), but nobody interposes
 # its symbols: without this, -fPIC keeps GCC from inlining CGAL's out-of-class
-# template functions, and the triangulation runs about 10 percent slower.
+# template functions, and the triangulation runs slower than CGAL's own build
+# (the floor of doc/speed-vs-error.md).
 target_compile_options(frothCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>
                        $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)

@@ -29,6 +29,7 @@ target_include_directories(frothDynamics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(frothDynamics PUBLIC frothCore Eigen3::Eigen PRIVATE CGAL::CGAL)
 # Position-independent (it is linked into libfroth.so), but nobody interposes
 # its symbols: without this, -fPIC keeps GCC from inlining CGAL's out-of-class
-# template functions, and the triangulation runs about 10 percent slower.
+# template functions, and the triangulation runs slower than CGAL's own build
+# (the floor of doc/speed-vs-error.md).
 target_compile_options(frothDynamics PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>
                        $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)

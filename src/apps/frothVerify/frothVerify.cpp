@@ -574,9 +574,9 @@ void sweepSqueeze(const SweepOptions& o)
     };
     const double h0 = steps.size() > 1 ? steps[1] : steps[0];
     auto has = [&](int np) { return std::find(passes.begin(), passes.end(), np) != passes.end(); };
-    // The explicit step needs ~30x the sub-steps here (over 6 minutes for
-    // the 100 frames on a busy 2-core machine): it runs the first tenth of
-    // the frames, and the default implicit solver runs them too to compare.
+    // The explicit step needs many times the sub-steps here (its cost is in
+    // doc/speed-vs-error.md): it runs the first tenth of the frames, and the
+    // default implicit solver runs them too to compare.
     const int shortFrames = std::max(1, frames / 10);
     bool explicitToo = false;
     for (const Config& cfg : configs(o))

@@ -2,8 +2,8 @@
 // Copyright froth authors
 // froth — atan2 for the sweep's angle sums.
 //
-// glibc's atan2 is correctly rounded and costs about 60 cycles here; the
-// sweep calls it once per film sector of a tetrahedron.  This one reduces to
+// glibc's atan2 is correctly rounded, more than the sweep needs, and slow
+// for it; the sweep calls it once per film sector of a tetrahedron.  This one reduces to
 // an octant, then to |t| <= tan(pi/8) (atan s = pi/4 + atan((s-1)/(s+1))),
 // and evaluates atan t = t P(t^2) with P the degree-10 Chebyshev fit of
 // atan(sqrt z)/sqrt z on [0, tan^2(pi/8)] (mpmath.chebyfit; fit error

@@ -66,9 +66,8 @@ namespace {
 
 // The product with AVX2 and FMA: a block's three columns as 4-lane vectors
 // (lane 3 unused), six FMAs per block instead of 36 scalar operations.  With
-// the prefetch below: 7.7 ns a block at 100K bubbles against 10.4 for
-// multiplyPortable (7.1 and 8.4 when everything is in cache).  Selected at
-// run time where the CPU has both.
+// the prefetch below it is faster than multiplyPortable, in cache and out of
+// it (doc/speed-vs-error.md).  Selected at run time where the CPU has both.
 constexpr std::int32_t kAhead = 64;
 
 __attribute__((target("avx2,fma"))) double multiplyAvx2(const SymmetricBlockMatrix& A, const double* x, double* y)
@@ -103,8 +102,8 @@ __attribute__((target("avx2,fma"))) double multiplyAvx2(const SymmetricBlockMatr
             const double* xj = x + 3 * std::size_t(col[k]);
             double* yj = y + 3 * std::size_t(col[k]);
             // The columns' bubbles are scattered over arrays larger than L2:
-            // fetch those of a later block now (64 blocks ahead: 7.9 against
-            // 10.3 ns a block at 100K, the in-cache speed being 7.1).
+            // fetch those of a later block now (64 blocks ahead; the gain is
+            // in doc/speed-vs-error.md).
             const std::size_t ahead = 3 * std::size_t(col[std::min(k + kAhead, m - 1)]);
             _mm_prefetch(reinterpret_cast<const char*>(x + ahead), _MM_HINT_T0);
             _mm_prefetch(reinterpret_cast<const char*>(y + ahead), _MM_HINT_T0);

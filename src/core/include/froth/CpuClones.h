@@ -4,7 +4,7 @@
 //
 // The sweep and the force loops are floating-point bound; with FMA and AVX2
 // (x86-64-v3, every x86 server CPU since about 2015) the same source runs
-// 7 % faster on the 100K sweep.  Building the whole project with
+// faster (measured in doc/speed-vs-error.md).  Building the whole project with
 // -march=native would do the same but ties the binaries to the build host
 // (a cluster's login node is not always its compute nodes) and mixes Eigen
 // ABIs with the function object, which OpenFOAM compiles for the baseline.

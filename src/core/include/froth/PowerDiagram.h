@@ -130,8 +130,8 @@ public:
     /// order of contacts() and weakNeighbours()) in the order of the input
     /// bubbles instead of CGAL's insertion order (a randomised one).  From
     /// the next build or update on.  Faster when the input is in a spatial
-    /// order (the 100K step: forces and assembly 20 % faster), slower when
-    /// it is random (the 100K geometry benchmark: its sweep 12 % slower).
+    /// order (the step's forces and assembly), slower when it is random (the
+    /// geometry benchmark's sweep); doc/speed-vs-error.md has the figures.
     /// Default false.
     void setInputOrder(bool inputOrder);
 

@@ -5,9 +5,9 @@
 // Every per-contact loop (forces, assembly, the matrix product, adjacency)
 // reads the state of both bubbles of a pair.  Bubbles stored in the order
 // they were injected put the two anywhere in memory; stored along a Hilbert
-// curve, the neighbours of a bubble are mostly a few entries away.  Measured
-// on the step benchmark (random injection order): -11 % per sub-step at 1M
-// bubbles, -3.5 % at 100K, nothing where the state fits in cache.
+// curve, the neighbours of a bubble are mostly a few entries away.  On the
+// step benchmark (random injection order) it pays at 100K and more bubbles,
+// nothing where the state fits in cache (doc/speed-vs-error.md).
 #pragma once
 
 #include <cstdint>
