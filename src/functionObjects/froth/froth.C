@@ -148,12 +148,11 @@ template<class FieldType>
 const FieldType* Foam::functionObjects::froth::lookupField
 (
     const word& fieldName,
-    const word& keyword,
-    const bool required
+    const word& keyword
 ) const
 {
     const FieldType* fieldPtr = mesh_.findObject<FieldType>(fieldName);
-    if (!fieldPtr && required)
+    if (!fieldPtr)
     {
         FatalErrorInFunction
             << "froth '" << name() << "': keyword '" << keyword
@@ -461,7 +460,6 @@ void Foam::functionObjects::froth::readInjection(const dictionary& dict)
     }
 
     killZones_.clear();
-    killZoneNames_.clear();
     if (dict.found("killZones"))
     {
         const dictionary& kd = dict.subDict("killZones");
@@ -484,7 +482,6 @@ void Foam::functionObjects::froth::readInjection(const dictionary& dict)
                     << exit(FatalIOError);
             }
             killZones_.append(bb);
-            killZoneNames_.append(e.keyword());
         }
     }
 }
@@ -1045,8 +1042,7 @@ Foam::functionObjects::froth::froth
     maxInjectedDiameter_(0),
     injectedTo_(runTime.value()),
     runCpu_(),
-    cpuSeconds_(0),
-    nAdvances_(0)
+    cpuSeconds_(0)
 {
     // OpenFOAM turns a FatalError while constructing a function object into
     // a warning and runs on without it; bad input to froth must stop the run.
@@ -1230,8 +1226,8 @@ bool Foam::functionObjects::froth::execute()
     const clockValue start(true);
     const scalar cpuStart = runCpu_.elapsedCpuTime();
 
-    const volScalarField* alpha = lookupField<volScalarField>(alphaName_, "alpha", true);
-    const volVectorField* U = lookupField<volVectorField>(UName_, "U", true);
+    const volScalarField* alpha = lookupField<volScalarField>(alphaName_, "alpha");
+    const volVectorField* U = lookupField<volVectorField>(UName_, "U");
     const scalar t = mesh_.time().value();
 
     // Super-cycling: advance only every minInterval (and at write times).
@@ -1328,8 +1324,6 @@ bool Foam::functionObjects::froth::execute()
     stats.alive = foam_->bubbles().size();
 
     syncReplicas();
-
-    ++nAdvances_;
 
     writeStats(stats, start.elapsed(), runCpu_.elapsedCpuTime() - cpuStart);
     return true;

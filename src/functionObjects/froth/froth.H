@@ -217,7 +217,6 @@ class froth
 
         label maxBubbles_;
         List<boundBox> killZones_;
-        wordList killZoneNames_;
         scalar minInterval_;
         bool timeInterpolation_;
         scalar surfaceBand_;
@@ -237,9 +236,6 @@ class froth
         //- CPU seconds spent in this function object
         scalar cpuSeconds_;
 
-        //- Number of foam advances
-        label nAdvances_;
-
         //- The froth dictionary (for error messages)
         dictionary dict_;
 
@@ -251,8 +247,7 @@ class froth
         const FieldType* lookupField
         (
             const word& fieldName,
-            const word& keyword,
-            const bool required
+            const word& keyword
         ) const;
 
         //- Parameters from the dictionary (preset, physics, sub-dicts)
