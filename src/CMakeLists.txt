@@ -38,8 +38,4 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/../tests ${PROJECT_BINARY_DIR}/tests)
 target_sources(frothCore PRIVATE ${PROJECT_SOURCE_DIR}/core/src/version.cpp)
 
 # Programs go to FOAM_USER_APPBIN (the install prefix Allwmake sets), on the PATH of etc/bashrc.
-foreach(program frothBench frothVerify)
-  if(TARGET ${program})
-    install(TARGETS ${program} RUNTIME DESTINATION bin)
-  endif()
-endforeach()
+install(TARGETS frothBench frothVerify RUNTIME DESTINATION bin)

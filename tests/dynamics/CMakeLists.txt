@@ -4,9 +4,6 @@
 include(GoogleTest)
 
 function(froth_dynamics_test name)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
-  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE frothDynamics GTest::gtest_main)
   gtest_discover_tests(${name})
@@ -22,11 +19,9 @@ froth_dynamics_test(testTopology)
 
 # frothVerify --sweep: both integrators on the terminal-velocity case, every
 # configuration ran (no "failed"), and bad options are refused.
-if(TARGET frothVerify)
-  add_test(NAME frothVerifySweep COMMAND frothVerify --sweep --quick --case terminal_velocity)
-  set_tests_properties(frothVerifySweep PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"integrator\": \"symplecticEuler\""
-    FAIL_REGULAR_EXPRESSION "\"failed\"|\"error\": null")
-  add_test(NAME frothVerifyBadOption COMMAND frothVerify --sweep --integrator rk4)
-  set_tests_properties(frothVerifyBadOption PROPERTIES WILL_FAIL TRUE)
-endif()
+add_test(NAME frothVerifySweep COMMAND frothVerify --sweep --quick --case terminal_velocity)
+set_tests_properties(frothVerifySweep PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"integrator\": \"symplecticEuler\""
+  FAIL_REGULAR_EXPRESSION "\"failed\"|\"error\": null")
+add_test(NAME frothVerifyBadOption COMMAND frothVerify --sweep --integrator rk4)
+set_tests_properties(frothVerifyBadOption PROPERTIES WILL_FAIL TRUE)
