@@ -1,12 +1,12 @@
-# Unit tests of the foam dynamics (GoogleTest).  Full-size variants of the
-# stability suite run when FROTH_TEST_FULL=1 is set.
+# Unit tests of the foam dynamics (GoogleTest).  Each GoogleTest case is a
+# ctest test of its own (Suite.Name), run in its own process.  Full-size
+# variants of the stability suite run when FROTH_TEST_FULL=1 is set.
+include(GoogleTest)
+
 function(froth_dynamics_test name)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
-  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE frothDynamics GTest::gtest_main)
-  add_test(NAME ${name} COMMAND ${name})
+  gtest_discover_tests(${name})
 endfunction()
 
 froth_dynamics_test(testForces)
@@ -19,11 +19,9 @@ froth_dynamics_test(testTopology)
 
 # frothVerify --sweep: both integrators on the terminal-velocity case, every
 # configuration ran (no "failed"), and bad options are refused.
-if(TARGET frothVerify)
-  add_test(NAME frothVerifySweep COMMAND frothVerify --sweep --quick --case terminal_velocity)
-  set_tests_properties(frothVerifySweep PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"integrator\": \"symplecticEuler\""
-    FAIL_REGULAR_EXPRESSION "\"failed\"|\"error\": null")
-  add_test(NAME frothVerifyBadOption COMMAND frothVerify --sweep --integrator rk4)
-  set_tests_properties(frothVerifyBadOption PROPERTIES WILL_FAIL TRUE)
-endif()
+add_test(NAME frothVerifySweep COMMAND frothVerify --sweep --quick --case terminal_velocity)
+set_tests_properties(frothVerifySweep PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"integrator\": \"symplecticEuler\""
+  FAIL_REGULAR_EXPRESSION "\"failed\"|\"error\": null")
+add_test(NAME frothVerifyBadOption COMMAND frothVerify --sweep --integrator rk4)
+set_tests_properties(frothVerifyBadOption PROPERTIES WILL_FAIL TRUE)

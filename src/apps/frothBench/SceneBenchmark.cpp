@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // frothBench --scene soap4k|coke16k|coke100k — the paper's timing scenes.
 //
 // Rebuilt from the paper's text (§7): the container, the liquid depth, the

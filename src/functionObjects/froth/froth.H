@@ -1,4 +1,7 @@
 /*---------------------------------------------------------------------------*\
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Copyright froth authors
+-------------------------------------------------------------------------------
 Class
     Foam::functionObjects::froth
 
@@ -214,7 +217,6 @@ class froth
 
         label maxBubbles_;
         List<boundBox> killZones_;
-        wordList killZoneNames_;
         scalar minInterval_;
         bool timeInterpolation_;
         scalar surfaceBand_;
@@ -234,9 +236,6 @@ class froth
         //- CPU seconds spent in this function object
         scalar cpuSeconds_;
 
-        //- Number of foam advances
-        label nAdvances_;
-
         //- The froth dictionary (for error messages)
         dictionary dict_;
 
@@ -248,8 +247,7 @@ class froth
         const FieldType* lookupField
         (
             const word& fieldName,
-            const word& keyword,
-            const bool required
+            const word& keyword
         ) const;
 
         //- Parameters from the dictionary (preset, physics, sub-dicts)

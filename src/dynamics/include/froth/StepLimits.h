@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // froth dynamics — how far a step may move the foam (method.md §5, adaptive
 // step).  What a step must not do is let two neighbours pass through each
 // other or a contact change go unnoticed, or a centre cross the liquid

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Solid adhesion (method.md §4.6): f = -sigma_sad W psi grad(psi) on every
 // bubble that has ever touched a solid, within the reach of its wall film:
 // the window W = solidWindow(psi, r) ends it a radius beyond touching, so that

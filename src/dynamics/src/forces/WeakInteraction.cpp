@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
 // Weak interaction (method.md §4.2): surface bubbles that are Delaunay
 // neighbours without a film attract by the flotation (lateral capillary)
 // force of their menisci, each pressing on the surface with the buoyancy of
