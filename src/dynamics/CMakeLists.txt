@@ -11,7 +11,6 @@ add_library(frothDynamics STATIC
   src/Parameters.cpp
   src/PowerDiagramGeometry.cpp
   src/SpatialOrder.cpp
-  src/StepBenchmark.cpp
   src/StepLimits.cpp
   src/Topology.cpp
   src/VolumeCorrection.cpp

@@ -31,10 +31,8 @@
 // slow at 1M bubbles (tens of seconds, not timed).
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
-#ifdef FROTH_HAVE_DYNAMICS
-#include <froth/StepBenchmark.h>
 #include "SceneBenchmark.h"
-#endif
+#include "StepBenchmark.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
@@ -103,21 +101,13 @@ int main(int argc, char** argv)
     for (int k = 1; k + 1 < argc; ++k)
         if (std::string(argv[k]) == "--phase" && std::string(argv[k + 1]) == "step")
         {
-#ifdef FROTH_HAVE_DYNAMICS
             return froth::runStepBenchmark(argc, argv);
-#else
-            usage("phase 'step' is not built (no frothDynamics)");
-#endif
         }
     // --scene: the paper's timing scenes (SceneBenchmark.h).
     for (int k = 1; k < argc; ++k)
         if (std::string(argv[k]) == "--scene")
         {
-#ifdef FROTH_HAVE_DYNAMICS
             return froth::runSceneBenchmark(argc, argv);
-#else
-            usage("--scene is not built (no frothDynamics)");
-#endif
         }
     std::string phase;
     long bubbles = -1, repeat = 3, seed = 1, threads = 1;

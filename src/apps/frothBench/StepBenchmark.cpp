@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-#include "froth/StepBenchmark.h"
+#include "StepBenchmark.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-// froth dynamics — the step benchmark behind `frothBench --phase step`.
+// frothBench — the step benchmark behind `frothBench --phase step`.
 //
 //   frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]
 //              [--preconditioner jacobi|blockJacobi|incompleteCholesky]
