@@ -210,6 +210,7 @@ TEST(Foam, CoalescenceConservesGasVolumeAndMomentum)
     Parameters p = quiet();
     p.stiffness = 0; p.weakAttraction = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false;
     p.liquidAdhesion = 0; p.solidAdhesion = 0; p.solidAttraction = 0; p.viscousDamping = 0; p.laplacianDamping = 0;
+    p.filmDamping = 0;
     p.burstRate = 100; // slow enough for steps with merges and no burst
     Foam foam(p);
     std::mt19937 rng(4);
