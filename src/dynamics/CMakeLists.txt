@@ -6,6 +6,7 @@ add_library(frothDynamics STATIC
   src/Bursting.cpp
   src/Classification.cpp
   src/Foam.cpp
+  src/LoneBubbles.cpp
   src/LinearSystem.cpp
   src/SymmetricBlockMatrix.cpp
   src/Parameters.cpp

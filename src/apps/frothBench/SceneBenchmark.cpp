@@ -360,12 +360,12 @@ int runSceneBenchmark(int argc, char** argv)
         (resting ? keptRest : keptEntry) += st.triangulationsKept;
         (resting ? geomRest : geomEntry) += st.geometries;
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
-                    "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
+                    "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, \"lone\": %zu, \"lone_steps\": %zu, "
                     "\"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, \"contacts\": %zu, "
                     "\"speed_ratio\": %.3f, \"speed_ratio_touching\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], \"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, "
                     "\"below_half\": %zu, \"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, foam.time(), resting ? "rest" : "entry", st.seconds.total, st.seconds.geometry,
-                    st.seconds.solve, st.substeps, st.retries, st.pcgIterations, st.alive, st.liquid, st.surface, st.air,
+                    st.seconds.solve, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps, st.alive, st.liquid, st.surface, st.air,
                     st.contacts, c.speedRatio, c.speedRatioTouching, toString(BubbleClass(c.fastestClass)), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax, c.belowHalf, c.hidden, c.layers,
                     st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
                     (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);

@@ -86,7 +86,7 @@ void PhaseTimes::add(const PhaseTimes& o)
 {
     geometry += o.geometry; sampling += o.sampling; classification += o.classification;
     forces += o.forces; assembly += o.assembly; solve += o.solve; walls += o.walls;
-    volume += o.volume; topology += o.topology; total += o.total;
+    volume += o.volume; topology += o.topology; lone += o.lone; total += o.total;
 }
 
 Foam::Foam(const Parameters& p, std::unique_ptr<Geometry> geometry) : p_(p), geometry_(std::move(geometry))
@@ -176,6 +176,7 @@ std::size_t Foam::remove(const std::vector<BubbleId>& ids, Removal why)
 
 void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
 {
+    for (std::size_t i = 0, n = std::min(foamSize_, keep.size()); i < n; ++i) foamSize_ -= !keep[i];
     // Remap the topology instead of rebuilding it (removal does not move anyone).
     if (topoValid_)
     {
@@ -273,6 +274,11 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
     StepStats st;
     const Counters before = counters_;
     st.minSubstep = inf;
+    // Lone bubbles take their own steps (froth/LoneBubbles.h); the foam
+    // proper sub-steps together.
+    Bubbles lone;
+    if (p_.loneBubbles && p_.integrator == Integrator::implicitEuler && b_.size() > 1)
+        splitLone(liquid, solid, dt, lone);
     Scalar left = dt;
     while (left > 1e-12 * dt)
     {
@@ -282,6 +288,8 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
         substep(liquid, solid, h, st);
         left -= lastH_;
     }
+    if (!lone.empty()) advanceLone(liquid, solid, dt, lone, st);
+    else foamSize_ = b_.size();
     st.dt = dt;
     st.time = time_;
     st.total = counters_;
@@ -307,6 +315,82 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
     if (st.substeps == 0) st.minSubstep = 0;
     st.seconds.total = since(t0);
     return st;
+}
+
+void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone)
+{
+    const std::size_t n = b_.size();
+    std::vector<Scalar> phi(n), wall;
+    std::vector<Vec3> gradPhi(n), u;
+    if (liquid)
+    {
+        if (p_.dragCoefficient > 0) u.resize(n);
+        liquid->sample(n, b_.x.data(), b_.hint.data(), phi.data(), gradPhi.data(), u.empty() ? nullptr : u.data());
+    }
+    if (solid && needs().solid)
+    {
+        std::vector<Vec3> g(n);
+        wall.resize(n);
+        solid->sampleContainer(n, b_.x.data(), b_.hint.data(), wall.data(), g.data());
+    }
+    if (!liquid) phi.clear();
+    std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, phi, wall, u, dt);
+    // The foam proper keeps its order, so that an unchanged split keeps the
+    // last geometry (and the kept triangulation) valid.
+    bool same = true;
+    for (std::size_t i = 0; i < n && same; ++i) same = bool(isLone[i]) == (i >= foamSize_);
+    if (!same) topoValid_ = false;
+    std::vector<std::uint8_t> keep(n);
+    for (std::size_t i = 0; i < n; ++i) keep[i] = !isLone[i];
+    lone = b_;
+    lone.compact(isLone);
+    b_.compact(keep);
+    if (wallNormals_.size() == n)
+    {
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (keep[i]) wallNormals_[m++] = wallNormals_[i];
+        wallNormals_.resize(m);
+    }
+    else wallNormals_.clear();
+    if (!same) { s_ = BubbleSamples(); exposed_.clear(); }
+}
+
+void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
+{
+    const auto t0 = Clock::now();
+    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
+    st.lone += rep.bubbles;
+    st.loneSteps += rep.steps;
+    // Bursting over the whole advance (the hazard law does not depend on
+    // how the interval is cut); nothing to coalesce with.  The draws have
+    // a seed of their own, apart from the foam's per-step draws.
+    std::vector<std::uint8_t> keep(lone.size(), 1);
+    std::size_t burst = 0;
+    if (p_.burstRate > 0)
+        for (std::size_t i = 0; i < lone.size(); ++i)
+        {
+            if (lone.cls[i] == BubbleClass::liquid) continue;
+            const Scalar P = burstProbability(p_, lone.r[i], lone.age[i] - dt, dt);
+            if (uniform01(p_.seed ^ 0x4C6F6E65ull, lone.id[i], step_) < P) { keep[i] = 0; ++burst; }
+        }
+    if (burst)
+    {
+        lone.compact(keep);
+        counters_.burst += burst;
+    }
+    foamSize_ = b_.size();
+    if (wallNormals_.size() == foamSize_) wallNormals_.resize(foamSize_ + lone.size());
+    b_.reserve(foamSize_ + lone.size());
+    for (std::size_t i = 0; i < lone.size(); ++i)
+    {
+        b_.push(lone.id[i], lone.x[i], lone.v[i], lone.r[i], lone.V0[i], lone.hint[i]);
+        b_.age.back() = lone.age[i];
+        b_.cls.back() = lone.cls[i];
+        b_.touchedSolid.back() = lone.touchedSolid[i];
+        b_.dv.back() = lone.dv[i];
+    }
+    st.seconds.lone += since(t0);
 }
 
 void Foam::sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats&)
@@ -534,7 +618,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     T.classification += since(t0);
 
     t0 = Clock::now();
-    const ForceInput in{b_, topo_, s_, p_, b_.V0};
+    const ForceInput in{b_, topo_, s_, p_, b_.V0, h};
     computeForces(in, forces_);
     std::vector<Scalar> mass(n);
     for (std::size_t i = 0; i < n; ++i) mass[i] = inertialMass(p_, b_.V0[i], s_.submerged[i]);
@@ -665,7 +749,8 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     // this step's change allows (at most doubled), never larger after a retry.
     Scalar grow = 2;
     if (limited)
-        grow = limits_.factor(b_.v, dv, growVelocityChange, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5});
+        grow = limits_.factor(b_.v, dv, growVelocityChange, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5},
+                              false);
     if (retries) grow = std::min<Scalar>(grow, 1);
     if (s_.hasSolid && p_.walls)
     {

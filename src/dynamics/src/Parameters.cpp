@@ -77,7 +77,7 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     {
         const Scalar lc = std::sqrt(q.sigma / (q.rhoLiquid * g)), W = 0.5 * q.rhoLiquid * g * V;
         p.capillaryLength = lc;
-        p.weakAttraction = W * W * std::cyl_bessel_k(1.0, 2 * r / lc) / (pi * q.sigma * lc);
+        p.weakAttraction = W * W * std::cyl_bessel_k(1.0, 2 * r / lc) / (2 * pi * q.sigma * lc);
     }
     p.solidAttraction = p.weakAttraction * r;
     p.solidAttractionRange = 5 * r;

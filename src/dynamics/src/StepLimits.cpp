@@ -21,12 +21,14 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     };
     addPairs(t.contacts);
     addPairs(t.weakNeighbours);
-    // Near the liquid surface or a wall: within a few diameters, where a
-    // step could carry the centre across unseen.
+    // The liquid surface and the walls, at any distance: a step may carry a
+    // bubble to the surface band (or a wall) and maxDisplacement radii into
+    // it, not across it.  The surface friction looks ahead over the step
+    // (ForceInput::lookahead), so the bubble that arrives is already held.
     auto addNormal = [&](std::size_t i, Scalar dist, const Vec3& g) {
         const Scalar r = b.r[i], gn = g.norm();
-        if (!(std::abs(dist) < 4 * r) || !(gn > 0)) return;
-        normals_.push_back({std::int32_t(i), g / gn, maxDisplacement * r + 0.5 * std::max<Scalar>(0, std::abs(dist) - r)});
+        if (!std::isfinite(dist) || !(gn > 0)) return;
+        normals_.push_back({std::int32_t(i), g / gn, maxDisplacement * r + std::max<Scalar>(0, std::abs(dist) - r)});
     };
     for (std::size_t i = 0; i < b.size(); ++i)
     {
@@ -35,21 +37,22 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     }
 }
 
-bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target) const
+bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool withNormals) const
 {
     auto vel = [&](std::int32_t i) -> Vec3 { return v[i] + w * dv.segment<3>(3 * std::size_t(i)); };
     for (const Pair& p : pairs_)
         if (h * (vel(p.i) - vel(p.j)).norm() > target * p.allowance) return false;
+    if (withNormals)
     for (const Normal& q : normals_)
         if (h * std::abs(vel(q.i).dot(q.n)) > target * q.allowance) return false;
     return true;
 }
 
 Scalar StepLimits::factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
-                          std::initializer_list<Scalar> candidates) const
+                          std::initializer_list<Scalar> candidates, bool withNormals) const
 {
     for (Scalar c : candidates)
-        if (fits(v, dv, c * w, c * h, target)) return c;
+        if (fits(v, dv, c * w, c * h, target, withNormals)) return c;
     return *(candidates.end() - 1);
 }
 

@@ -18,6 +18,7 @@
 #include "froth/Bubbles.h"
 #include "froth/Forces.h"
 #include "froth/LinearSystem.h"
+#include "froth/LoneBubbles.h"
 #include "froth/Parameters.h"
 #include "froth/Sampling.h"
 #include "froth/StepLimits.h"
@@ -36,7 +37,7 @@ struct Counters
 struct PhaseTimes
 {
     double geometry = 0, sampling = 0, classification = 0, forces = 0, assembly = 0, solve = 0,
-           walls = 0, volume = 0, topology = 0, total = 0;
+           walls = 0, volume = 0, topology = 0, lone = 0, total = 0;
     void add(const PhaseTimes& o);
 };
 
@@ -45,6 +46,8 @@ struct StepStats
     Scalar time = 0;          ///< foam time after the call
     Scalar dt = 0;            ///< time advanced
     int substeps = 0, retries = 0;
+    /// Lone bubbles (froth/LoneBubbles.h) of the advance and their own steps.
+    std::size_t lone = 0, loneSteps = 0;
     Scalar minSubstep = 0, maxSubstep = 0;
     std::size_t alive = 0, liquid = 0, surface = 0, air = 0;
     std::size_t contacts = 0, weakNeighbours = 0, hidden = 0;
@@ -132,6 +135,10 @@ public:
 
 private:
     void substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st);
+    /// Moves the lone bubbles of an advance of dt out of b_ into lone.
+    void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone);
+    /// Advances them by dt on their own, bursts them, and appends them to b_.
+    void advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st);
     void sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats& st);
     void enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats& st);
     void topologyChanges(Scalar h, StepStats& st);
@@ -163,6 +170,7 @@ private:
     std::vector<WallNormals> wallNormals_;
     std::vector<Mat3> wallP_; // a sub-step's wall projectors (kept: 72 bytes a bubble)
     StepLimits limits_;
+    std::size_t foamSize_ = 0; // b_[0, foamSize_) is the foam proper of the last advance, the rest its lone bubbles
 };
 
 } // namespace froth

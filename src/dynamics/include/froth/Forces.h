@@ -55,6 +55,12 @@ struct ForceInput
     const BubbleSamples& s;
     const Parameters& p;
     const std::vector<Scalar>& volume; ///< gas volume used by body forces (V0)
+    /// The step the forces are integrated over (0: none known).  The film
+    /// friction against the free surface acts on a bubble whose path over
+    /// it enters the surface band, with the window where the path gets
+    /// closest to the surface: an implicit step then cannot carry a bubble
+    /// through the band before its film starts to drain.
+    Scalar lookahead = 0;
 };
 
 /// Rest length l_ij (method.md §4.1).

@@ -95,6 +95,10 @@ struct Parameters
     Scalar maxStep = 0.02;          ///< [s]
     Scalar minStep = 1e-6;          ///< retries stop here [s]
     Scalar maxDisplacement = 0.5;   ///< per step, in radii
+    /// Bubbles with nothing within reach over an advance take their own
+    /// steps outside the power diagram and the coupled solve
+    /// (froth/LoneBubbles.h).
+    bool loneBubbles = true;
     Preconditioner preconditioner = Preconditioner::blockJacobi;
     /// Relative residual.  The squeezed cluster's volume error is the same
     /// from 1e-10 to 1e-3, and its centres already part from a 1e-11 solve

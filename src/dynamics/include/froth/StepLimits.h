@@ -9,9 +9,10 @@
 //     gap_ij = max(0, |x_i - x_j| - r_i - r_j) (two bubbles may close their
 //     gap and overlap by maxDisplacement radii in one step: a raft that
 //     moves as one is not limited, an arriving bubble arrives);
-//   - the motion normal to the liquid surface of a bubble near it, and
-//     normal to a wall of a bubble near one:
-//         h |v_i . n| <= maxDisplacement r_i + max(0, dist_i - r_i) / 2;
+//   - the motion normal to the liquid surface and to the walls:
+//         h |v_i . n| <= maxDisplacement r_i + max(0, dist_i - r_i)
+//     (a bubble may reach the surface band and enter it by maxDisplacement
+//     radii; the surface friction looks ahead over the step and holds it);
 // and not on the absolute displacement of any bubble.  A lone bubble in the
 // liquid has no limit but maxStep.
 #pragma once
@@ -31,11 +32,14 @@ public:
     void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement);
     /// Whether every constraint holds, scaled by target, for a step of h at
     /// the velocities v + w dv (dv: 3n, a velocity change that scales with h).
-    bool fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target) const;
+    /// withNormals false: the pairs only (a prediction of the next step: a
+    /// longer step holds an arriving bubble earlier, by the surface
+    /// friction's look-ahead, so its present speed says little).
+    bool fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool withNormals = true) const;
     /// The largest candidate c (descending) for which fits(v, dv, c w, c h,
     /// target); the last candidate if none.
     Scalar factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
-                  std::initializer_list<Scalar> candidates) const;
+                  std::initializer_list<Scalar> candidates, bool withNormals = true) const;
     bool empty() const { return pairs_.empty() && normals_.empty(); }
 
 private:

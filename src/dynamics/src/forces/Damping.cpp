@@ -15,8 +15,13 @@
 // the velocity normal to it relative to the liquid,
 // f = -filmDamping r^2 W ((v - u).n) n, n = grad(phi), W the surface weight
 // (the meniscus carries the bubble along the surface: no tangential part).
+// It acts from the step in which the bubble's path enters the surface band
+// (ForceInput::lookahead).
 // A bubble whose ball meets a solid (psi < r) drains its film on the wall
 // the same way, faded in by the surface window W(psi / r).
+#include <algorithm>
+#include <cmath>
+
 #include "froth/CpuClones.h"
 #include "froth/Forces.h"
 
@@ -48,11 +53,14 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
     if (cf > 0 && in.s.hasLiquid)
         for (std::size_t i = 0; i < b.size(); ++i)
         {
-            const Scalar w = in.s.surfaceWeight[i];
-            if (!(w > 0)) continue;
             const Vec3& n = in.s.gradPhi[i];
-            const Scalar c = cf * b.r[i] * b.r[i] * w;
             const Vec3 rel = in.s.hasVelocity ? Vec3(b.v[i] - in.s.u[i]) : b.v[i];
+            Scalar w = in.s.surfaceWeight[i];
+            const Scalar phi = in.s.phi[i], ahead = phi + in.lookahead * rel.dot(n);
+            if (std::isfinite(ahead) && std::min(phi, ahead) < b.r[i] && std::max(phi, ahead) > -b.r[i])
+                w = std::max(w, surfaceWindow(std::clamp<Scalar>(0, std::min(phi, ahead), std::max(phi, ahead)), b.r[i]));
+            if (!(w > 0)) continue;
+            const Scalar c = cf * b.r[i] * b.r[i] * w;
             out.f[i] -= c * rel.dot(n) * n;
             out.dfdv[i] -= c * n * n.transpose();
         }

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
+#include "froth/LoneBubbles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "froth/Forces.h"
+
+namespace froth {
+
+namespace {
+
+// Squared distance between the segments [p0, p1] and [q0, q1].
+Scalar segmentDistance2(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1)
+{
+    const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+    const Scalar a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    Scalar s = 0, t = 0;
+    if (a <= 1e-300 && e <= 1e-300) return r.squaredNorm();
+    if (a <= 1e-300) t = std::clamp(f / e, 0.0, 1.0);
+    else
+    {
+        const Scalar c = d1.dot(r);
+        if (e <= 1e-300) s = std::clamp(-c / a, 0.0, 1.0);
+        else
+        {
+            const Scalar b = d1.dot(d2), den = a * e - b * b;
+            s = den > 0 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < 0) { t = 0; s = std::clamp(-c / a, 0.0, 1.0); }
+            else if (t > 1) { t = 1; s = std::clamp((b - c) / a, 0.0, 1.0); }
+        }
+    }
+    return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
+}
+
+} // namespace
+
+std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p, const std::vector<Scalar>& phi,
+                                          const std::vector<Scalar>& wall, const std::vector<Vec3>& u, Scalar dt)
+{
+    const std::size_t n = b.size();
+    std::vector<std::uint8_t> lone(n, 0);
+    if (n == 0) return lone;
+    const Scalar gn = p.g.norm();
+    const Vec3 up = gn > 0 ? Vec3(-p.g / gn) : Vec3::UnitZ().eval();
+    // Each bubble's motion over dt: from its velocity towards its steady one
+    // (terminal rise plus the liquid's velocity for a bubble that stays in
+    // the liquid; the liquid's velocity for the others), so its mean
+    // velocity lies within d of e = (v + steady) / 2 (the relaxation to the
+    // steady velocity is monotone), with margins of 2 % of the rise and 10 %
+    // of the liquid's speed (the flow along the path is not the flow at the
+    // centre).
+    std::vector<Vec3> e(n);
+    std::vector<Scalar> R(n);
+    std::vector<std::uint8_t> candidate(n, 0);
+    Scalar rmax = 0;
+    for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, b.r[i]);
+    Vec3 frame = Vec3::Zero();
+    std::size_t deepCount = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Scalar req = std::cbrt(3 * b.V0[i] / (4 * 3.14159265358979323846)), vt = terminalVelocity(p, req);
+        const Vec3 ui = u.empty() ? Vec3::Zero().eval() : u[i];
+        const bool deep = !phi.empty() && phi[i] < -b.r[i] - 3 * vt * dt;
+        const Vec3 steady = (deep && std::isfinite(vt) ? Vec3(vt * up) : Vec3::Zero().eval()) + ui;
+        e[i] = 0.5 * (b.v[i] + steady);
+        const Scalar d = 0.5 * (steady - b.v[i]).norm() + 0.02 * (std::isfinite(vt) ? vt : 0) + 0.1 * ui.norm();
+        R[i] = b.r[i] + 2 * d * dt;
+        if (!std::isfinite(R[i]) || !e[i].allFinite()) { R[i] = b.r[i]; e[i].setZero(); continue; }
+        // A bubble whose motion is that uncertain, or that could meet a wall, is not lone.
+        candidate[i] = R[i] - b.r[i] <= rmax && (wall.empty() || wall[i] > R[i] + e[i].norm() * dt);
+        if (deep) { frame += e[i]; ++deepCount; }
+    }
+    // Capsules in the frame of the deep bubbles' mean motion (mostly short:
+    // a swarm rises together): bubble i sweeps the segment x_i ..
+    // x_i + (e_i - frame) dt, thickened by R_i; two bubbles can meet only if
+    // their capsules do.
+    if (deepCount) frame /= Scalar(deepCount);
+    const Scalar cell = 2 * rmax;
+    auto idx = [&](Scalar c) { return long(std::floor(c / cell)); };
+    auto key = [](long i, long j, long k) {
+        return (std::uint64_t(i & 0x1FFFFF) << 42) | (std::uint64_t(j & 0x1FFFFF) << 21) | std::uint64_t(k & 0x1FFFFF);
+    };
+    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> grid;
+    grid.reserve(2 * n);
+    std::vector<Vec3> end(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        end[i] = b.x[i] + (e[i] - frame) * dt;
+        const Vec3 lo = b.x[i].cwiseMin(end[i]) - Vec3::Constant(R[i]), hi = b.x[i].cwiseMax(end[i]) + Vec3::Constant(R[i]);
+        if (!lo.allFinite() || !hi.allFinite()) continue;
+        const long i0 = idx(lo.x()), i1 = idx(hi.x()), j0 = idx(lo.y()), j1 = idx(hi.y()), k0 = idx(lo.z()), k1 = idx(hi.z());
+        if ((i1 - i0 + 1) * (j1 - j0 + 1) * (k1 - k0 + 1) > 4096) { candidate[i] = 0; continue; } // sweeps far: not lone
+        for (long a = i0; a <= i1; ++a)
+            for (long c = j0; c <= j1; ++c)
+                for (long k = k0; k <= k1; ++k) grid[key(a, c, k)].push_back(std::int32_t(i));
+    }
+    for (std::size_t i = 0; i < n; ++i) lone[i] = candidate[i];
+    for (const auto& [k, members] : grid)
+        for (std::size_t m = 0; m < members.size(); ++m)
+            for (std::size_t q = m + 1; q < members.size(); ++q)
+            {
+                const auto i = members[m], j = members[q];
+                if (!lone[i] && !lone[j]) continue;
+                const Scalar reach = R[i] + R[j];
+                if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) lone[i] = lone[j] = 0;
+            }
+    return lone;
+}
+
+LoneReport advanceLoneBubbles(Bubbles& lone, const Parameters& p, const LiquidField* liquid, const SolidField* solid,
+                              Scalar dt)
+{
+    LoneReport rep;
+    const std::size_t n = lone.size();
+    rep.bubbles = n;
+    if (n == 0) return rep;
+    std::vector<Scalar> left(n, dt), hNext(n, std::min(dt, p.maxStep));
+    std::vector<std::int32_t> active(n);
+    for (std::size_t i = 0; i < n; ++i) active[i] = std::int32_t(i);
+    const Topology none;
+    const bool velocity = liquid && p.dragCoefficient > 0;
+    const bool solids = solid && (p.solidAttraction > 0 || p.solidAdhesion > 0);
+    Bubbles a;
+    BubbleSamples s;
+    ForceAccumulator f;
+    while (!active.empty())
+    {
+        ++rep.rounds;
+        // The active bubbles as a foam of their own, with no neighbours.
+        const std::size_t m = active.size();
+        a.clear();
+        a.reserve(m);
+        for (auto i : active)
+        {
+            a.push(lone.id[i], lone.x[i], lone.v[i], lone.r[i], lone.V0[i], lone.hint[i]);
+            a.age.back() = lone.age[i];
+            a.touchedSolid.back() = lone.touchedSolid[i];
+        }
+        s.hasLiquid = liquid != nullptr;
+        s.hasVelocity = velocity;
+        s.hasSolid = solids;
+        s.phi.assign(m, std::numeric_limits<Scalar>::infinity());
+        s.gradPhi.assign(m, Vec3::Zero());
+        s.u.assign(velocity ? m : 0, Vec3::Zero());
+        if (liquid) liquid->sample(m, a.x.data(), a.hint.data(), s.phi.data(), s.gradPhi.data(), velocity ? s.u.data() : nullptr);
+        s.psi.assign(m, std::numeric_limits<Scalar>::infinity());
+        s.gradPsi.assign(m, Vec3::Zero());
+        if (solids) solid->sample(m, a.x.data(), a.hint.data(), s.psi.data(), s.gradPsi.data());
+        s.wall.assign(m, std::numeric_limits<Scalar>::infinity());
+        s.gradWall.assign(m, Vec3::Zero());
+        // Classes with nothing covering the sphere: the centre rule, and the
+        // surface weight W(phi / r).
+        s.submerged.resize(m);
+        s.surfaceWeight.assign(m, 0);
+        for (std::size_t k = 0; k < m; ++k)
+        {
+            const Scalar ph = s.phi[k], r = a.r[k];
+            s.submerged[k] = submergedFraction(ph, r);
+            a.cls[k] = ph < -r ? BubbleClass::liquid : ph <= r ? BubbleClass::surface : BubbleClass::air;
+            if (a.cls[k] == BubbleClass::surface) s.surfaceWeight[k] = surfaceWindow(ph, r);
+        }
+        // The steps proposed for this round; the surface friction looks
+        // ahead over the longest (ForceInput::lookahead).
+        Scalar proposed = 0;
+        for (auto i : active) proposed = std::max(proposed, std::min({left[i], hNext[i], p.maxStep}));
+        computeForces(ForceInput{a, none, s, p, a.V0, proposed}, f);
+        std::vector<std::int32_t> still;
+        for (std::size_t k = 0; k < m; ++k)
+        {
+            const auto i = active[k];
+            const Scalar mass = inertialMass(p, a.V0[k], s.submerged[k]);
+            // The surface: the limit of StepLimits along its normal.
+            const Scalar gn = s.gradPhi[k].norm(), r = a.r[k];
+            const bool near = std::isfinite(s.phi[k]) && gn > 0 && std::isfinite(p.maxDisplacement);
+            const Vec3 nrm = near ? Vec3(s.gradPhi[k] / gn) : Vec3::Zero();
+            const Scalar allowance = p.maxDisplacement * r + std::max<Scalar>(0, std::abs(s.phi[k]) - r);
+            Scalar h = std::min({left[i], hNext[i], p.maxStep});
+            if (left[i] - h < 1e-3 * h) h = left[i];
+            Vec3 dv = Vec3::Zero();
+            for (int tries = 0; tries < 20; ++tries)
+            {
+                const Mat3 A = mass * Mat3::Identity() - h * f.dfdv[k] - h * h * f.dfdx[k];
+                dv = A.ldlt().solve(h * (f.f[k] + h * (f.dfdx[k] * a.v[k])));
+                if (!dv.allFinite()) dv.setZero();
+                if (!near || h * std::abs((a.v[k] + dv).dot(nrm)) <= allowance || h <= p.minStep) break;
+                h = std::max(p.minStep, 0.5 * h);
+            }
+            lone.dv[i] = dv;
+            lone.v[i] = a.v[k] + dv;
+            lone.x[i] += h * lone.v[i];
+            lone.hint[i] = a.hint[k];
+            lone.cls[i] = a.cls[k];
+            if (a.cls[k] != BubbleClass::liquid) lone.age[i] += h;
+            if (s.psi[k] < r) lone.touchedSolid[i] = 1;
+            left[i] -= h;
+            hNext[i] = std::min(p.maxStep, 2 * h);
+            ++rep.steps;
+            if (left[i] > 1e-12 * dt) still.push_back(i);
+        }
+        active.swap(still);
+    }
+    return rep;
+}
+
+} // namespace froth
