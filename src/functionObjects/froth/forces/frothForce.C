@@ -72,6 +72,7 @@ void Foam::frothForce::disableAll(::froth::Parameters& p)
     p.solidAttraction = 0;
     p.viscousDamping = 0;
     p.laplacianDamping = 0;
+    p.filmDamping = 0;
 }
 
 

@@ -24,7 +24,7 @@ Description
         liquidAdhesion    { sigma 0.45; }
         solidAdhesion     { sigma 0.45; }
         solidAttraction   { beta 1e-9; range 5e-3; }
-        damping           { viscous 0; laplacian 1e-4; }
+        damping           { viscous 0; laplacian 1e-4; film 18850; }
     }
     \endverbatim
 
@@ -42,6 +42,7 @@ Description
         solidAttraction   | range     | distance within which it acts [m]
         damping           | viscous   | c_vis [kg/s]
         damping           | laplacian | c_lap [kg/s]
+        damping           | film      | film friction [kg/(m^2 s)]: b = film R*^2 on the relative velocity of a contact, R* = r_i r_j/(r_i + r_j); R* = r against the free surface and a wall (normal velocity)
     \endtable
 
     Wetness with height (drainage): with drainageHeight > 0 a bubble's

@@ -94,10 +94,11 @@ FROTH_FORCE(solidAttraction, ({"beta", "range"}),
     p.solidAttractionRange = coefficient("range", d.solidAttractionRange);
 })
 
-FROTH_FORCE(damping, ({"viscous", "laplacian"}),
+FROTH_FORCE(damping, ({"viscous", "laplacian", "film"}),
 {
     p.viscousDamping = coefficient("viscous", d.viscousDamping);
     p.laplacianDamping = coefficient("laplacian", d.laplacianDamping);
+    p.filmDamping = coefficient("film", d.filmDamping);
 })
 
 #undef FROTH_FORCE
