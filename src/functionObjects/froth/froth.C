@@ -139,6 +139,16 @@ namespace
         }
         return "?";
     }
+
+    const char* volumeMethodName(::froth::VolumeMethod m)
+    {
+        switch (m)
+        {
+            case ::froth::VolumeMethod::newton: return "newton";
+            case ::froth::VolumeMethod::relaxation: return "relaxation";
+        }
+        return "?";
+    }
 }
 
 
@@ -197,6 +207,11 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             {
                 q.rhoLiquid = dimensionedScalar("rho", dimDensity, *liquid).value();
             }
+            if (liquid && liquid->found("nu") && liquid->found("rho"))
+            {
+                q.muLiquid =
+                    dimensionedScalar("nu", dimViscosity, *liquid).value()*q.rhoLiquid;
+            }
             if (gas && gas->found("rho"))
             {
                 q.rhoGas = dimensionedScalar("rho", dimDensity, *gas).value();
@@ -218,14 +233,16 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         checkKeywords
         (
             pd,
-            {"sigma", "rhoLiquid", "rhoGas", "muGas", "bubbleRadius",
-             "liquidFraction", "referenceStep"},
+            {"sigma", "rhoLiquid", "rhoGas", "muGas", "muLiquid",
+             "filmThickness", "bubbleRadius", "liquidFraction", "referenceStep"},
             " physicalProperties"
         );
         q.sigma = pd.getOrDefault<scalar>("sigma", q.sigma);
         q.rhoLiquid = pd.getOrDefault<scalar>("rhoLiquid", q.rhoLiquid);
         q.rhoGas = pd.getOrDefault<scalar>("rhoGas", q.rhoGas);
         q.muGas = pd.getOrDefault<scalar>("muGas", q.muGas);
+        q.muLiquid = pd.getOrDefault<scalar>("muLiquid", q.muLiquid);
+        q.filmThickness = pd.getOrDefault<scalar>("filmThickness", q.filmThickness);
         q.bubbleRadius = pd.getOrDefault<scalar>("bubbleRadius", q.bubbleRadius);
         q.liquidFraction = pd.getOrDefault<scalar>("liquidFraction", q.liquidFraction);
         q.referenceStep = pd.getOrDefault<scalar>("referenceStep", q.referenceStep);
@@ -240,7 +257,16 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             dict, "keyword 'preset'",
             [&]{ return ::froth::Parameters::preset(presetName); }
         );
-        // The case's fluid, whatever the preset's scene was.
+        // The case's fluid, whatever the preset's scene was.  The capillary
+        // length of the flotation law, sqrt(sigma/(rho_l g)), follows the
+        // case's density and gravity with the preset's sigma
+        // (sigma = l_c^2 rho_l g); no gravity: no menisci, l_c = 1 m as in
+        // fromPhysics.
+        const scalar sigmaPreset =
+            sqr(defaults_.capillaryLength)*defaults_.rhoLiquid*defaults_.g.norm();
+        const scalar rhoG = q.rhoLiquid*q.g.norm();
+        defaults_.capillaryLength =
+            (rhoG > 0 && sigmaPreset > 0) ? std::sqrt(sigmaPreset/rhoG) : 1;
         defaults_.rhoLiquid = q.rhoLiquid;
         defaults_.rhoGas = q.rhoGas;
         defaults_.g = q.g;
@@ -312,7 +338,18 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     if (dict.found("volumeCorrection"))
     {
         const dictionary& vd = dict.subDict("volumeCorrection");
-        checkKeywords(vd, {"gamma", "passes", "solidFactor", "measure"}, " volumeCorrection");
+        checkKeywords
+        (
+            vd, {"method", "gamma", "passes", "solidFactor", "measure"},
+            " volumeCorrection"
+        );
+        const Enum<::froth::VolumeMethod> methods
+        ({
+            {::froth::VolumeMethod::newton, "newton"},
+            {::froth::VolumeMethod::relaxation, "relaxation"}
+        });
+        params_.volumeMethod =
+            methods.getOrDefault("method", vd, params_.volumeMethod);
         params_.volumeCorrection =
             vd.getOrDefault<scalar>("gamma", params_.volumeCorrection);
         params_.volumePasses = vd.getOrDefault<label>("passes", params_.volumePasses);
@@ -384,6 +421,9 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             {"solidAttraction", "forces.solidAttraction.beta"},
             {"viscousDamping", "forces.damping.viscous"},
             {"laplacianDamping", "forces.damping.laplacian"},
+            {"filmDamping", "forces.damping.film"},
+            {"referenceRadius", "physicalProperties.bubbleRadius"},
+            {"capillaryLength", "physicalProperties"},
             {"addedMass", "mass.addedMass"},
             {"filmMassFraction", "mass.filmMassFraction"},
             {"maxStep", "maxDeltaT"},
@@ -1195,14 +1235,23 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
         }
         Log << ")";
     }
-    if (params_.weakAttraction > 0) Log << " weakInteraction(alpha " << params_.weakAttraction << ")";
+    if (params_.weakAttraction > 0)
+    {
+        Log << " weakInteraction(alpha " << params_.weakAttraction
+            << ", l_c " << params_.capillaryLength << " m)";
+    }
     if (params_.dragCoefficient > 0) Log << " drag(Cd " << params_.dragCoefficient << ")";
     if (params_.buoyancy) Log << " buoyancy";
     if (params_.gravity) Log << " gravity";
     if (params_.liquidAdhesion > 0) Log << " liquidAdhesion(" << params_.liquidAdhesion << ")";
     if (params_.solidAdhesion > 0) Log << " solidAdhesion(" << params_.solidAdhesion << ")";
     if (params_.solidAttraction > 0) Log << " solidAttraction(" << params_.solidAttraction << ")";
-    if (params_.viscousDamping > 0 || params_.laplacianDamping > 0) Log << " damping";
+    if (params_.viscousDamping > 0 || params_.laplacianDamping > 0 || params_.filmDamping > 0)
+    {
+        Log << " damping(viscous " << params_.viscousDamping
+            << ", laplacian " << params_.laplacianDamping
+            << ", film " << params_.filmDamping << ")";
+    }
     if (params_.walls) Log << " walls";
     if (params_.burstRate > 0)
     {
@@ -1215,6 +1264,9 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
         << (needs.solid ? ", psi" : "") << nl
         << "    solver: PCG, " << preconditionerName(params_.preconditioner)
         << ", max step " << params_.maxStep << " s" << nl
+        << "    volume correction: " << volumeMethodName(params_.volumeMethod)
+        << ", gamma " << params_.volumeCorrection << " 1/s, passes "
+        << params_.volumePasses << nl
         << "    injectors: " << injectors_.size() << nl << endl;
 
     return true;

@@ -78,7 +78,7 @@ Usage
         U                 | Velocity field name                     | no       | U
         cloud             | Name of the bubble cloud                | no       | froth
         preset            | coke, beer, soap or pouringWater        | no       | none: physical defaults
-        physicalProperties | sigma, rhoLiquid, rhoGas, muGas, bubbleRadius, liquidFraction, referenceStep | no | from transportProperties, else water and air
+        physicalProperties | sigma, rhoLiquid, rhoGas, muGas, muLiquid, filmThickness, bubbleRadius, liquidFraction, referenceStep | no | from transportProperties, else water and air
         forces            | Force models to evaluate (frothForce.H) | no       | those of the preset
         maxDeltaT         | Largest foam step [s]                   | no       | preset (0.02)
         minDeltaT         | Smallest foam step after retries [s]    | no       | preset (1e-6)
@@ -90,7 +90,7 @@ Usage
         surfaceBand       | Half-width of the band where phi is exact [m] | no | 4 x largest bubble diameter
         solver            | preconditioner, tolerance, maxIterations, warmStart | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
-        volumeCorrection  | gamma, passes, solidFactor, measure     | no       | preset
+        volumeCorrection  | method (newton, relaxation), gamma, passes, solidFactor, measure | no | preset
         bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance | no | preset
         classification    | samples, sphereSampling (classification of surface bubbles) | no | preset (32), tangentPlane
         seed              | Seed of all random numbers              | no       | 1
@@ -109,6 +109,8 @@ Usage
         physicalProperties.rhoLiquid      | liquid density [kg/m^3]      | transportProperties, else 998
         physicalProperties.rhoGas         | gas density [kg/m^3]         | transportProperties, else 1.2
         physicalProperties.muGas          | gas viscosity [Pa s]         | 1.8e-5
+        physicalProperties.muLiquid       | liquid viscosity [Pa s] (film friction) | transportProperties (nu rho of the liquid), else 1e-3
+        physicalProperties.filmThickness  | thickness of a draining film [m] (film friction) | 1e-6
         physicalProperties.bubbleRadius   | reference radius [m]         | 1e-3
         physicalProperties.liquidFraction | liquid fraction of the foam  | 0.05
         physicalProperties.referenceStep  | step of the paper's laws [s] | 0.01
@@ -118,6 +120,7 @@ Usage
         solver.warmStart                  | start PCG from the last step | preset
         mass.addedMass                    | C_m of the submerged part    | preset (0.5)
         mass.filmMassFraction             | film liquid per gas volume   | preset
+        volumeCorrection.method           | newton (one Newton step on all the power weights) or relaxation (the paper's per-bubble relaxation of the radii) | newton
         volumeCorrection.gamma            | correction rate [1/s]        | preset
         volumeCorrection.passes           | passes per step              | preset
         volumeCorrection.solidFactor      | volume factor at a solid     | preset (1)
