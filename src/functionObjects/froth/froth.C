@@ -310,7 +310,7 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         const dictionary& sd = dict.subDict("solver");
         checkKeywords
         (
-            sd, {"preconditioner", "tolerance", "maxIterations", "warmStart"},
+            sd, {"preconditioner", "tolerance", "maxIterations", "warmStart", "loneBubbles"},
             " solver"
         );
         const Enum<::froth::Preconditioner> names
@@ -326,6 +326,8 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         params_.pcgMaxIterations =
             sd.getOrDefault<label>("maxIterations", params_.pcgMaxIterations);
         params_.warmStart = sd.getOrDefault<bool>("warmStart", params_.warmStart);
+        params_.loneBubbles =
+            sd.getOrDefault<bool>("loneBubbles", params_.loneBubbles);
     }
     if (dict.found("mass"))
     {

@@ -88,7 +88,7 @@ Usage
         walls             | No bubble centre crosses a wall         | no       | true
         solidPatches      | Patches that are solids (wordRes)       | no       | all wall patches
         surfaceBand       | Half-width of the band where phi is exact [m] | no | 4 x largest bubble diameter
-        solver            | preconditioner, tolerance, maxIterations, warmStart | no | preset
+        solver            | preconditioner, tolerance, maxIterations, warmStart, loneBubbles | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
         volumeCorrection  | method (newton, relaxation), gamma, passes, solidFactor, measure | no | preset
         bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance | no | preset
@@ -118,6 +118,7 @@ Usage
         solver.tolerance                  | PCG relative residual        | preset
         solver.maxIterations              | PCG iteration cap            | preset
         solver.warmStart                  | start PCG from the last step | preset
+        solver.loneBubbles                | bubbles nothing can reach take their own steps, outside the power diagram | true
         mass.addedMass                    | C_m of the submerged part    | preset (0.5)
         mass.filmMassFraction             | film liquid per gas volume   | preset
         volumeCorrection.method           | newton (one Newton step on all the power weights) or relaxation (the paper's per-bubble relaxation of the radii) | newton
