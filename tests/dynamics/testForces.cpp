@@ -326,17 +326,17 @@ TEST(Forces, SolidForces)
     sc.add(Vec3(1, 0, 0), 1e-3);
     sc.fields(0);
     sc.s.hasSolid = true;
-    sc.s.psi = {1.5e-3, 1.5e-3};
+    sc.s.psi = {0.5e-3, 0.5e-3};
     sc.s.gradPsi = {Vec3::UnitX(), Vec3::UnitX()};
     sc.b.touchedSolid = {1, 0};
     sc.run();
-    const Scalar att = 1e-8 / std::sqrt(2.25e-6 + 1e-6) * (1 - 0.3) * (1 - 0.3);
-    const Scalar w = solidWindow(1.5e-3, 1e-3); // half a radius beyond touching
+    const Scalar att = 1e-8 / std::sqrt(0.25e-6 + 1e-6) * (1 - 0.1) * (1 - 0.1);
+    const Scalar w = solidWindow(0.5e-3, 1e-3); // the ball half a radius into the wall
     EXPECT_NEAR(w, (1 - 0.25) * (1 - 0.25), 1e-15);
-    EXPECT_NEAR(sc.out.f[0].x(), -0.3 * w * 1.5e-3 - att, 1e-15);
+    EXPECT_NEAR(sc.out.f[0].x(), -0.3 * w * 0.5e-3 - att, 1e-15);
     EXPECT_NEAR(sc.out.f[1].x(), -att, 1e-15);   // never touched: attraction only
     EXPECT_NEAR(sc.out.dfdx[0](0, 0), -0.3 * w, 1e-15);
-    // Beyond the reach of the wall film (a diameter off the wall): no adhesion.
+    // A ball that has left the wall (its centre a diameter off): no adhesion.
     sc.s.psi = {2e-3, 2e-3};
     sc.run();
     EXPECT_NEAR(sc.out.f[0].x(), sc.out.f[1].x(), 1e-18);

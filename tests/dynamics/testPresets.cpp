@@ -68,7 +68,7 @@ TEST(Presets, SoapBubblesStickToWalls)
 
 TEST(Presets, CokeBubblesStayOnTheGlassBottom)
 {
-    // Nucleated on the bottom of the glass (one radius off it): the solid
+    // Nucleated on the bottom of the glass (its ball meeting it): the solid
     // adhesion holds the bubble against its buoyancy; without it (the
     // plastic-beads comparison) it rises away.
     Parameters p = Parameters::preset("coke");
@@ -77,14 +77,14 @@ TEST(Presets, CokeBubblesStayOnTheGlassBottom)
     const BoxContainer glass(Vec3(-0.02, -0.02, 0), Vec3(0.02, 0.02, 0.1), true);
     const FlatLiquid liquid = FlatLiquid::still(0.08);
     Foam stuck(p);
-    stuck.inject(Vec3(0, 0, 0.99 * r), Vec3::Zero(), r);
+    stuck.inject(Vec3(0, 0, 0.9 * r), Vec3::Zero(), r);
     stuck.advance(&liquid, &glass, 1.0);
     EXPECT_TRUE(stuck.bubbles().touchedSolid[0]);
     EXPECT_LT(stuck.bubbles().x[0].z(), 1.1 * r);
     Parameters q = p;
     q.solidAdhesion = 0;
     Foam bead(q);
-    bead.inject(Vec3(0, 0, 0.99 * r), Vec3::Zero(), r);
+    bead.inject(Vec3(0, 0, 0.9 * r), Vec3::Zero(), r);
     bead.advance(&liquid, &glass, 1.0);
     EXPECT_GT(bead.bubbles().x[0].z(), 0.02);
 }

@@ -192,6 +192,7 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
         };
         remap(topo_.contacts);
         remap(topo_.weakNeighbours);
+        topo_.approaching.clear();
         // The cells of a removed bubble's neighbours grow: their volumes
         // and films are measured again.
         topo_.volumes.clear();
@@ -618,6 +619,18 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     T.classification += since(t0);
 
     t0 = Clock::now();
+    // Neighbours whose gap this step would close: their film drains within
+    // it (froth/Forces.h, film friction).
+    topo_.approaching.clear();
+    if (p_.filmDamping > 0 && p_.integrator == Integrator::implicitEuler)
+        for (const auto& [i, j] : topo_.weakNeighbours)
+        {
+            const Vec3 d = b_.x[i] - b_.x[j];
+            const Scalar len = d.norm(), gap = len - b_.r[i] - b_.r[j];
+            if (!(gap > 0)) continue;
+            const Scalar closing = -(b_.v[i] - b_.v[j]).dot(d) / len;
+            if (h * closing > gap) topo_.approaching.push_back({i, j});
+        }
     const ForceInput in{b_, topo_, s_, p_, b_.V0, h};
     computeForces(in, forces_);
     std::vector<Scalar> mass(n);
@@ -750,7 +763,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     Scalar grow = 2;
     if (limited)
         grow = limits_.factor(b_.v, dv, growVelocityChange, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5},
-                              false);
+                              true);
     if (retries) grow = std::min<Scalar>(grow, 1);
     if (s_.hasSolid && p_.walls)
     {

@@ -38,9 +38,12 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
     // contact changes).  Rows are in bubble order: the foam keeps large foams
     // in a spatial order (froth/SpatialOrder.h), so a block's columns are
     // near it in memory.
-    const std::size_t m = t.contacts.size();
+    // The approaching pairs follow the contacts: pair e >= contacts.size()
+    // is approaching[e - contacts.size()].
+    const std::size_t mc = t.contacts.size(), m = mc + t.approaching.size();
+    auto pair = [&](std::size_t e) { return e < mc ? t.contacts[e] : t.approaching[e - mc]; };
     std::vector<std::int32_t> start(n + 1, 0);
-    for (const auto& [i, j] : t.contacts) ++start[std::size_t(std::min(i, j)) + 1];
+    for (std::size_t e = 0; e < m; ++e) ++start[std::size_t(std::min(pair(e).first, pair(e).second)) + 1];
     for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
     struct Entry { std::int32_t j; std::int32_t e; };
     const std::size_t total = std::size_t(start[n]);
@@ -48,7 +51,7 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t e = 0; e < m; ++e)
     {
-        const std::int32_t p = t.contacts[e].first, q = t.contacts[e].second;
+        const std::int32_t p = pair(e).first, q = pair(e).second;
         entries[std::size_t(fill[std::size_t(std::min(p, q))]++)] = {std::max(p, q), std::int32_t(e)};
     }
     A_.rowStart.assign(n + 1, 0);
@@ -70,6 +73,7 @@ void LinearSystem::buildPattern(const Bubbles& b, const Topology& t)
     A_.diag.resize(6 * n);
     A_.off.resize(6 * A_.col.size());
     patternContacts_ = t.contacts;
+    patternApproaching_ = t.approaching;
 }
 
 FROTH_CPU_CLONES void LinearSystem::assemble(const Bubbles& bub, const Topology& t, const ForceAccumulator& f,
@@ -79,7 +83,7 @@ FROTH_CPU_CLONES void LinearSystem::assemble(const Bubbles& bub, const Topology&
     z_.resize(0);
     A_.filters.clear();
     csrValid_ = false;
-    rebuilt_ = !(A_.blockRows() == n && patternContacts_ == t.contacts);
+    rebuilt_ = !(A_.blockRows() == n && patternContacts_ == t.contacts && patternApproaching_ == t.approaching);
     if (rebuilt_) buildPattern(bub, t);
     std::fill(A_.off.begin(), A_.off.end(), 0.0f);
     b_.resize(3 * Eigen::Index(n));
@@ -105,6 +109,15 @@ FROTH_CPU_CLONES void LinearSystem::assemble(const Bubbles& bub, const Topology&
         v[5] += float(c - h2 * K(2, 2));
         b_.segment<3>(3 * i) += h2 * (K * bub.v[j]);
         b_.segment<3>(3 * j) += h2 * (K.transpose() * bub.v[i]);
+    }
+    const std::size_t mc = t.contacts.size();
+    for (std::size_t e = 0; e < t.approaching.size(); ++e)
+    {
+        const float c = float(-h * f.dfdvApproach[e]);
+        float* v = A_.off.data() + 6 * std::size_t(edgeBlock_[mc + e]);
+        v[0] += c;
+        v[3] += c;
+        v[5] += c;
     }
 }
 

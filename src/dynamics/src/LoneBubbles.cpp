@@ -163,11 +163,13 @@ LoneReport advanceLoneBubbles(Bubbles& lone, const Parameters& p, const LiquidFi
             a.cls[k] = ph < -r ? BubbleClass::liquid : ph <= r ? BubbleClass::surface : BubbleClass::air;
             if (a.cls[k] == BubbleClass::surface) s.surfaceWeight[k] = surfaceWindow(ph, r);
         }
-        // The steps proposed for this round; the surface friction looks
-        // ahead over the longest (ForceInput::lookahead).
-        Scalar proposed = 0;
-        for (auto i : active) proposed = std::max(proposed, std::min({left[i], hNext[i], p.maxStep}));
-        computeForces(ForceInput{a, none, s, p, a.V0, proposed}, f);
+        // The steps proposed for this round: the film friction looks ahead
+        // over each (ForceInput::lookaheads).
+        std::vector<Scalar> proposed(m);
+        for (std::size_t k = 0; k < m; ++k) proposed[k] = std::min({left[active[k]], hNext[active[k]], p.maxStep});
+        ForceInput in{a, none, s, p, a.V0, 0};
+        in.lookaheads = &proposed;
+        computeForces(in, f);
         std::vector<std::int32_t> still;
         for (std::size_t k = 0; k < m; ++k)
         {

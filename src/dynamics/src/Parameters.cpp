@@ -90,6 +90,7 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     // Two bubbles in contact squeeze or shear the liquid of their film:
     // Reynolds lubrication between spheres, 6 pi mu R*^2 / h (doc/parameters.md).
     p.filmDamping = 6 * pi * q.muLiquid / q.filmThickness;
+    p.filmThickness = q.filmThickness;
     p.maxStep = 2 * q.referenceStep;
     p.volumeCorrection = 1.0 / q.referenceStep; // gamma h = 1 at the reference step
     p.burstRate = 0.1;
@@ -195,6 +196,7 @@ void Parameters::validate() const
     nonNegative("viscousDamping", viscousDamping);
     nonNegative("laplacianDamping", laplacianDamping);
     nonNegative("filmDamping", filmDamping);
+    positive("filmThickness", filmThickness);
     nonNegative("addedMass", addedMass);
     nonNegative("filmMassFraction", filmMassFraction);
     if (!(rhoGas > 0 || addedMass > 0 || filmMassFraction > 0))

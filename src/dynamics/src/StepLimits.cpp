@@ -12,15 +12,15 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     pairs_.clear();
     normals_.clear();
     if (!std::isfinite(maxDisplacement)) return;
-    auto addPairs = [&](const auto& pairs) {
+    auto addPairs = [&](const auto& pairs, bool contact) {
         for (const auto& [i, j] : pairs)
         {
             const Scalar gap = (b.x[i] - b.x[j]).norm() - b.r[i] - b.r[j];
-            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap)});
+            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap), contact});
         }
     };
-    addPairs(t.contacts);
-    addPairs(t.weakNeighbours);
+    addPairs(t.contacts, true);
+    addPairs(t.weakNeighbours, false);
     // The liquid surface and the walls, at any distance: a step may carry a
     // bubble to the surface band (or a wall) and maxDisplacement radii into
     // it, not across it.  The surface friction looks ahead over the step
@@ -37,22 +37,22 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     }
 }
 
-bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool withNormals) const
+bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool prediction) const
 {
     auto vel = [&](std::int32_t i) -> Vec3 { return v[i] + w * dv.segment<3>(3 * std::size_t(i)); };
     for (const Pair& p : pairs_)
-        if (h * (vel(p.i) - vel(p.j)).norm() > target * p.allowance) return false;
-    if (withNormals)
+        if ((p.contact || !prediction) && h * (vel(p.i) - vel(p.j)).norm() > target * p.allowance) return false;
+    if (!prediction)
     for (const Normal& q : normals_)
         if (h * std::abs(vel(q.i).dot(q.n)) > target * q.allowance) return false;
     return true;
 }
 
 Scalar StepLimits::factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
-                          std::initializer_list<Scalar> candidates, bool withNormals) const
+                          std::initializer_list<Scalar> candidates, bool prediction) const
 {
     for (Scalar c : candidates)
-        if (fits(v, dv, c * w, c * h, target, withNormals)) return c;
+        if (fits(v, dv, c * w, c * h, target, prediction)) return c;
     return *(candidates.end() - 1);
 }
 

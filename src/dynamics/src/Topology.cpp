@@ -12,6 +12,7 @@ void Topology::clear()
 {
     contacts.clear();
     weakNeighbours.clear();
+    approaching.clear();
     volumes.clear();
     filmAreas.clear();
     hidden.clear();
@@ -23,7 +24,7 @@ void Topology::clear()
 
 void Topology::renumber(const std::vector<std::int32_t>& to)
 {
-    for (auto* pairs : {&contacts, &weakNeighbours})
+    for (auto* pairs : {&contacts, &weakNeighbours, &approaching})
         for (auto& [i, j] : *pairs)
         {
             const std::int32_t a = to[i], b = to[j];

@@ -38,14 +38,14 @@ struct BubbleSamples
 /// Force and Jacobian accumulators.  Diagonal blocks per bubble; the
 /// off-diagonal blocks live on the contacts (same order as Topology::contacts):
 /// dfdxEdge[e] = ∂f_i/∂x_j (= ∂f_j/∂x_i), dfdvEdge[e] = ∂f_i/∂v_j as a
-/// multiple of I.
+/// multiple of I; dfdvApproach[e] the same for Topology::approaching[e].
 struct ForceAccumulator
 {
     std::vector<Vec3> f;
     std::vector<Mat3> dfdx, dfdv;
     std::vector<Mat3> dfdxEdge;
-    std::vector<Scalar> dfdvEdge;
-    void reset(std::size_t n, std::size_t contacts);
+    std::vector<Scalar> dfdvEdge, dfdvApproach;
+    void reset(std::size_t n, std::size_t contacts, std::size_t approaching = 0);
 };
 
 struct ForceInput
@@ -61,13 +61,24 @@ struct ForceInput
     /// closest to the surface: an implicit step then cannot carry a bubble
     /// through the band before its film starts to drain.
     Scalar lookahead = 0;
+    /// Per bubble, instead of lookahead (may be null).
+    const std::vector<Scalar>* lookaheads = nullptr;
 };
+
+/// Reynolds lubrication of a film drained to a gap g: h_film / max(g, h_film),
+/// 1 once the two touch (g <= h_film).
+inline Scalar lubrication(Scalar gap, Scalar hFilm) { return gap <= hFilm ? 1 : hFilm / gap; }
 
 /// Rest length l_ij (method.md §4.1).
 inline Scalar restLength(Scalar ri, Scalar rj, Scalar wetness)
 {
     return std::sqrt(ri * ri + rj * rj + (3.0 * wetness - 1.0) * ri * rj);
 }
+
+/// The share of the spring force that a film of this area carries: its area
+/// over that of the lens of an isolated pair (radii ri, rj) at the rest
+/// length l, in [0, 1].
+Scalar filmShare(Scalar area, Scalar ri, Scalar rj, Scalar l);
 
 /// Wetness of a contact from its bubbles' (drainage): the mean, so that
 /// l_ij is symmetric and lies between the rest lengths of either wetness.
@@ -78,9 +89,9 @@ inline Scalar pairWetness(Scalar lambdaI, Scalar lambdaJ) { return 0.5 * (lambda
 Scalar submergedFraction(Scalar phi, Scalar r);
 /// Window that fades surface forces to zero at |phi| = r: (1 - (phi/r)^2)^2.
 Scalar surfaceWindow(Scalar phi, Scalar r);
-/// Window of a bubble's contact with a solid at distance psi: 1 while the
-/// ball touches it (psi <= r), fading as (1 - ((psi - r)/r)^2)^2 to 0 at
-/// psi = 2 r (the film on the wall reaches out as far as the bubble's own).
+/// Window of a bubble's contact with a solid at distance psi: 1 with the
+/// centre on the wall (psi <= 0), fading as (1 - (psi/r)^2)^2 to 0 where the
+/// ball leaves it (psi = r).
 Scalar solidWindow(Scalar psi, Scalar r);
 
 // §4.1 strong interaction (implicit in x), §4.2 weak interaction (explicit).

@@ -52,7 +52,7 @@ private:
     void buildPattern(const Bubbles& b, const Topology& t);
     SymmetricBlockMatrix A_;
     Vector b_;
-    std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_;
+    std::vector<std::pair<std::int32_t, std::int32_t>> patternContacts_, patternApproaching_;
     std::vector<std::int32_t> edgeBlock_; // off-diagonal block of contact e (in the row of its smaller end)
     bool rebuilt_ = false;
     Vector z_; // the constrained part of Δv (empty: none)

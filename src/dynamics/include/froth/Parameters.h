@@ -79,6 +79,10 @@ struct Parameters
     /// with b_ij = filmDamping R*^2, R* = r_i r_j / (r_i + r_j); from
     /// Reynolds lubrication of the film, filmDamping = 6 pi mu_l / h_film.
     Scalar filmDamping = 0;         ///< [kg/(m^2 s)]
+    /// h_film [m]: the lubrication of a gap g between a bubble and what it
+    /// approaches (a bubble, the free surface, a wall) is filmDamping R*^2
+    /// h_film / max(g, h_film) (Reynolds), the film's once they touch.
+    Scalar filmThickness = 1e-6;
 
     // Mass.
     Scalar addedMass = 0.5;         ///< C_m for submerged volume

@@ -32,18 +32,19 @@ public:
     void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement);
     /// Whether every constraint holds, scaled by target, for a step of h at
     /// the velocities v + w dv (dv: 3n, a velocity change that scales with h).
-    /// withNormals false: the pairs only (a prediction of the next step: a
-    /// longer step holds an arriving bubble earlier, by the surface
-    /// friction's look-ahead, so its present speed says little).
-    bool fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool withNormals = true) const;
+    /// prediction: the contacts only (the next step's prediction: a longer
+    /// step holds an arriving bubble earlier, by the film friction's
+    /// look-ahead at the surface and between approaching neighbours, so its
+    /// present speed says little).
+    bool fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool prediction = false) const;
     /// The largest candidate c (descending) for which fits(v, dv, c w, c h,
     /// target); the last candidate if none.
     Scalar factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
-                  std::initializer_list<Scalar> candidates, bool withNormals = true) const;
+                  std::initializer_list<Scalar> candidates, bool prediction = false) const;
     bool empty() const { return pairs_.empty() && normals_.empty(); }
 
 private:
-    struct Pair { std::int32_t i, j; Scalar allowance; };
+    struct Pair { std::int32_t i, j; Scalar allowance; bool contact; };
     struct Normal { std::int32_t i; Vec3 n; Scalar allowance; };
     std::vector<Pair> pairs_;
     std::vector<Normal> normals_;

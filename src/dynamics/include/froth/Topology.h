@@ -23,6 +23,10 @@ struct Topology
     /// contacts of hidden bubbles), when computed with the volumes.
     std::vector<Scalar> filmAreas;
     std::vector<std::int32_t> hidden;
+    /// Weak neighbours that would touch within the step being taken: they
+    /// carry the film friction already (froth::Foam sets them per step;
+    /// the geometry leaves them empty).
+    std::vector<std::pair<std::int32_t, std::int32_t>> approaching;
     bool hasVolumes = false;
     bool hasFilms = false;
     bool keptTriangulation = false; ///< the geometry moved last step's triangulation (not rebuilt)

@@ -8,17 +8,19 @@
 // f_i = -b_ij (v_i - v_j), b_ij = filmDamping R*^2.  It dissipates relative
 // motion only, so a raft that moves as one feels none of it, and it cannot
 // feed energy when a contact forms or ends; implicit, so an overdamped
-// contact costs no stability.
+// contact costs no stability.  Two bubbles that would touch within the step
+// (Topology::approaching) get it already: the step that closes their gap
+// drains their film, as the surface friction's look-ahead does at the
+// surface.
 //
-// A surface bubble drains a film against the free surface as well: the
-// surface is a bubble of infinite radius (R* = r), and the friction acts on
-// the velocity normal to it relative to the liquid,
-// f = -filmDamping r^2 W ((v - u).n) n, n = grad(phi), W the surface weight
-// (the meniscus carries the bubble along the surface: no tangential part).
-// It acts from the step in which the bubble's path enters the surface band
-// (ForceInput::lookahead).
-// A bubble whose ball meets a solid (psi < r) drains its film on the wall
-// the same way, faded in by the surface window W(psi / r).
+// A bubble drains a film against the free surface and against a wall as
+// well: each is a bubble of infinite radius (R* = r), and the friction acts
+// on the velocity normal to it (relative to the liquid at the surface; the
+// meniscus carries a bubble along the surface, so no tangential part):
+// f = -filmDamping r^2 L ((v - u).n) n, n = grad(phi) or grad(psi), with L
+// the lubrication of the gap, |phi| - r or psi - r, that the step's path
+// closes to (ForceInput::lookahead): 1 from touching on, s h_film / gap
+// before, s the submerged fraction (a gap of air drains freely).
 #include <algorithm>
 #include <cmath>
 
@@ -39,42 +41,57 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             out.dfdv[i] -= cv * I;
         }
     if (cf > 0)
-        for (std::size_t e = 0; e < in.topo.contacts.size(); ++e)
-        {
-            const auto [i, j] = in.topo.contacts[e];
-            const Scalar R = b.r[i] * b.r[j] / (b.r[i] + b.r[j]), c = cf * R * R;
+    {
+        auto friction = [&](std::int32_t i, std::int32_t j, Scalar& edge, Scalar w) {
+            const Scalar R = b.r[i] * b.r[j] / (b.r[i] + b.r[j]), c = cf * R * R * w;
             const Vec3 f = -c * (b.v[i] - b.v[j]);
             out.f[i] += f;
             out.f[j] -= f;
             out.dfdv[i] -= c * I;
             out.dfdv[j] -= c * I;
-            out.dfdvEdge[e] += c;
+            edge += c;
+        };
+        for (std::size_t e = 0; e < in.topo.contacts.size(); ++e)
+            friction(in.topo.contacts[e].first, in.topo.contacts[e].second, out.dfdvEdge[e], 1);
+        // Before they touch, the liquid between them drains (a gap of air
+        // does so freely): by their mean submerged fraction.
+        for (std::size_t e = 0; e < in.topo.approaching.size(); ++e)
+        {
+            const auto [i, j] = in.topo.approaching[e];
+            const Scalar s = in.s.submerged.size() == b.size() ? 0.5 * (in.s.submerged[i] + in.s.submerged[j]) : 0;
+            if (s > 0) friction(i, j, out.dfdvApproach[e], s);
         }
+    }
+    // Against the free surface and the walls: the lubrication of the gap the
+    // step's path closes to (look-ahead), full once the ball meets them.
+    auto ahead = [&](std::size_t i) { return in.lookaheads ? (*in.lookaheads)[i] : in.lookahead; };
+    const Scalar hf = in.p.filmThickness;
     if (cf > 0 && in.s.hasLiquid)
         for (std::size_t i = 0; i < b.size(); ++i)
         {
             const Vec3& n = in.s.gradPhi[i];
+            const Scalar phi = in.s.phi[i], r = b.r[i];
+            if (!std::isfinite(phi) || !(n.squaredNorm() > 0)) continue;
             const Vec3 rel = in.s.hasVelocity ? Vec3(b.v[i] - in.s.u[i]) : b.v[i];
-            Scalar w = in.s.surfaceWeight[i];
-            const Scalar phi = in.s.phi[i], ahead = phi + in.lookahead * rel.dot(n);
-            if (std::isfinite(ahead) && std::min(phi, ahead) < b.r[i] && std::max(phi, ahead) > -b.r[i])
-                w = std::max(w, surfaceWindow(std::clamp<Scalar>(0, std::min(phi, ahead), std::max(phi, ahead)), b.r[i]));
-            if (!(w > 0)) continue;
-            const Scalar c = cf * b.r[i] * b.r[i] * w;
+            const Scalar towards = phi < 0 ? rel.dot(n) : -rel.dot(n);
+            const Scalar gap = std::abs(phi) - r;
+            const Scalar w = gap <= hf ? 1 : in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, towards), hf);
+            if (w < 1e-3) continue;
+            const Scalar c = cf * r * r * w;
             out.f[i] -= c * rel.dot(n) * n;
             out.dfdv[i] -= c * n * n.transpose();
         }
     if (cf > 0 && in.s.hasSolid)
         for (std::size_t i = 0; i < b.size(); ++i)
         {
-            const Scalar psi = in.s.psi[i], r = b.r[i];
-            const Scalar wall = psi > 0 ? surfaceWindow(psi, r) : psi <= 0 ? 1 : 0;
-            if (!(wall > 0)) continue;
             const Vec3& g = in.s.gradPsi[i];
-            const Scalar gn = g.norm();
-            if (!(gn > 0)) continue;
+            const Scalar psi = in.s.psi[i], r = b.r[i], gn = g.norm();
+            if (!std::isfinite(psi) || !(gn > 0)) continue;
             const Vec3 n = g / gn;
-            const Scalar c = cf * r * r * wall;
+            const Scalar gap = psi - r;
+            const Scalar w = gap <= hf ? 1 : in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, -b.v[i].dot(n)), hf);
+            if (w < 1e-3) continue;
+            const Scalar c = cf * r * r * w;
             out.f[i] -= c * b.v[i].dot(n) * n;
             out.dfdv[i] -= c * n * n.transpose();
         }

@@ -9,8 +9,9 @@
 
 namespace froth {
 
-void ForceAccumulator::reset(std::size_t n, std::size_t contacts)
+void ForceAccumulator::reset(std::size_t n, std::size_t contacts, std::size_t approaching)
 {
+    dfdvApproach.assign(approaching, 0.0);
     f.assign(n, Vec3::Zero());
     dfdx.assign(n, Mat3::Zero());
     dfdv.assign(n, Mat3::Zero());
@@ -35,8 +36,8 @@ Scalar surfaceWindow(Scalar phi, Scalar r)
 
 Scalar solidWindow(Scalar psi, Scalar r)
 {
-    if (!(psi > r)) return psi <= r ? 1 : 0; // NaN: 0
-    return psi < 2 * r ? surfaceWindow(psi - r, r) : 0;
+    if (!(psi > 0)) return psi <= 0 ? 1 : 0; // NaN: 0
+    return surfaceWindow(psi, r);
 }
 
 Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar s)
@@ -64,7 +65,7 @@ Scalar terminalVelocity(const Parameters& p, Scalar r)
 void computeForces(const ForceInput& in, ForceAccumulator& out)
 {
     const Parameters& p = in.p;
-    out.reset(in.b.size(), in.topo.contacts.size());
+    out.reset(in.b.size(), in.topo.contacts.size(), in.topo.approaching.size());
     if (p.stiffness > 0) addStrongInteraction(in, out);
     if (p.weakAttraction > 0 && in.s.hasLiquid) addWeakInteraction(in, out);
     if (p.dragCoefficient > 0 && in.s.hasLiquid) addDrag(in, out);

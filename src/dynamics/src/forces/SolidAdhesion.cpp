@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
 // Solid adhesion (method.md §4.6): f = -sigma_sad W psi grad(psi) on every
-// bubble that has ever touched a solid, within the reach of its wall film:
-// the window W = solidWindow(psi, r) ends it a radius beyond touching, so that
-// the well is as deep as the film on the wall can make it, not a spring of
-// unbounded reach.  Implicit in x (the window's derivative left out, as
+// bubble that has ever touched a solid, while its ball meets one: the window
+// W = solidWindow(psi, r) ends it where the ball leaves the wall, so that the
+// well is as deep as the contact can make it, not a spring of unbounded
+// reach.  Implicit in x (the window's derivative left out, as
 // for the liquid adhesion).
 #include "froth/Forces.h"
 
