@@ -184,6 +184,14 @@ FrameCheck check(const Foam& foam, const Scene& sc, bool volumes)
         }
     }
     c.restless = Scalar(restless) / n;
+    if (std::getenv("FROTH_DEBUG_REST"))
+    {
+        int byClass[3] = {0, 0, 0}; int nc[3] = {0,0,0}; Scalar vmax[3] = {0,0,0};
+        for (std::size_t i = 0; i < n; ++i) { const int k = int(b.cls[i]); ++nc[k]; const Scalar req = std::cbrt(3 * b.V0[i] / (4 * pi)); if (b.v[i].norm() > req) { ++byClass[k]; vmax[k] = std::max(vmax[k], b.v[i].norm()); } }
+        std::fprintf(stderr, "restless liquid %d/%d surface %d/%d (vmax %.3g) air %d/%d (vmax %.3g)\n", byClass[0], nc[0], byClass[1], nc[1], vmax[1], byClass[2], nc[2], vmax[2]);
+        Vec3 vs = Vec3::Zero(); for (std::size_t i = 0; i < n; ++i) vs += b.v[i]; vs /= n;
+        std::fprintf(stderr, "mean velocity %.3g %.3g %.3g\n", vs.x(), vs.y(), vs.z());
+    }
     if (!tops.empty()) c.layers = percentile(tops, 0.99) / percentile(diam, 0.5);
     if (volumes)
     {
@@ -363,11 +371,11 @@ int runSceneBenchmark(int argc, char** argv)
                     "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, \"lone\": %zu, \"lone_steps\": %zu, "
                     "\"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, \"contacts\": %zu, "
                     "\"speed_ratio\": %.3f, \"speed_ratio_touching\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], \"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, "
-                    "\"below_half\": %zu, \"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"burst\": %llu, \"merged\": %llu}\n",
+                    "\"below_half\": %zu, \"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, foam.time(), resting ? "rest" : "entry", st.seconds.total, st.seconds.geometry,
                     st.seconds.solve, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps, st.alive, st.liquid, st.surface, st.air,
                     st.contacts, c.speedRatio, c.speedRatioTouching, toString(BubbleClass(c.fastestClass)), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax, c.belowHalf, c.hidden, c.layers,
-                    st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
+                    st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0, st.triangulationRepairs,
                     (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);
         std::fflush(stdout);
     }
