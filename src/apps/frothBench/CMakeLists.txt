@@ -2,4 +2,4 @@
 # Copyright froth authors
 # frothBench: the geometry, step and scene benchmarks (frothBench --help).
 add_executable(frothBench frothBench.cpp SceneBenchmark.cpp StepBenchmark.cpp)
-target_link_libraries(frothBench PRIVATE frothCore frothDynamics CGAL::CGAL)
+target_link_libraries(frothBench PRIVATE frothCore frothDynamics frothScenes CGAL::CGAL)

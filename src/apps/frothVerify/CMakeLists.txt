@@ -1,2 +1,2 @@
 add_executable(frothVerify frothVerify.cpp)
-target_link_libraries(frothVerify PRIVATE frothDynamics)
+target_link_libraries(frothVerify PRIVATE frothDynamics frothScenes)

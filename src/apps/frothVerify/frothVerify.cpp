@@ -22,6 +22,8 @@
 #include <froth/Bursting.h>
 #include <froth/Foam.h>
 
+#include "PaperScenes.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -265,6 +267,57 @@ void volumeSqueezedCluster()
                ", " + kv("before_correction", on.before) + ", " + kv("pcg_max", on.pcgMax) + ", \"paper\": 0.25");
     report("volume_squeezed_cluster", "max_relative_volume_error_uncorrected", off.maxErr, "reported", true,
            kv("mean", off.meanErr) + ", " + kv("max_overlap_in_r", off.maxOverlap) + ", \"paper\": 0.75");
+}
+
+// --- foam_head --------------------------------------------------------------
+// The soap scene of the paper (apps/common/PaperScenes.h) at 2,000 bubbles
+// of 2.5-10 mm (a 4x size range): fed in at the floor for 1 s, 2 s for the
+// head to gather, then left alone for 2 s (no feeding, no bursting).
+//   - No bubble outruns the terminal velocity of the largest bubble it
+//     touches by more than 1.5 (a small bubble carried by a large one rises
+//     at the pair's speed, up to sqrt(rMax / rMin) = 2 times its own
+//     terminal velocity: that ratio is reported).
+//   - The head comes to rest: at the end at most 0.5 % of the bubbles move
+//     faster than 1 radius per second.
+//   - Volumes of the head at rest: 99 % within 2 % of their target, none
+//     below half, none hidden (a fresh exact geometry).
+//   - The share of the window's sub-steps that kept the triangulation is
+//     reported.
+void foamHead()
+{
+    PaperScene sc = paperScene("soap4k");
+    sc.bubbles = 2000;
+    sc.entry = 1.0;
+    PaperSceneRun run(sc, Parameters::preset(sc.preset), 1);
+    const long gather = 60, window = 60;
+    Scalar speed = 0, speedTouching = 0;
+    double kept = 0, geometries = 0;
+    std::size_t substeps = 0;
+    for (long f = 0; f < run.entryFrames() + gather + window; ++f)
+    {
+        const StepStats st = run.frame();
+        const FrameCheck c = run.check(false);
+        speed = std::max(speed, c.speedRatio);
+        speedTouching = std::max(speedTouching, c.speedRatioTouching);
+        if (f >= run.entryFrames() + gather)
+        {
+            kept += st.triangulationsKept;
+            geometries += st.geometries;
+            substeps += st.substeps;
+        }
+    }
+    const FrameCheck end = run.check(true);
+    const std::string size = kv("bubbles", double(run.foam().bubbles().size())) + ", " + kv("layers", end.layers);
+    report("foam_head", "speed_over_terminal_of_touching", speedTouching, "<= 1.5", speedTouching <= 1.5,
+           kv("own_size", speed) + ", " + size);
+    report("foam_head", "restless_share_after_2s_alone", end.restless, "<= 0.005", end.restless <= 0.005,
+           kv("substeps_per_frame", double(substeps) / window));
+    report("foam_head", "volume_error_p99", end.volP99, "<= 0.02", end.volP99 <= 0.02,
+           kv("p50", end.volP50) + ", " + kv("max", end.volMax));
+    report("foam_head", "below_half_or_hidden", double(end.belowHalf + end.hidden), "0", end.belowHalf + end.hidden == 0,
+           kv("below_half", double(end.belowHalf)) + ", " + kv("hidden", double(end.hidden)));
+    report("foam_head", "kept_triangulation_share", geometries ? kept / geometries : 0.0, "reported", true);
+    report("foam_head", "bookkeeping_balanced", run.foam().balanced(), "1", run.foam().balanced());
 }
 
 // --- burst_lifetime_dt ------------------------------------------------------
@@ -786,6 +839,7 @@ int main(int argc, char** argv)
         {"surface_equilibrium", surfaceEquilibrium},
         {"volume_squeezed_cluster", volumeSqueezedCluster},
         {"burst_lifetime_dt", burstLifetimeDt},
+        {"foam_head", foamHead},
     };
     const std::vector<std::pair<std::string, std::function<void()>>> sweeps = {
         {"terminal_velocity", [&] { sweepTerminalVelocity(so); }},

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
+#include "PaperScenes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace froth {
+
+namespace {
+
+constexpr Scalar pi = 3.14159265358979323846;
+constexpr Scalar frameLength = 1.0 / 30;
+
+// Places balls without overlap (random sequential addition on a hash grid of
+// cell 2 rMax).
+class Placer
+{
+public:
+    explicit Placer(Scalar rMax) : cell_(2 * rMax) {}
+    void add(const Vec3& x, Scalar r)
+    {
+        grid_[key(x)].push_back(pts_.size());
+        pts_.push_back({x, r});
+    }
+    bool free(const Vec3& x, Scalar r) const
+    {
+        const long i0 = idx(x[0]), j0 = idx(x[1]), k0 = idx(x[2]);
+        for (long i = i0 - 1; i <= i0 + 1; ++i)
+            for (long j = j0 - 1; j <= j0 + 1; ++j)
+                for (long k = k0 - 1; k <= k0 + 1; ++k)
+                {
+                    auto it = grid_.find(pack(i, j, k));
+                    if (it == grid_.end()) continue;
+                    for (auto m : it->second)
+                        if ((pts_[m].first - x).norm() < pts_[m].second + r) return false;
+                }
+        return true;
+    }
+
+private:
+    long idx(Scalar c) const { return long(std::floor(c / cell_)); }
+    static std::uint64_t pack(long i, long j, long k)
+    {
+        return (std::uint64_t(i + (1 << 20)) << 42) | (std::uint64_t(j + (1 << 20)) << 21) | std::uint64_t(k + (1 << 20));
+    }
+    std::uint64_t key(const Vec3& x) const { return pack(idx(x[0]), idx(x[1]), idx(x[2])); }
+    Scalar cell_;
+    std::vector<std::pair<Vec3, Scalar>> pts_;
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid_;
+};
+
+Scalar percentile(std::vector<Scalar> v, Scalar q)
+{
+    if (v.empty()) return 0;
+    const std::size_t k = std::min(v.size() - 1, std::size_t(q * (v.size() - 1) + 0.5));
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return v[k];
+}
+
+} // namespace
+
+PaperScene paperScene(const std::string& name)
+{
+    // Diameters from the paper's text: soap 2.5-10 mm fed in at the floor at
+    // 2,000/s into 4 cm of water in a 16 cm cube; coke 0.375-1.25 mm in
+    // 8 x 8 x 12 cm with 10 cm of liquid, and 0.15-3 mm in 10 x 10 x 15 cm
+    // with 12 cm, released in the liquid.
+    if (name == "soap4k") return {name, "soap", Vec3(0, 0, 0), Vec3(0.16, 0.16, 0.16), 0.04, 1.25e-3, 5e-3, 4000, 2000, 2.0, 2.0};
+    if (name == "coke16k") return {name, "coke", Vec3(0, 0, 0), Vec3(0.08, 0.08, 0.12), 0.10, 0.1875e-3, 0.625e-3, 16000, 0, 2.0, 2.0};
+    if (name == "coke100k") return {name, "coke", Vec3(0, 0, 0), Vec3(0.10, 0.10, 0.15), 0.12, 0.075e-3, 1.5e-3, 100000, 0, 2.0, 2.0};
+    return {};
+}
+
+PaperSceneRun::PaperSceneRun(const PaperScene& scene, const Parameters& p, std::uint64_t seed)
+    : sc_(scene), foam_(p), liquid_(FlatLiquid::still(scene.level)), box_(scene.lo, scene.hi, true),
+      rng_(seed * 0x2545F4914F6CDD1Dull)
+{
+    if (sc_.feedRate == 0) release();
+}
+
+double PaperSceneRun::uniform()
+{
+    // splitmix64
+    std::uint64_t z = (rng_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return double((z ^ (z >> 31)) >> 11) / double(1ull << 53);
+}
+
+Scalar PaperSceneRun::radius() { return sc_.rMin * std::pow(sc_.rMax / sc_.rMin, uniform()); }
+
+long PaperSceneRun::entryFrames() const { return long(std::lround(sc_.entry / frameLength)); }
+
+void PaperSceneRun::release()
+{
+    // Every bubble at rest at a random place in the liquid, none overlapping
+    // (a bubble is given up after 50 tries).
+    Placer placer(sc_.rMax);
+    std::vector<Vec3> x;
+    std::vector<Scalar> r;
+    for (std::size_t k = 0; k < sc_.bubbles; ++k)
+    {
+        const Scalar rk = radius();
+        for (int t = 0; t < 50; ++t)
+        {
+            const Vec3 c(sc_.lo[0] + rk + uniform() * (sc_.hi[0] - sc_.lo[0] - 2 * rk),
+                         sc_.lo[1] + rk + uniform() * (sc_.hi[1] - sc_.lo[1] - 2 * rk),
+                         sc_.lo[2] + rk + uniform() * (sc_.level - sc_.lo[2] - 2 * rk));
+            if (!placer.free(c, rk)) continue;
+            placer.add(c, rk);
+            x.push_back(c);
+            r.push_back(rk);
+            break;
+        }
+    }
+    foam_.inject(x, std::vector<Vec3>(x.size(), Vec3::Zero()), r);
+}
+
+void PaperSceneRun::feed()
+{
+    // The frame's share of the feed, at rest on the floor, spread over it.
+    const std::size_t due = std::min(sc_.bubbles, std::size_t(std::lround(sc_.feedRate * (frames_ + 1) * frameLength)));
+    const Bubbles& b = foam_.bubbles();
+    Placer floor(sc_.rMax);
+    for (std::size_t i = 0; i < b.size(); ++i)
+        if (b.x[i].z() < 3 * sc_.rMax) floor.add(b.x[i], b.r[i]);
+    std::vector<Vec3> x;
+    std::vector<Scalar> r;
+    for (; fed_ < due; ++fed_)
+    {
+        const Scalar rk = radius();
+        for (int t = 0; t < 50; ++t)
+        {
+            const Vec3 c(sc_.lo[0] + rk + uniform() * (sc_.hi[0] - sc_.lo[0] - 2 * rk),
+                         sc_.lo[1] + rk + uniform() * (sc_.hi[1] - sc_.lo[1] - 2 * rk), sc_.lo[2] + 1.01 * rk);
+            if (!floor.free(c, rk)) continue;
+            floor.add(c, rk);
+            x.push_back(c);
+            r.push_back(rk);
+            break;
+        }
+    }
+    foam_.inject(x, std::vector<Vec3>(x.size(), Vec3::Zero()), r);
+}
+
+StepStats PaperSceneRun::frame()
+{
+    if (frames_ == entryFrames())
+    {
+        Parameters q = foam_.parameters();
+        q.burstRate = 0;
+        foam_.setParameters(q);
+    }
+    if (sc_.feedRate > 0 && !resting()) feed();
+    const StepStats st = foam_.advance(&liquid_, &box_, frameLength);
+    ++frames_;
+    return st;
+}
+
+FrameCheck PaperSceneRun::check(bool volumes) const
+{
+    FrameCheck c;
+    const Bubbles& b = foam_.bubbles();
+    const std::size_t n = b.size();
+    if (!n) return c;
+    const Parameters& p = foam_.parameters();
+    // A bubble carried by a larger one it touches rises at the pair's speed.
+    std::vector<Scalar> req(n), vt(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        req[i] = std::cbrt(3 * b.V0[i] / (4 * pi));
+        vt[i] = terminalVelocity(p, req[i]);
+    }
+    std::vector<Scalar> vtTouching(vt);
+    for (const auto& [i, j] : foam_.topology().contacts)
+        if (std::size_t(std::max(i, j)) < n)
+        {
+            vtTouching[i] = std::max(vtTouching[i], vt[j]);
+            vtTouching[j] = std::max(vtTouching[j], vt[i]);
+        }
+    std::size_t restless = 0;
+    std::vector<Scalar> tops, diam;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Scalar s = b.v[i].norm(), q = s / vt[i];
+        if (q > c.speedRatio)
+        {
+            c.speedRatio = q;
+            c.fastestHeight = b.x[i].z() - sc_.level;
+            c.fastestRadius = b.r[i];
+            c.fastestClass = b.cls[i];
+        }
+        c.speedRatioTouching = std::max(c.speedRatioTouching, s / vtTouching[i]);
+        restless += s > req[i];
+        if (b.x[i].z() > sc_.level - b.r[i])
+        {
+            tops.push_back(b.x[i].z() + b.r[i] - sc_.level);
+            diam.push_back(2 * req[i]);
+        }
+    }
+    c.restless = Scalar(restless) / n;
+    if (!tops.empty()) c.layers = percentile(tops, 0.99) / percentile(diam, 0.5);
+    if (volumes)
+    {
+        Topology t;
+        makePowerDiagramGeometry(false)->compute(b, true, false, t);
+        std::vector<Scalar> err(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            err[i] = std::abs(t.volumes[i] - b.V0[i]) / b.V0[i];
+            c.belowHalf += t.volumes[i] < 0.5 * b.V0[i];
+        }
+        c.hidden = t.hidden.size();
+        c.volP50 = percentile(err, 0.5);
+        c.volP99 = percentile(err, 0.99);
+        c.volMax = *std::max_element(err.begin(), err.end());
+    }
+    return c;
+}
+
+} // namespace froth

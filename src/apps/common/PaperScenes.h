@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
+// The paper's timing scenes (§7), rebuilt from its text: the container, the
+// liquid depth, the bubble sizes and counts, and how the bubbles enter.
+// Foam only, in a still liquid with a flat surface (FlatLiquid, a
+// BoxContainer open at the top).  Used by `frothBench --scene` and by
+// frothVerify's foam-head cases.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "froth/AnalyticFields.h"
+#include "froth/Foam.h"
+
+namespace froth {
+
+struct PaperScene
+{
+    std::string name, preset;
+    Vec3 lo, hi;            ///< container [m]
+    Scalar level = 0;       ///< liquid surface height [m]
+    Scalar rMin = 0, rMax = 0; ///< radii, log-uniform [m]
+    std::size_t bubbles = 0;
+    Scalar feedRate = 0;    ///< bubbles/s fed in at the floor; 0: all released in the liquid at t = 0
+    Scalar entry = 0, rest = 0; ///< seconds of each phase
+};
+
+/// soap4k, coke16k or coke100k; an empty name if unknown.
+PaperScene paperScene(const std::string& name);
+
+/// What a frame's state shows (doc/speed-vs-error.md, "The paper's scenes").
+struct FrameCheck
+{
+    Scalar speedRatio = 0;         ///< largest |v| / v_t of the bubble's own size
+    Scalar speedRatioTouching = 0; ///< |v| over the largest v_t of the bubble and those it touches
+    Scalar fastestHeight = 0, fastestRadius = 0; ///< of the bubble with the largest speedRatio
+    BubbleClass fastestClass = BubbleClass::liquid;
+    Scalar restless = 0;           ///< share faster than 1 radius per second
+    Scalar volP50 = 0, volP99 = 0, volMax = 0; ///< |V - V0| / V0 of a fresh exact geometry
+    std::size_t belowHalf = 0, hidden = 0;
+    Scalar layers = 0;             ///< foam height above the surface in median diameters
+};
+
+/// A scene being run: the foam, its fields and its bubble source.
+class PaperSceneRun
+{
+public:
+    PaperSceneRun(const PaperScene& scene, const Parameters& p, std::uint64_t seed);
+    /// Advances one 30 Hz frame (feeding first, while the entry lasts; the
+    /// rest phase turns bursting off).
+    StepStats frame();
+    bool resting() const { return frames_ >= entryFrames(); }
+    long entryFrames() const;
+    long frames() const { return frames_; }
+    /// The checks of the current state; volumes: also the exact volumes
+    /// (one geometry, not timed).
+    FrameCheck check(bool volumes) const;
+    const Foam& foam() const { return foam_; }
+    const PaperScene& scene() const { return sc_; }
+
+private:
+    PaperScene sc_;
+    Foam foam_;
+    FlatLiquid liquid_;
+    BoxContainer box_;
+    std::uint64_t rng_;
+    std::size_t fed_ = 0;
+    long frames_ = 0;
+    double uniform();
+    Scalar radius();
+    void release();
+    void feed();
+};
+
+} // namespace froth
