@@ -173,13 +173,19 @@ FrameCheck PaperSceneRun::check(bool volumes) const
         req[i] = std::cbrt(3 * b.V0[i] / (4 * pi));
         vt[i] = terminalVelocity(p, req[i]);
     }
-    std::vector<Scalar> vtTouching(vt);
+    // With a drag of its own on every bubble, a cluster that rises as one
+    // cannot outrun the fastest of its members: the bound is the largest v_t
+    // of the bubble's cluster (connected by contacts).
+    std::vector<std::int32_t> root(n);
+    for (std::size_t i = 0; i < n; ++i) root[i] = std::int32_t(i);
+    auto find = [&](std::int32_t i) {
+        while (root[i] != i) i = root[i] = root[root[i]];
+        return i;
+    };
     for (const auto& [i, j] : foam_.topology().contacts)
-        if (std::size_t(std::max(i, j)) < n)
-        {
-            vtTouching[i] = std::max(vtTouching[i], vt[j]);
-            vtTouching[j] = std::max(vtTouching[j], vt[i]);
-        }
+        if (std::size_t(std::max(i, j)) < n) root[find(i)] = find(j);
+    std::vector<Scalar> vtCluster(n, 0);
+    for (std::size_t i = 0; i < n; ++i) vtCluster[find(i)] = std::max(vtCluster[find(i)], vt[i]);
     std::size_t restless = 0;
     std::vector<Scalar> tops, diam;
     for (std::size_t i = 0; i < n; ++i)
@@ -192,7 +198,7 @@ FrameCheck PaperSceneRun::check(bool volumes) const
             c.fastestRadius = b.r[i];
             c.fastestClass = b.cls[i];
         }
-        c.speedRatioTouching = std::max(c.speedRatioTouching, s / vtTouching[i]);
+        c.speedRatioCluster = std::max(c.speedRatioCluster, s / vtCluster[find(i)]);
         restless += s > req[i];
         if (b.x[i].z() > sc_.level - b.r[i])
         {

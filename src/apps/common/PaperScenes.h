@@ -33,7 +33,7 @@ PaperScene paperScene(const std::string& name);
 struct FrameCheck
 {
     Scalar speedRatio = 0;         ///< largest |v| / v_t of the bubble's own size
-    Scalar speedRatioTouching = 0; ///< |v| over the largest v_t of the bubble and those it touches
+    Scalar speedRatioCluster = 0;  ///< |v| over the largest v_t of the bubble's cluster (contacts)
     Scalar fastestHeight = 0, fastestRadius = 0; ///< of the bubble with the largest speedRatio
     BubbleClass fastestClass = BubbleClass::liquid;
     Scalar restless = 0;           ///< share faster than 1 radius per second

@@ -18,9 +18,10 @@
 //   speed_ratio         the largest |v| / v_t(r) over the bubbles, v_t the
 //                       terminal rise velocity of that size under the drag
 //                       law in use (froth::terminalVelocity)
-//   speed_ratio_touching the same over the largest v_t of the bubble and
-//                       those it touches (a small bubble carried by a large
-//                       one rises at the pair's speed)
+//   speed_ratio_cluster the same over the largest v_t in the bubble's
+//                       cluster (contacts): a small bubble carried by a
+//                       large one rises at the pair's speed, and with a drag
+//                       on every bubble no cluster outruns its fastest member
 //   lone, lone_steps    lone bubbles (froth/LoneBubbles.h) and their steps
 //   restless            share of bubbles faster than 1 radius per second
 //   vol_p50/p99/max     relative volume error |V - V0| / V0 of a fresh exact
@@ -98,7 +99,7 @@ int runSceneBenchmark(int argc, char** argv)
 
     const long frames = run.entryFrames() + long(std::lround(sc.rest * 30));
     std::vector<double> seconds, substeps, substepsLater, pcg;
-    Scalar worstSpeed = 0, worstSpeedTouching = 0, worstVolume = 0;
+    Scalar worstSpeed = 0, worstSpeedCluster = 0, worstVolume = 0;
     double keptEntry = 0, geomEntry = 0, keptRest = 0, geomRest = 0;
     FrameCheck last;
     for (long f = 0; f < frames; ++f)
@@ -108,7 +109,7 @@ int runSceneBenchmark(int argc, char** argv)
         const FrameCheck c = run.check(volumes == "every" || f + 1 == frames);
         last = c;
         worstSpeed = std::max(worstSpeed, c.speedRatio);
-        worstSpeedTouching = std::max(worstSpeedTouching, c.speedRatioTouching);
+        worstSpeedCluster = std::max(worstSpeedCluster, c.speedRatioCluster);
         worstVolume = std::max(worstVolume, c.volMax);
         seconds.push_back(st.seconds.total);
         substeps.push_back(st.substeps);
@@ -119,12 +120,12 @@ int runSceneBenchmark(int argc, char** argv)
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
                     "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
                     "\"lone\": %zu, \"lone_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
-                    "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_touching\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
+                    "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
                     "\"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, \"below_half\": %zu, "
                     "\"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, st.seconds.geometry,
                     st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps,
-                    st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioTouching,
+                    st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster,
                     toString(c.fastestClass), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax,
                     c.belowHalf, c.hidden, c.layers, st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
                     st.triangulationRepairs, (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);
@@ -135,12 +136,12 @@ int runSceneBenchmark(int argc, char** argv)
     const Foam& foam = run.foam();
     std::printf("{\"scene\": \"%s\", \"summary\": true, \"bubbles\": %zu, \"frames\": %ld, \"seconds_median\": %.4f, "
                 "\"seconds_max\": %.4f, \"substeps_median\": %.1f, \"substeps_median_after_1s\": %.1f, \"substeps_max\": %.0f, "
-                "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_touching_max\": %.3f, "
+                "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_cluster_max\": %.3f, "
                 "\"restless_end\": %.4f, \"vol_p50_end\": %.4g, \"vol_p99_end\": %.4g, \"vol_max_end\": %.4g, \"vol_max_run\": %.4g, "
                 "\"below_half_end\": %zu, \"hidden_end\": %zu, \"layers_end\": %.2f, \"kept_entry\": %.3f, \"kept_rest\": %.3f, "
                 "\"alive_end\": %zu, \"balanced\": %s}\n",
                 sc.name.c_str(), sc.bubbles, frames, median(seconds), maxSeconds, median(substeps), median(substepsLater), maxSub,
-                substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, worstSpeedTouching, last.restless, last.volP50,
+                substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, worstSpeedCluster, last.restless, last.volP50,
                 last.volP99, last.volMax, worstVolume, last.belowHalf, last.hidden, last.layers,
                 geomEntry ? keptEntry / geomEntry : 0.0, geomRest ? keptRest / geomRest : 0.0, foam.bubbles().size(),
                 foam.balanced() ? "true" : "false");

@@ -273,10 +273,12 @@ void volumeSqueezedCluster()
 // The soap scene of the paper (apps/common/PaperScenes.h) at 2,000 bubbles
 // of 2.5-10 mm (a 4x size range): fed in at the floor for 1 s, 2 s for the
 // head to gather, then left alone for 2 s (no feeding, no bursting).
-//   - No bubble outruns the terminal velocity of the largest bubble it
-//     touches by more than 1.5 (a small bubble carried by a large one rises
-//     at the pair's speed, up to sqrt(rMax / rMin) = 2 times its own
-//     terminal velocity: that ratio is reported).
+//   - No bubble outruns the terminal velocity of the fastest bubble of its
+//     cluster (connected by contacts) by more than 1.5: a small bubble
+//     carried by a large one rises at the pair's speed, up to
+//     sqrt(rMax / rMin) = 2 times its own terminal velocity (that ratio is
+//     reported), and with a drag on every bubble no cluster outruns its
+//     fastest member in a still liquid.
 //   - The head comes to rest: at the end at most 0.5 % of the bubbles move
 //     faster than 1 radius per second.
 //   - Volumes of the head at rest: 99 % within 2 % of their target, none
@@ -290,7 +292,7 @@ void foamHead()
     sc.entry = 1.0;
     PaperSceneRun run(sc, Parameters::preset(sc.preset), 1);
     const long gather = 60, window = 60;
-    Scalar speed = 0, speedTouching = 0;
+    Scalar speed = 0, speedCluster = 0;
     double kept = 0, geometries = 0;
     std::size_t substeps = 0;
     for (long f = 0; f < run.entryFrames() + gather + window; ++f)
@@ -298,7 +300,7 @@ void foamHead()
         const StepStats st = run.frame();
         const FrameCheck c = run.check(false);
         speed = std::max(speed, c.speedRatio);
-        speedTouching = std::max(speedTouching, c.speedRatioTouching);
+        speedCluster = std::max(speedCluster, c.speedRatioCluster);
         if (f >= run.entryFrames() + gather)
         {
             kept += st.triangulationsKept;
@@ -308,7 +310,7 @@ void foamHead()
     }
     const FrameCheck end = run.check(true);
     const std::string size = kv("bubbles", double(run.foam().bubbles().size())) + ", " + kv("layers", end.layers);
-    report("foam_head", "speed_over_terminal_of_touching", speedTouching, "<= 1.5", speedTouching <= 1.5,
+    report("foam_head", "speed_over_terminal_of_cluster", speedCluster, "<= 1.5", speedCluster <= 1.5,
            kv("own_size", speed) + ", " + size);
     report("foam_head", "restless_share_after_2s_alone", end.restless, "<= 0.005", end.restless <= 0.005,
            kv("substeps_per_frame", double(substeps) / window));

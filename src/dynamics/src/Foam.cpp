@@ -275,22 +275,22 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
     StepStats st;
     const Counters before = counters_;
     st.minSubstep = inf;
-    // Lone bubbles take their own steps (froth/LoneBubbles.h); the foam
-    // proper sub-steps together.
-    Bubbles lone;
-    if (p_.loneBubbles && p_.integrator == Integrator::implicitEuler && b_.size() > 1)
-        splitLone(liquid, solid, dt, lone);
     Scalar left = dt;
     while (left > 1e-12 * dt)
     {
         Scalar h = std::min({left, p_.maxStep, hNext_});
         // Avoid a sliver at the end of the interval.
         if (left - h < 1e-3 * h) h = left;
+        // Lone bubbles over this sub-step take their own steps
+        // (froth/LoneBubbles.h); the foam proper sub-steps together.
+        Bubbles lone;
+        if (p_.loneBubbles && p_.integrator == Integrator::implicitEuler && b_.size() > 1)
+            splitLone(liquid, solid, h, lone, st);
         substep(liquid, solid, h, st);
+        if (!lone.empty()) advanceLone(liquid, solid, lastH_, lone, st);
+        else foamSize_ = b_.size();
         left -= lastH_;
     }
-    if (!lone.empty()) advanceLone(liquid, solid, dt, lone, st);
-    else foamSize_ = b_.size();
     st.dt = dt;
     st.time = time_;
     st.total = counters_;
@@ -318,8 +318,9 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
     return st;
 }
 
-void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone)
+void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
 {
+    const auto t0 = Clock::now();
     const std::size_t n = b_.size();
     std::vector<Scalar> phi(n), wall;
     std::vector<Vec3> gradPhi(n), u;
@@ -355,13 +356,14 @@ void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar 
     }
     else wallNormals_.clear();
     if (!same) { s_ = BubbleSamples(); exposed_.clear(); }
+    st.seconds.lone += since(t0);
 }
 
 void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
 {
     const auto t0 = Clock::now();
     const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
-    st.lone += rep.bubbles;
+    st.lone = std::max(st.lone, rep.bubbles);
     st.loneSteps += rep.steps;
     // Bursting over the whole advance (the hazard law does not depend on
     // how the interval is cut); nothing to coalesce with.  The draws have

@@ -70,8 +70,11 @@ std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p,
         const Scalar d = 0.5 * (steady - b.v[i]).norm() + 0.02 * (std::isfinite(vt) ? vt : 0) + 0.1 * ui.norm();
         R[i] = b.r[i] + 2 * d * dt;
         if (!std::isfinite(R[i]) || !e[i].allFinite()) { R[i] = b.r[i]; e[i].setZero(); continue; }
-        // A bubble whose motion is that uncertain, or that could meet a wall, is not lone.
-        candidate[i] = R[i] - b.r[i] <= rmax && (wall.empty() || wall[i] > R[i] + e[i].norm() * dt);
+        // A bubble whose motion is that uncertain, or that could meet a wall,
+        // is not lone; nor one at the surface when floating bubbles attract
+        // (the weak interaction reaches beyond touch).
+        const bool attracts = p.weakAttraction > 0 && !deep;
+        candidate[i] = !attracts && R[i] - b.r[i] <= rmax && (wall.empty() || wall[i] > R[i] + e[i].norm() * dt);
         if (deep) { frame += e[i]; ++deepCount; }
     }
     // Capsules in the frame of the deep bubbles' mean motion (mostly short:

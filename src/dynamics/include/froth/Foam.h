@@ -46,7 +46,8 @@ struct StepStats
     Scalar time = 0;          ///< foam time after the call
     Scalar dt = 0;            ///< time advanced
     int substeps = 0, retries = 0;
-    /// Lone bubbles (froth/LoneBubbles.h) of the advance and their own steps.
+    /// Lone bubbles (froth/LoneBubbles.h): the most in a sub-step, and their
+    /// own steps summed.
     std::size_t lone = 0, loneSteps = 0;
     Scalar minSubstep = 0, maxSubstep = 0;
     std::size_t alive = 0, liquid = 0, surface = 0, air = 0;
@@ -135,8 +136,8 @@ public:
 
 private:
     void substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st);
-    /// Moves the lone bubbles of an advance of dt out of b_ into lone.
-    void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone);
+    /// Moves the lone bubbles of a sub-step of dt out of b_ into lone.
+    void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st);
     /// Advances them by dt on their own, bursts them, and appends them to b_.
     void advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st);
     void sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats& st);

@@ -6,16 +6,18 @@
 // reach over an advance, only drag, buoyancy, gravity and, once at the
 // surface, the meniscus acting.  Such a bubble needs neither a power cell
 // nor a place in the coupled solve, and the step it needs (small while it
-// crosses the surface, a whole frame deep in the liquid) is its own.  The
-// foam splits them off at the start of an advance (findLoneBubbles) and
+// crosses the surface, a whole sub-step deep in the liquid) is its own.  The
+// foam splits them off at each of its sub-steps (findLoneBubbles) and
 // advances each with its own backward-Euler steps under the forces of
 // Forces.h with no neighbours (advanceLoneBubbles); the rest, the foam
-// proper, sub-steps together.  A bubble is lone when no other bubble, and
-// no wall, can come within touch of it during the advance: over dt each
+// proper, steps together.  A bubble is lone when no other bubble, and no
+// wall, can come within touch of it during the sub-step: over dt each
 // bubble's velocity goes from v towards its steady value (terminal rise
 // plus the liquid's velocity while it stays in the liquid, the liquid's
 // otherwise), so it sweeps a capsule around the segment of its mean motion;
-// two bubbles whose capsules miss each other cannot meet.
+// two bubbles whose capsules miss each other cannot meet.  Where floating
+// bubbles attract (the weak interaction), only bubbles that stay in the
+// liquid can be lone.
 #pragma once
 
 #include <vector>
