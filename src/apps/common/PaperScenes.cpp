@@ -175,15 +175,17 @@ FrameCheck PaperSceneRun::check(bool volumes) const
     }
     // With a drag of its own on every bubble, a cluster that rises as one
     // cannot outrun the fastest of its members: the bound is the largest v_t
-    // of the bubble's cluster (connected by contacts).
+    // of the bubble's cluster (connected by contacts, and by the films of
+    // neighbours closing in, Topology::approaching).
     std::vector<std::int32_t> root(n);
     for (std::size_t i = 0; i < n; ++i) root[i] = std::int32_t(i);
     auto find = [&](std::int32_t i) {
         while (root[i] != i) i = root[i] = root[root[i]];
         return i;
     };
-    for (const auto& [i, j] : foam_.topology().contacts)
-        if (std::size_t(std::max(i, j)) < n) root[find(i)] = find(j);
+    for (const auto* pairs : {&foam_.topology().contacts, &foam_.topology().approaching})
+        for (const auto& [i, j] : *pairs)
+            if (std::size_t(std::max(i, j)) < n) root[find(i)] = find(j);
     std::vector<Scalar> vtCluster(n, 0);
     for (std::size_t i = 0; i < n; ++i) vtCluster[find(i)] = std::max(vtCluster[find(i)], vt[i]);
     std::size_t restless = 0;
