@@ -626,6 +626,58 @@ def tutorials(data, meta):
     return s + "\n\n" + caption(meta, "froth's CPU share from the last report line of each tutorial's log.interFoam.")
 
 
+# The paper's timing scenes (frothBench --scene), beside the paper's own
+# seconds per frame (2011, one core of an i5) and the targets.
+PAPER_SCENES = [("soap4k", "4K soap pile", "0.6–2.0", 0.1), ("coke16k", "16K coke bubbles", "0.5–2.8", 0.3),
+                ("coke100k", "100K coke bubbles", "13–17", 2.0)]
+
+
+def scene_summary(path):
+    rows = [r for r in read_jsonl(path) if r.get("summary")]
+    return rows[-1] if rows else None
+
+
+def scenes(data):
+    out = ["| scene | bubbles (alive at the end) | s/frame median (max) | paper s/frame | target | "
+           "sub-steps/frame median, after 1 s, max, first | speed / v_t own size, cluster | restless at the end | "
+           "volume error p50, p99, max at the end (max in the run) | below half, hidden | layers | kept (rest) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    metas = {}
+    for name, what, paper, target in PAPER_SCENES:
+        p = os.path.join(data, "scenes", name + ".jsonl")
+        r = scene_summary(p) if os.path.exists(p) else None
+        if r is None:
+            out.append(f"| {what} | not run | | {paper} | <= {target} | | | | | | | |")
+            continue
+        metas[name] = read_meta(data, "scenes/" + name)
+        ok = "met" if r["seconds_median"] <= target else "**missed**"
+        out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(r['seconds_median'])} ({g(r['seconds_max'])}) | "
+                   f"{paper} | <= {target}: {ok} | {g(r['substeps_median'])}, {g(r['substeps_median_after_1s'])}, "
+                   f"{g(r['substeps_max'])}, {g(r['substeps_first'])} | {g(r['speed_ratio_max'])}, "
+                   f"{g(r.get('speed_ratio_cluster_max'))} | {g(100 * r['restless_end'])} % | "
+                   f"{g(r['vol_p50_end'])}, {g(r['vol_p99_end'])}, {g(r['vol_max_end'])} ({g(r['vol_max_run'])}) | "
+                   f"{r['below_half_end']}, {r['hidden_end']} | {g(r['layers_end'])} | {g(r['kept_rest'])} |")
+    s = "\n".join(out)
+    for name, m in metas.items():
+        s += "\n\n" + caption(m, f"frothBench --scene {name}.")
+    return s
+
+
+def scene_changes(data):
+    p = os.path.join(data, "scenes", "soap2k_changes.jsonl")
+    if not os.path.exists(p):
+        return "*No data.*"
+    out = ["| change (cumulative) | commit | s/frame median | sub-steps/frame median, after 1 s, max | speed / v_t max | "
+           "restless at the end | volume error p99, max at the end (max in the run) | below half at the end |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in read_jsonl(p):
+        out.append(f"| {r['change']} | {r['commit']} | {g(r['seconds_median'])} | {g(r['substeps_median'])}, "
+                   f"{g(r['substeps_median_after_1s'])}, {g(r['substeps_max'])} | {g(r['speed_ratio_max'])} | "
+                   f"{g(100 * r['restless_end'])} % | {g(r['vol_p99_end'])}, {g(r['vol_max_end'])} ({g(r['vol_max_run'])}) | "
+                   f"{r['below_half_end']} |")
+    return "\n".join(out)
+
+
 def targets_table(rows):
     out = ["| target | goal | measured | |", "|---|---|---|---|"]
     for name, goal, value, ok in rows:
@@ -827,6 +879,8 @@ def main():
     v["run_info"] = run_info({**metas, **kmetas, **{"bench/" + "-".join(map(str, key)): m for key, m in bmetas.items()}})
     v["stability_table"] = stability(a.data, metas["stability"])
     v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
+    v["scenes_table"] = scenes(a.data)
+    v["scene_changes_table"] = scene_changes(a.data)
     v["targets_table"] = targets_table(b.pop("_targets", []) + TUTORIAL_TARGETS)
     v["summary"] = summary(sweep, b) + ("\n" + tolerance_line if tolerance_line else "")
     text = string.Template(open(a.template).read()).substitute(v)
