@@ -597,13 +597,18 @@ def tutorials(data, meta):
     if not os.path.exists(p):
         return "*No tutorial data.*"
     rows = json.load(open(p))
-    out = ["| tutorial | run | end time s | bubbles at the end | froth share of the run's CPU | froth / interFoam's own | "
-           "interFoam ExecutionTime s | log date |", "|---|---|---|---|---|---|---|---|"]
+    before = {}
+    pb = os.path.join(data, "tutorials_before.json")
+    if os.path.exists(pb):
+        before = {r["tutorial"]: r for r in json.load(open(pb))}
+    out = ["| tutorial | run | end time s | bubbles at the end | froth share of the run's CPU (before) | froth / interFoam's own | "
+           "sub-steps per fluid step: median, p90, max (before) | interFoam ExecutionTime s | log date |",
+           "|---|---|---|---|---|---|---|---|---|"]
     missing = []
     for r in rows:
         if not r["run"]:
             missing.append(r["tutorial"])
-            out.append(f"| {r['tutorial']} | not run (no log.interFoam) | | | | | | |")
+            out.append(f"| {r['tutorial']} | not run (no log.interFoam) | | | | | | | |")
             continue
         ratio = r.get("cpu_ratio_to_fluid")
         share = r.get("cpu_share")
@@ -616,14 +621,23 @@ def tutorials(data, meta):
                                      None if ratio is None else ratio <= TARGET_FLUID_SHARE))
         verdict = "" if ratio is None or not flagship else (
             " (target <= 25 %: met)" if ratio <= TARGET_FLUID_SHARE else " (target <= 25 %: **missed**)")
+        b0 = before.get(r["tutorial"], {})
+        was = f" ({g(100 * b0['cpu_share'], 3)} %)" if b0.get("cpu_share") is not None else ""
+        sub = (f"{g(r['substeps_median'])}, {g(r['substeps_p90'])}, {g(r['substeps_max'])}" if "substeps_median" in r else "–")
+        if b0.get("substeps_median") is not None:
+            sub += f" ({g(b0['substeps_median'])}, {g(b0['substeps_p90'])}, {g(b0['substeps_max'])})"
         out.append(f"| {r['tutorial']} | {'yes' if r.get('complete') else 'incomplete'} | {g(r.get('time'))} | "
-                   f"{r.get('bubbles', '–')} | {g(100 * share, 3) + ' %' if share is not None else '–'} | "
-                   f"{g(100 * ratio, 3) + ' %' + verdict if ratio is not None else '–'} | {g(r.get('execution_s'))} | "
+                   f"{r.get('bubbles', '–')} | {g(100 * share, 3) + ' %' if share is not None else '–'}{was} | "
+                   f"{g(100 * ratio, 3) + ' %' + verdict if ratio is not None else '–'} | {sub} | {g(r.get('execution_s'))} | "
                    f"{r.get('log_date', '')} |")
     s = "\n".join(out)
     if missing:
         s += "\n\nNot run: " + ", ".join(missing) + " (run `doc/report/Allrun --run-tutorials`, or the tutorial's Allrun, first)."
-    return s + "\n\n" + caption(meta, "froth's CPU share from the last report line of each tutorial's log.interFoam.")
+    if before:
+        s += ("\n\n(before): the same tutorials at commit " + next(iter(before.values())).get("commit", "?") +
+              ", before the foam was made to come to rest (data/tutorials_before.json).")
+    return s + "\n\n" + caption(meta, "froth's CPU share from the last report line of each tutorial's log.interFoam; "
+                                        "sub-steps from its froth.dat.")
 
 
 # The paper's timing scenes (frothBench --scene), beside the paper's own

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""froth's share of each tutorial's interFoam run, from its log.interFoam.
+"""froth's share of each tutorial's interFoam run, from its log.interFoam,
+and its sub-steps per fluid step, from its froth.dat.
 
 Usage: tutorials.py TUTORIALS_DIR  > tutorials.json
 
@@ -47,6 +48,28 @@ def parse(log):
     return out
 
 
+def substeps(case_dir):
+    """Sub-steps per foam advance (one per fluid step) from the newest froth.dat."""
+    dats = sorted(glob.glob(os.path.join(case_dir, "postProcessing", "*", "*", "froth.dat")), key=os.path.getmtime)
+    if not dats:
+        return {}
+    cols, values = None, []
+    with open(dats[-1]) as f:
+        for line in f:
+            if line.startswith("# Time"):
+                cols = line[1:].split()
+            elif not line.startswith("#") and cols and "substeps" in cols:
+                parts = line.split()
+                if len(parts) == len(cols):
+                    values.append(float(parts[cols.index("substeps")]))
+    if not values:
+        return {}
+    v = sorted(values)
+    pick = lambda q: v[min(len(v) - 1, int(q * (len(v) - 1) + 0.5))]
+    return {"fluid_steps": len(v), "substeps_median": pick(0.5), "substeps_p90": pick(0.9), "substeps_max": v[-1],
+            "substeps_mean": sum(v) / len(v)}
+
+
 def main():
     if len(sys.argv) != 2 or not os.path.isdir(sys.argv[1]):
         sys.exit("usage: tutorials.py TUTORIALS_DIR")
@@ -63,6 +86,7 @@ def main():
             row["log"] = os.path.relpath(log, os.path.dirname(os.path.abspath(top)))
             row["log_date"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(os.path.getmtime(log)))
             row.update(parse(log))
+            row.update(substeps(os.path.dirname(log)))
             row["complete"] = row.get("execution_s") is not None and "cpu_share" in row
         rows.append(row)
     json.dump(rows, sys.stdout, indent=1)
