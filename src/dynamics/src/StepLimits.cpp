@@ -15,8 +15,10 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     auto addPairs = [&](const auto& pairs, bool contact) {
         for (const auto& [i, j] : pairs)
         {
-            const Scalar gap = (b.x[i] - b.x[j]).norm() - b.r[i] - b.r[j];
-            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap), contact});
+            const Vec3 d = b.x[i] - b.x[j];
+            const Scalar len = d.norm(), gap = len - b.r[i] - b.r[j];
+            const Vec3 n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
+            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap), contact, n});
         }
     };
     addPairs(t.contacts, true);
@@ -41,7 +43,12 @@ bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Sc
 {
     auto vel = [&](std::int32_t i) -> Vec3 { return v[i] + w * dv.segment<3>(3 * std::size_t(i)); };
     for (const Pair& p : pairs_)
-        if ((p.contact || !prediction) && h * (vel(p.i) - vel(p.j)).norm() > target * p.allowance) return false;
+    {
+        if (!p.contact && prediction) continue;
+        const Vec3 rel = vel(p.i) - vel(p.j);
+        const Scalar speed = p.contact ? rel.norm() : std::max<Scalar>(0, -rel.dot(p.n));
+        if (h * speed > target * p.allowance) return false;
+    }
     if (!prediction)
     for (const Normal& q : normals_)
         if (h * std::abs(vel(q.i).dot(q.n)) > target * q.allowance) return false;

@@ -5,7 +5,9 @@
 // other or a contact change go unnoticed, or a centre cross the liquid
 // surface or a wall unseen.  So the limits are on
 //   - the relative motion of every pair of Delaunay neighbours:
-//         h |v_i - v_j| <= maxDisplacement min(r_i, r_j) + gap_ij,
+//         h |v_i - v_j| <= maxDisplacement min(r_i, r_j) + gap_ij
+//     for a contact; for neighbours apart, only the speed at which they
+//     close in counts (one sliding past another cannot pass through it),
 //     gap_ij = max(0, |x_i - x_j| - r_i - r_j) (two bubbles may close their
 //     gap and overlap by maxDisplacement radii in one step: a raft that
 //     moves as one is not limited, an arriving bubble arrives);
@@ -44,7 +46,7 @@ public:
     bool empty() const { return pairs_.empty() && normals_.empty(); }
 
 private:
-    struct Pair { std::int32_t i, j; Scalar allowance; bool contact; };
+    struct Pair { std::int32_t i, j; Scalar allowance; bool contact; Vec3 n; }; // n: x_i - x_j, unit
     struct Normal { std::int32_t i; Vec3 n; Scalar allowance; };
     std::vector<Pair> pairs_;
     std::vector<Normal> normals_;
