@@ -59,7 +59,7 @@ Scalar explicitStableStep(const ForceAccumulator& f, const Topology& t, const st
     {
         const auto [i, j] = t.contacts[e];
         const Scalar s = 1 / std::sqrt(m[i] * m[j]);
-        const Scalar k = f.dfdxEdge[e].norm() * s, c = std::abs(f.dfdvEdge[e]) * std::sqrt(3.0) * s;
+        const Scalar k = f.dfdxEdge[e].norm() * s, c = (std::abs(f.dfdvEdge[e]) + std::abs(f.dfdvEdgeNormal[e])) * std::sqrt(3.0) * s;
         lk[i] += k; lk[j] += k;
         lc[i] += c; lc[j] += c;
     }

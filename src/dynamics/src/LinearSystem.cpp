@@ -107,17 +107,30 @@ FROTH_CPU_CLONES void LinearSystem::assemble(const Bubbles& bub, const Topology&
         v[3] += float(c - h2 * K(1, 1));
         v[4] -= float(0.5 * h2 * (K(1, 2) + K(2, 1)));
         v[5] += float(c - h2 * K(2, 2));
+        if (e < f.dfdvEdgeNormal.size() && f.dfdvEdgeNormal[e] != 0)
+        {
+            // The film friction's normal part, a n nᵀ.
+            const Vec3 d = bub.x[i] - bub.x[j];
+            const Scalar len = d.norm();
+            const Vec3 n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
+            const double a = -h * f.dfdvEdgeNormal[e];
+            v[0] += float(a * n[0] * n[0]); v[1] += float(a * n[0] * n[1]); v[2] += float(a * n[0] * n[2]);
+            v[3] += float(a * n[1] * n[1]); v[4] += float(a * n[1] * n[2]); v[5] += float(a * n[2] * n[2]);
+        }
         b_.segment<3>(3 * i) += h2 * (K * bub.v[j]);
         b_.segment<3>(3 * j) += h2 * (K.transpose() * bub.v[i]);
     }
     const std::size_t mc = t.contacts.size();
     for (std::size_t e = 0; e < t.approaching.size(); ++e)
     {
-        const float c = float(-h * f.dfdvApproach[e]);
+        const auto [i, j] = t.approaching[e];
+        const Vec3 d = bub.x[i] - bub.x[j];
+        const Scalar len = d.norm();
+        const Vec3 n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
+        const double a = -h * f.dfdvApproach[e];
         float* v = A_.off.data() + 6 * std::size_t(edgeBlock_[mc + e]);
-        v[0] += c;
-        v[3] += c;
-        v[5] += c;
+        v[0] += float(a * n[0] * n[0]); v[1] += float(a * n[0] * n[1]); v[2] += float(a * n[0] * n[2]);
+        v[3] += float(a * n[1] * n[1]); v[4] += float(a * n[1] * n[2]); v[5] += float(a * n[2] * n[2]);
     }
 }
 

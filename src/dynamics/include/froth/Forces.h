@@ -37,14 +37,15 @@ struct BubbleSamples
 
 /// Force and Jacobian accumulators.  Diagonal blocks per bubble; the
 /// off-diagonal blocks live on the contacts (same order as Topology::contacts):
-/// dfdxEdge[e] = ∂f_i/∂x_j (= ∂f_j/∂x_i), dfdvEdge[e] = ∂f_i/∂v_j as a
-/// multiple of I; dfdvApproach[e] the same for Topology::approaching[e].
+/// dfdxEdge[e] = ∂f_i/∂x_j (= ∂f_j/∂x_i); ∂f_i/∂v_j = dfdvEdge[e] I +
+/// dfdvEdgeNormal[e] n nᵀ, n along x_i - x_j; dfdvApproach[e] n nᵀ for
+/// Topology::approaching[e].
 struct ForceAccumulator
 {
     std::vector<Vec3> f;
     std::vector<Mat3> dfdx, dfdv;
     std::vector<Mat3> dfdxEdge;
-    std::vector<Scalar> dfdvEdge, dfdvApproach;
+    std::vector<Scalar> dfdvEdge, dfdvEdgeNormal, dfdvApproach;
     void reset(std::size_t n, std::size_t contacts, std::size_t approaching = 0);
 };
 

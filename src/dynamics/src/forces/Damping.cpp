@@ -4,14 +4,16 @@
 // Laplacian of the contact graph, (L v)_i = v_i - sum_j v_j / sqrt(|N_i||N_j|).
 // Implicit in v (L is symmetric positive semi-definite).
 //
-// Film friction (Durian's bubble model): on every contact
-// f_i = -b_ij (v_i - v_j), b_ij = filmDamping R*^2.  It dissipates relative
+// Film friction (Durian's bubble model, with the lubrication of the film
+// between two spheres of reduced radius R* = r_i r_j / (r_i + r_j)): on
+// every contact f_i = -(c_t (I - n nᵀ) + c_n n nᵀ)(v_i - v_j), squeezing
+// the film costing c_n = filmDamping R*^2 (6 pi mu R*^2 / h), sliding along
+// it c_t = filmDamping h R* (8/15) ln(R* / h).  It dissipates relative
 // motion only, so a raft that moves as one feels none of it, and it cannot
 // feed energy when a contact forms or ends; implicit, so an overdamped
 // contact costs no stability.  Two bubbles that would touch within the step
-// (Topology::approaching) get it already: the step that closes their gap
-// drains their film, as the surface friction's look-ahead does at the
-// surface.
+// (Topology::approaching) are squeezed already (c_n, by their mean
+// submerged fraction): the step that closes their gap drains their film.
 //
 // A bubble drains a film against the free surface and against a wall as
 // well: each is a bubble of infinite radius (R* = r), and the friction acts
@@ -19,8 +21,11 @@
 // meniscus carries a bubble along the surface, so no tangential part):
 // f = -filmDamping r^2 L ((v - u).n) n, n = grad(phi) or grad(psi), with L
 // the lubrication of the gap, |phi| - r or psi - r, that the step's path
-// closes to (ForceInput::lookahead): 1 from touching on, s h_film / gap
-// before, s the submerged fraction (a gap of air drains freely).
+// closes to (ForceInput::lookahead): s h_film / gap, s the submerged
+// fraction (a gap of air drains freely), up to s where the path reaches
+// touch, in the surface band too: a bubble pushed up out of the liquid
+// drains less and less, so that a foam can rise; at a wall the full film
+// from touching on.
 #include <algorithm>
 #include <cmath>
 
@@ -42,24 +47,52 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
         }
     if (cf > 0)
     {
-        auto friction = [&](std::int32_t i, std::int32_t j, Scalar& edge, Scalar w) {
-            const Scalar R = b.r[i] * b.r[j] / (b.r[i] + b.r[j]), c = cf * R * R * w;
-            const Vec3 f = -c * (b.v[i] - b.v[j]);
-            out.f[i] += f;
-            out.f[j] -= f;
-            out.dfdv[i] -= c * I;
-            out.dfdv[j] -= c * I;
-            edge += c;
+        // Lubrication of the film between two spheres: squeezing it (normal)
+        // costs 6 pi mu R*^2 / h, sliding along it (tangential) only
+        // 6 pi mu R* (8/15) ln(R* / h) (Goldman, Cox and Brenner), so that a
+        // crowd of bubbles can flow past each other while no pair bounces.
+        const Scalar hf = in.p.filmThickness;
+        auto pairFrame = [&](std::int32_t i, std::int32_t j, Scalar& cn, Scalar& ct, Vec3& n) {
+            const Scalar R = b.r[i] * b.r[j] / (b.r[i] + b.r[j]);
+            cn = cf * R * R;
+            ct = cf * hf * R * (8.0 / 15.0) * std::log(std::max<Scalar>(R / hf, 2.718281828459045));
+            const Vec3 d = b.x[i] - b.x[j];
+            const Scalar len = d.norm();
+            n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
         };
         for (std::size_t e = 0; e < in.topo.contacts.size(); ++e)
-            friction(in.topo.contacts[e].first, in.topo.contacts[e].second, out.dfdvEdge[e], 1);
-        // Before they touch, the liquid between them drains (a gap of air
-        // does so freely): by their mean submerged fraction.
+        {
+            const auto [i, j] = in.topo.contacts[e];
+            Scalar cn, ct;
+            Vec3 n;
+            pairFrame(i, j, cn, ct, n);
+            const Vec3 dv = b.v[i] - b.v[j];
+            const Vec3 f = -ct * dv - (cn - ct) * dv.dot(n) * n;
+            const Mat3 D = ct * I + (cn - ct) * n * n.transpose();
+            out.f[i] += f;
+            out.f[j] -= f;
+            out.dfdv[i] -= D;
+            out.dfdv[j] -= D;
+            out.dfdvEdge[e] += ct;
+            out.dfdvEdgeNormal[e] += cn - ct;
+        }
+        // Before they touch, the liquid between them is squeezed (a gap of
+        // air drains freely): normal only, by their mean submerged fraction.
         for (std::size_t e = 0; e < in.topo.approaching.size(); ++e)
         {
             const auto [i, j] = in.topo.approaching[e];
             const Scalar s = in.s.submerged.size() == b.size() ? 0.5 * (in.s.submerged[i] + in.s.submerged[j]) : 0;
-            if (s > 0) friction(i, j, out.dfdvApproach[e], s);
+            if (!(s > 0)) continue;
+            Scalar cn, ct;
+            Vec3 n;
+            pairFrame(i, j, cn, ct, n);
+            const Scalar c = cn * s;
+            const Vec3 f = -c * (b.v[i] - b.v[j]).dot(n) * n;
+            out.f[i] += f;
+            out.f[j] -= f;
+            out.dfdv[i] -= c * n * n.transpose();
+            out.dfdv[j] -= c * n * n.transpose();
+            out.dfdvApproach[e] += c;
         }
     }
     // Against the free surface and the walls: the lubrication of the gap the
@@ -74,8 +107,17 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             if (!std::isfinite(phi) || !(n.squaredNorm() > 0)) continue;
             const Vec3 rel = in.s.hasVelocity ? Vec3(b.v[i] - in.s.u[i]) : b.v[i];
             const Scalar towards = phi < 0 ? rel.dot(n) : -rel.dot(n);
+            // On the way in: the film above an arriving bubble drains until
+            // its centre has reached the surface; a floating bubble pushed
+            // further out drains nothing (its meniscus moves with it), so
+            // that the foam rises freely as bubbles join it from below.
+            // Only on the way in: a floating bubble drains no film, its
+            // meniscus moves with it (the drag of its submerged part damps
+            // it), and the foam it belongs to rises freely as bubbles join
+            // it from below.
             const Scalar gap = std::abs(phi) - r;
-            const Scalar w = gap <= hf ? 1 : in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, towards), hf);
+            if (!(gap > hf)) continue;
+            const Scalar w = in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, towards), hf);
             if (w < 1e-3) continue;
             const Scalar c = cf * r * r * w;
             out.f[i] -= c * rel.dot(n) * n;

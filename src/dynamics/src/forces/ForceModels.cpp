@@ -17,6 +17,7 @@ void ForceAccumulator::reset(std::size_t n, std::size_t contacts, std::size_t ap
     dfdv.assign(n, Mat3::Zero());
     dfdxEdge.assign(contacts, Mat3::Zero());
     dfdvEdge.assign(contacts, 0.0);
+    dfdvEdgeNormal.assign(contacts, 0.0);
 }
 
 Scalar submergedFraction(Scalar phi, Scalar r)

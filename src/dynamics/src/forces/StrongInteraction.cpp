@@ -41,7 +41,11 @@ Scalar filmShare(Scalar area, Scalar ri, Scalar rj, Scalar l)
     // Lens of two balls at distance l: plane at a from x_i, radius^2 ri^2 - a^2.
     const Scalar a = (l * l + ri * ri - rj * rj) / (2 * l), rho2 = ri * ri - a * a;
     const Scalar rest = 3.14159265358979323846 * std::max(rho2, 0.01 * std::min(ri, rj) * std::min(ri, rj));
-    return std::clamp(area / rest, Scalar(0), Scalar(1));
+    // Full force from a quarter of the isolated pair's film on: a film that
+    // a dense foam's neighbours cut down still carries the whole spring (a
+    // share that kept falling with the cut let a deep pile squeeze itself
+    // into hidden bubbles), and a forming film ramps it from zero.
+    return std::clamp(4 * area / rest, Scalar(0), Scalar(1));
 }
 
 FROTH_CPU_CLONES void addStrongInteraction(const ForceInput& in, ForceAccumulator& out)
