@@ -128,6 +128,31 @@ namespace
         return nullptr;
     }
 
+    // A physical property froth took from a case file rather than from its
+    // own entry: where it was written, for the error when it is bad.
+    struct caseSource
+    {
+        Foam::fileName path;    // the file, absolute
+        Foam::fileName file;    // as the user knows it: constant/transportProperties
+        std::string keyword;    // there: sigma, water.rho
+        Foam::label line;       // of the keyword, -1: unknown
+    };
+
+    // The core parameter an InvalidInput names ("parameter sigma = 0: ..."),
+    // else an empty string.
+    std::string parameterNamed(const std::string& what)
+    {
+        const std::string tag("parameter ");
+        const auto start = what.find(tag);
+        if (start == std::string::npos)
+        {
+            return std::string();
+        }
+        const auto begin = start + tag.size();
+        const auto end = what.find_first_of(" =:,", begin);
+        return what.substr(begin, end == std::string::npos ? end : end - begin);
+    }
+
     const char* preconditionerName(::froth::Preconditioner p)
     {
         switch (p)
@@ -165,8 +190,9 @@ const FieldType* Foam::functionObjects::froth::lookupField
     if (!fieldPtr)
     {
         FatalErrorInFunction
-            << "froth '" << name() << "': keyword '" << keyword
-            << "' names field '" << fieldName << "', but there is no "
+            << "froth '" << name() << "': keyword '" << keyword << "'"
+            << (dict_.found(keyword) ? "" : " (not set: its default)")
+            << " names field '" << fieldName << "', but there is no "
             << FieldType::typeName << " of that name in region '"
             << mesh_.name() << "'." << nl
             << "    Available " << FieldType::typeName << " fields: "
@@ -191,13 +217,31 @@ void Foam::functionObjects::froth::checkKeywords
 void Foam::functionObjects::froth::readParameters(const dictionary& dict)
 {
     // Physical properties: transportProperties of interFoam where it has
-    // them, then the dictionary's physicalProperties.
+    // them, gravity from constant/g, then the dictionary's physicalProperties.
+    // Each value taken from a case file is noted with its file and keyword: a
+    // bad one is reported there, with the froth keyword that overrides it.
     ::froth::PhysicalProperties q;
+    std::unordered_map<std::string, caseSource> fromCase;
     autoPtr<IOdictionary> tpFile;
     const IOdictionary* tp =
         findOrRead<IOdictionary>(mesh_, "transportProperties", tpFile);
     if (tp)
     {
+        const auto note = [&]
+        (
+            const char* parameter,
+            const dictionary& d,
+            const word& key,
+            const std::string& shown
+        )
+        {
+            const entry* e = d.findEntry(key, keyType::LITERAL);
+            fromCase[parameter] = caseSource
+            {
+                tp->objectPath(), fileName(tp->instance())/tp->name(), shown,
+                e ? e->startLineNumber() : -1
+            };
+        };
         wordList phases;
         if (tp->readIfPresent("phases", phases) && phases.size() == 2)
         {
@@ -206,34 +250,44 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             if (liquid && liquid->found("rho"))
             {
                 q.rhoLiquid = dimensionedScalar("rho", dimDensity, *liquid).value();
+                note("rhoLiquid", *liquid, "rho", phases[0] + ".rho");
             }
             if (liquid && liquid->found("nu") && liquid->found("rho"))
             {
                 q.muLiquid =
                     dimensionedScalar("nu", dimViscosity, *liquid).value()*q.rhoLiquid;
+                note("muLiquid", *liquid, "nu", phases[0] + ".nu");
             }
             if (gas && gas->found("rho"))
             {
                 q.rhoGas = dimensionedScalar("rho", dimDensity, *gas).value();
+                note("rhoGas", *gas, "rho", phases[1] + ".rho");
             }
         }
         if (tp->found("sigma") && !tp->isDict("sigma"))
         {
             q.sigma = dimensionedScalar("sigma", dimMass/sqr(dimTime), *tp).value();
+            note("sigma", *tp, "sigma", "sigma");
         }
     }
     autoPtr<uniformDimensionedVectorField> gFile;
-    if (const auto* g = findOrRead<uniformDimensionedVectorField>(mesh_, "g", gFile))
+    const auto* g = findOrRead<uniformDimensionedVectorField>(mesh_, "g", gFile);
+    if (g)
     {
         q.g = toVec3(g->value());
+        fromCase["g"] = caseSource
+        {
+            g->objectPath(), fileName(g->instance())/g->name(), "value", -1
+        };
     }
+    bool gravity = (g != nullptr);
     if (dict.found("physicalProperties"))
     {
         const dictionary& pd = dict.subDict("physicalProperties");
         checkKeywords
         (
             pd,
-            {"sigma", "rhoLiquid", "rhoGas", "muGas", "muLiquid",
+            {"sigma", "rhoLiquid", "rhoGas", "muGas", "muLiquid", "g",
              "filmThickness", "bubbleRadius", "liquidFraction", "referenceStep"},
             " physicalProperties"
         );
@@ -242,11 +296,51 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
         q.rhoGas = pd.getOrDefault<scalar>("rhoGas", q.rhoGas);
         q.muGas = pd.getOrDefault<scalar>("muGas", q.muGas);
         q.muLiquid = pd.getOrDefault<scalar>("muLiquid", q.muLiquid);
+        if (pd.found("g"))
+        {
+            q.g = toVec3(pd.get<vector>("g"));
+            gravity = true;
+        }
         q.filmThickness = pd.getOrDefault<scalar>("filmThickness", q.filmThickness);
         q.bubbleRadius = pd.getOrDefault<scalar>("bubbleRadius", q.bubbleRadius);
         q.liquidFraction = pd.getOrDefault<scalar>("liquidFraction", q.liquidFraction);
         q.referenceStep = pd.getOrDefault<scalar>("referenceStep", q.referenceStep);
+        for (auto it = fromCase.begin(); it != fromCase.end();)
+        {
+            it = pd.found(word(it->first)) ? fromCase.erase(it) : std::next(it);
+        }
     }
+    // Gravity has no default: its direction is the case's (damBreak's is -y).
+    if (!gravity)
+    {
+        const IOobject gIO("g", mesh_.time().constant(), mesh_);
+        FatalIOErrorInFunction(gIO.objectPath())
+            << "froth '" << name() << "': no gravity: the solver registered"
+            << " no g and there is no file constant/g" << nl
+            << "    gravity has no default (its direction is the case's):"
+            << " write constant/g, or set it with"
+            << " physicalProperties { g (0 0 -9.81); } in the froth entry"
+            << nl << exit(FatalIOError);
+    }
+
+    // The core rejected a value froth took from a case file: name that file
+    // and keyword, and the froth keyword that overrides it.
+    const auto rejectCaseValue = [&](const std::string& what)
+    {
+        const auto it = fromCase.find(parameterNamed(what));
+        if (it == fromCase.end())
+        {
+            return;
+        }
+        const caseSource& s = it->second;
+        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, s.path, s.line, s.line)
+            << "froth '" << name() << "': " << what.c_str() << nl
+            << "    froth took " << it->first.c_str() << " from "
+            << s.file.c_str() << ", keyword '" << s.keyword.c_str() << "';"
+            << " override with physicalProperties { " << it->first.c_str()
+            << " ...; } in the froth entry" << nl
+            << exit(FatalIOError);
+    };
 
     // Defaults: a preset, or the physical defaults.
     const word presetName(dict.getOrDefault<word>("preset", word::null));
@@ -273,11 +367,19 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
     }
     else
     {
-        defaults_ = guarded
-        (
-            dict, "keyword 'physicalProperties'",
-            [&]{ return ::froth::Parameters::fromPhysics(q); }
-        );
+        try
+        {
+            defaults_ = ::froth::Parameters::fromPhysics(q);
+        }
+        catch (const std::exception& e)
+        {
+            rejectCaseValue(e.what());
+            const std::string parameter(parameterNamed(e.what()));
+            FatalIOErrorInFunction(dict)
+                << "froth '" << name() << "', keyword 'physicalProperties"
+                << (parameter.size() ? ("." + parameter).c_str() : "")
+                << "': " << e.what() << nl << exit(FatalIOError);
+        }
     }
     // The mesh's alpha = 0.5 surface is flat within a cell, and bubbles are
     // about a cell across: the tangent plane at the centre gives phi on the
@@ -440,9 +542,11 @@ void Foam::functionObjects::froth::readParameters(const dictionary& dict)
             {"burstRate", "bursting.rate"},
             {"wallBurstFactor", "bursting.wallFactor"},
             {"wallBurstDistance", "bursting.wallDistance"},
-            {"sphereSamples", "classification.samples"}
+            {"sphereSamples", "classification.samples"},
+            {"g", "physicalProperties.g"}
         };
         const std::string what(e.what());
+        rejectCaseValue(what);
         std::string keyword;
         for (const auto& k : keywords)
         {

@@ -78,7 +78,7 @@ Usage
         U                 | Velocity field name                     | no       | U
         cloud             | Name of the bubble cloud                | no       | froth
         preset            | coke, beer, soap or pouringWater        | no       | none: physical defaults
-        physicalProperties | sigma, rhoLiquid, rhoGas, muGas, muLiquid, filmThickness, bubbleRadius, liquidFraction, referenceStep | no | from transportProperties, else water and air
+        physicalProperties | sigma, rhoLiquid, rhoGas, muGas, muLiquid, g, filmThickness, bubbleRadius, liquidFraction, referenceStep | no | from transportProperties and constant/g, else water and air
         forces            | Force models to evaluate (frothForce.H) | no       | those of the preset
         maxDeltaT         | Largest foam step [s]                   | no       | preset (0.02)
         minDeltaT         | Smallest foam step after retries [s]    | no       | preset (1e-6)
@@ -110,6 +110,7 @@ Usage
         physicalProperties.rhoGas         | gas density [kg/m^3]         | transportProperties, else 1.2
         physicalProperties.muGas          | gas viscosity [Pa s]         | 1.8e-5
         physicalProperties.muLiquid       | liquid viscosity [Pa s] (film friction) | transportProperties (nu rho of the liquid), else 1e-3
+        physicalProperties.g              | gravity [m/s^2]              | constant/g (none: an error)
         physicalProperties.filmThickness  | thickness of a draining film [m] (film friction) | 1e-6
         physicalProperties.bubbleRadius   | reference radius [m]         | 1e-3
         physicalProperties.liquidFraction | liquid fraction of the foam  | 0.05
