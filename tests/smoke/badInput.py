@@ -5,9 +5,14 @@
 interFoam with a FOAM FATAL (IO) ERROR that names the offending keyword,
 value, patch or field -- never a crash, a hang, a NaN or a silent run.
 
+A case may also change the case's own files (transportProperties, constant/g)
+and run another command (interFoam -postProcess: froth is constructed before
+the solver reads its fields). Its error must contain each of the given texts.
+
 usage: badInput.py CASE_DIR     (a meshed damBreak without a functions entry)
 Prints one line per case and "N passed, M failed"; exit status 1 on failure.
 """
+import re
 import shutil
 import subprocess
 import sys
@@ -22,7 +27,29 @@ def entry(body, injectors=POINT):
             + body + (f" injectors {{ {injectors} }}" if injectors else "") + " } }\n")
 
 
-# (name, froth entry, text the error must contain)
+def transport(pattern, replacement):
+    """Edit constant/transportProperties of the case (a regular expression)."""
+    def edit(case):
+        tp = case / "constant" / "transportProperties"
+        text, n = re.subn(pattern, replacement, tp.read_text(), count=1, flags=re.M | re.S)
+        assert n == 1, f"transportProperties: no match for {pattern!r}"
+        tp.write_text(text)
+    return edit
+
+
+def remove(relative):
+    def edit(case):
+        (case / relative).unlink()
+    return edit
+
+
+WATER = "alpha alpha.water;"
+TP = "constant/transportProperties"
+# interFoam itself stops without constant/g and divides by a zero density
+# before froth is built; with -postProcess froth is built first.
+POST = ["interFoam", "-postProcess"]
+
+# (name, froth entry, text or texts the error must contain[, edit of the case[, command]])
 CASES = [
     ("missing alpha", entry("U U;"), "alpha"),
     ("alpha names no field", entry("alpha alpha.oil;"), "alpha.oil"),
@@ -62,18 +89,39 @@ CASES = [
     ("entrainment range min > max", entry("alpha alpha.water;", f"wave {{ type entrainment; trappedAir (5 1); waveCrest (0.1 1); kineticEnergy (0.1 1); trappedAirRate 1e6; waveCrestRate 1e6; {SIZES} }}"), "trappedAir"),
     ("inverted kill zone", entry("alpha alpha.water; killZones { top { box (1 1 1) (0 0 0); } }"), "box"),
     ("no such solid patch", entry("alpha alpha.water; solidPatches (glass);"), "solidPatches"),
+    # Values froth takes from the case's files: the error names the file, the
+    # keyword there and the froth keyword that overrides it.
+    ("sigma 0 in transportProperties", entry(WATER),
+     (TP, "keyword 'sigma'", "physicalProperties { sigma"), transport(r"^sigma\s+[^;]*;", "sigma 0;")),
+    ("liquid density 0 in transportProperties", entry(WATER),
+     (TP, "keyword 'water.rho'", "physicalProperties { rhoLiquid"),
+     transport(r"(^water\s*\{[^}]*?)\brho\s+[^;]*;", r"\1rho 0;"), POST),
+    ("liquid density 0 in transportProperties, preset", entry(WATER + " preset soap;"),
+     (TP, "keyword 'water.rho'", "physicalProperties { rhoLiquid"),
+     transport(r"(^water\s*\{[^}]*?)\brho\s+[^;]*;", r"\1rho 0;"), POST),
+    ("negative gas density in transportProperties", entry(WATER),
+     (TP, "keyword 'air.rho'", "physicalProperties { rhoGas"),
+     transport(r"(^air\s*\{[^}]*?)\brho\s+[^;]*;", r"\1rho -1;")),
+    ("negative liquid viscosity in transportProperties", entry(WATER),
+     (TP, "keyword 'water.nu'", "physicalProperties { muLiquid"),
+     transport(r"(^water\s*\{[^}]*?)\bnu\s+[^;]*;", r"\1nu -1e-06;")),
+    ("sigma 0 overridden by a negative physicalProperties.sigma", entry(WATER + " physicalProperties { sigma -1; }"),
+     "keyword 'physicalProperties.sigma'", transport(r"^sigma\s+[^;]*;", "sigma 0;")),
+    ("no constant/g", entry(WATER), ("constant/g", "physicalProperties { g"), remove("constant/g"), POST),
 ]
 
 
-def run(case_dir, name, text, expect):
-    work = case_dir.parent / ("bad-" + name.replace(" ", "_"))
+def run(case_dir, name, text, expect, edit=None, command=("interFoam",)):
+    work = case_dir.parent / ("bad-" + re.sub(r"[^\w.-]+", "_", name))
     if work.exists():
         shutil.rmtree(work)
     shutil.copytree(case_dir, work)
     cd = work / "system" / "controlDict"
     cd.write_text(cd.read_text() + "\n" + text)
+    if edit:
+        edit(work)
     try:
-        p = subprocess.run(["interFoam"], cwd=work, capture_output=True, text=True, timeout=120)
+        p = subprocess.run(list(command), cwd=work, capture_output=True, text=True, timeout=120)
     except subprocess.TimeoutExpired:
         return False, "hung (no exit within 120 s)"
     out = p.stdout + p.stderr
@@ -84,17 +132,19 @@ def run(case_dir, name, text, expect):
     if "FOAM FATAL" not in out:
         return False, "no FOAM FATAL error in the output"
     error = out[out.index("FOAM FATAL"):]
-    if expect not in error:
-        return False, f"the error does not name '{expect}'"
-    first = next((l for l in error.splitlines() if expect in l), "").strip()
+    texts = (expect,) if isinstance(expect, str) else expect
+    missing = [t for t in texts if t not in error]
+    if missing:
+        return False, "the error does not name " + ", ".join(f"'{t}'" for t in missing)
+    first = next((l for l in error.splitlines() if texts[0] in l), "").strip()
     return True, first[:110]
 
 
 def main():
     case_dir = Path(sys.argv[1]).resolve()
     passed = failed = 0
-    for name, text, expect in CASES:
-        ok, why = run(case_dir, name, text, expect)
+    for name, text, expect, *how in CASES:
+        ok, why = run(case_dir, name, text, expect, *how)
         print(("PASS" if ok else "FAIL") + f" bad input: {name}: {why}")
         passed += ok
         failed += not ok
