@@ -965,7 +965,8 @@ void PowerDiagram::Impl::sweepLow()
                     const Exact::Vector_3 EM = EK * (EU * EU) - EU * (EK * EU); // in the plane, towards k
                     b = exactSignedDistance(EC - EP[i], EM, Exact::FT(1));
                 }
-                const bool hullEdge = rt.is_infinite(c->neighbor(k));
+                // In 2D a face is the facet (cell, 3) of its cell.
+                const bool hullEdge = rt.is_infinite(c->neighbor(k), 3);
                 if (Contacts)
                 {
                     std::uint8_t fl = K ? EdgeTable::inCell : 0;
