@@ -51,7 +51,9 @@ TEST(Foam, InjectionValidatesAndCounts)
     EXPECT_THROW(foam.inject(Vec3(0, 0, 0), Vec3::Zero(), -1e-3), InvalidInput);
     EXPECT_THROW(foam.inject(Vec3(NAN, 0, 0), Vec3::Zero(), 1e-3), InvalidInput);
     EXPECT_THROW(foam.inject(Vec3(0, 0, 0), Vec3(INFINITY, 0, 0), 1e-3), InvalidInput);
-    EXPECT_THROW(foam.inject({Vec3::Zero()}, {}, {1e-3}), InvalidInput);
+    // Lengths that differ (spelled out: braces alone pick the one-bubble overload, v = Vec3{} unset).
+    EXPECT_THROW(foam.inject(std::vector<Vec3>{Vec3::Zero()}, std::vector<Vec3>{}, std::vector<Scalar>{1e-3}),
+                 InvalidInput);
     try { foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 0.0); FAIL(); }
     catch (const InvalidInput& e) { EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos); }
     EXPECT_EQ(foam.bubbles().size(), 0u); // nothing added on error
