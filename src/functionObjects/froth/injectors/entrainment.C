@@ -252,10 +252,11 @@ void Foam::bubbleInjectors::entrainment::inject
             continue;
         }
         // Key by the cell centre's bits: the same cell in any decomposition.
-        const int64_t key =
-            int64_t(std::hash<double>()(C[i].x()))
-          ^ (int64_t(std::hash<double>()(C[i].y())) << 1)
-          ^ (int64_t(std::hash<double>()(C[i].z())) << 2);
+        // Shifted unsigned: a signed shift that overflows is undefined.
+        const uint64_t hx = std::hash<double>()(C[i].x());
+        const uint64_t hy = std::hash<double>()(C[i].y());
+        const uint64_t hz = std::hash<double>()(C[i].z());
+        const int64_t key = int64_t(hx ^ (hy << 1) ^ (hz << 2));
         reseed(key, nSteps_);
         const scalar expected = rate[i]*(t1 - t0);
         label count = label(std::floor(expected));
