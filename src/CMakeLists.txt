@@ -18,6 +18,16 @@ if(FROTH_PORTABLE)
   add_compile_definitions(FROTH_PORTABLE)
 endif()
 
+# Sanitizers (Allwmake --sanitize, in a build directory of its own): these
+# flags compile and link every target, programs and tests included.
+set(FROTH_SANITIZE_FLAGS "" CACHE STRING
+  "sanitizer flags for every target, e.g. -fsanitize=address,undefined -fno-omit-frame-pointer")
+if(FROTH_SANITIZE_FLAGS)
+  separate_arguments(froth_sanitize_flags UNIX_COMMAND "${FROTH_SANITIZE_FLAGS}")
+  add_compile_options(${froth_sanitize_flags})
+  add_link_options(${froth_sanitize_flags})
+endif()
+
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
