@@ -661,7 +661,18 @@ def scenes(data):
         p = os.path.join(data, "scenes", name + ".jsonl")
         r = scene_summary(p) if os.path.exists(p) else None
         if r is None:
-            out.append(f"| {what} | not run | | {paper} | <= {target} | | | | | | | |")
+            frames = [f for f in read_jsonl(p) if "frame" in f] if os.path.exists(p) else []
+            if not frames:
+                out.append(f"| {what} | not run | | {paper} | <= {target} | | | | | | | |")
+                continue
+            # A run stopped early: its frames so far (the entry phase only).
+            metas[name] = read_meta(data, "scenes/" + name)
+            secs = sorted(f["seconds"] for f in frames)
+            subs = [f["substeps"] for f in frames]
+            out.append(f"| {what}, first {len(frames)} frames only | {frames[-1]['alive']} | {g(secs[len(secs) // 2])} "
+                       f"({g(secs[-1])}) | {paper} | <= {target}: **missed** | –, –, {max(subs)}, {subs[0]} | "
+                       f"{g(max(f['speed_ratio'] for f in frames))}, {g(max(f.get('speed_ratio_cluster', 0) for f in frames))} | "
+                       f"{g(100 * frames[-1]['restless'])} % | – | – | {g(frames[-1]['layers'])} | – |")
             continue
         metas[name] = read_meta(data, "scenes/" + name)
         ok = "met" if r["seconds_median"] <= target else "**missed**"
