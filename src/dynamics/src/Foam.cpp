@@ -176,7 +176,14 @@ std::size_t Foam::remove(const std::vector<BubbleId>& ids, Removal why)
 
 void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
 {
-    for (std::size_t i = 0, n = std::min(foamSize_, keep.size()); i < n; ++i) foamSize_ -= !keep[i];
+    if (foamPlace_.size() == keep.size())
+    {
+        // Inside a split sub-step: the removed bubbles' places go with them.
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < keep.size(); ++i)
+            if (keep[i]) foamPlace_[m++] = foamPlace_[i];
+        foamPlace_.resize(m);
+    }
     // Remap the topology instead of rebuilding it (removal does not move anyone).
     if (topoValid_)
     {
@@ -283,12 +290,14 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
         if (left - h < 1e-3 * h) h = left;
         // Lone bubbles over this sub-step take their own steps
         // (froth/LoneBubbles.h); the foam proper sub-steps together.
+        if (b_.size() >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
         Bubbles lone;
         if (p_.loneBubbles && p_.integrator == Integrator::implicitEuler && b_.size() > 1)
             splitLone(liquid, solid, h, lone, st);
         substep(liquid, solid, h, st);
         if (!lone.empty()) advanceLone(liquid, solid, lastH_, lone, st);
-        else foamSize_ = b_.size();
+        foamPlace_.clear();
+        lonePlace_.clear();
         left -= lastH_;
     }
     st.dt = dt;
@@ -337,13 +346,20 @@ void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar 
     }
     if (!liquid) phi.clear();
     std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, phi, wall, u, dt);
-    // The foam proper keeps its order, so that an unchanged split keeps the
-    // last geometry (and the kept triangulation) valid.
-    bool same = true;
-    for (std::size_t i = 0; i < n && same; ++i) same = bool(isLone[i]) == (i >= foamSize_);
-    if (!same) topoValid_ = false;
+    // The foam proper keeps its order (a subsequence of the foam's), so that
+    // an unchanged split keeps the kept triangulation; the merge puts every
+    // bubble back at its place, so that the foam's order (which the cloud
+    // writes and a restart reads) does not depend on the split.
+    if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t c) { return c; })) return;
+    topoValid_ = false;
     std::vector<std::uint8_t> keep(n);
-    for (std::size_t i = 0; i < n; ++i) keep[i] = !isLone[i];
+    foamPlace_.clear();
+    lonePlace_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        keep[i] = !isLone[i];
+        (keep[i] ? foamPlace_ : lonePlace_).push_back(std::int32_t(i));
+    }
     lone = b_;
     lone.compact(isLone);
     b_.compact(keep);
@@ -355,7 +371,8 @@ void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar 
         wallNormals_.resize(m);
     }
     else wallNormals_.clear();
-    if (!same) { s_ = BubbleSamples(); exposed_.clear(); }
+    s_ = BubbleSamples();
+    exposed_.clear();
     st.seconds.lone += since(t0);
 }
 
@@ -377,22 +394,50 @@ void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scala
             const Scalar P = burstProbability(p_, lone.r[i], lone.age[i] - dt, dt);
             if (uniform01(p_.seed ^ 0x4C6F6E65ull, lone.id[i], step_) < P) { keep[i] = 0; ++burst; }
         }
-    if (burst)
+    counters_.burst += burst;
+    // Merge back in the foam's order: both parts kept theirs, and the foam
+    // proper's bubbles that burst or merged took their places with them.
+    const Bubbles foam = std::move(b_);
+    const std::vector<WallNormals> normals = std::move(wallNormals_);
+    const bool withNormals = normals.size() == foam.size();
+    b_ = Bubbles();
+    b_.reserve(foam.size() + lone.size());
+    wallNormals_.clear();
+    std::vector<std::int32_t> foamTo(foam.size());
+    auto put = [&](const Bubbles& from, std::size_t i) {
+        b_.push(from.id[i], from.x[i], from.v[i], from.r[i], from.V0[i], from.hint[i]);
+        b_.age.back() = from.age[i];
+        b_.cls.back() = from.cls[i];
+        b_.touchedSolid.back() = from.touchedSolid[i];
+        b_.dv.back() = from.dv[i];
+    };
+    std::size_t f = 0, l = 0;
+    while (f < foam.size() || l < lone.size())
     {
-        lone.compact(keep);
-        counters_.burst += burst;
+        const bool takeLone = f == foam.size() || (l < lone.size() && lonePlace_[l] < foamPlace_[f]);
+        if (takeLone)
+        {
+            if (keep[l]) { put(lone, l); if (withNormals) wallNormals_.emplace_back(); }
+            ++l;
+        }
+        else
+        {
+            foamTo[f] = std::int32_t(b_.size());
+            put(foam, f);
+            if (withNormals) wallNormals_.push_back(normals[f]);
+            ++f;
+        }
     }
-    foamSize_ = b_.size();
-    if (wallNormals_.size() == foamSize_) wallNormals_.resize(foamSize_ + lone.size());
-    b_.reserve(foamSize_ + lone.size());
-    for (std::size_t i = 0; i < lone.size(); ++i)
-    {
-        b_.push(lone.id[i], lone.x[i], lone.v[i], lone.r[i], lone.V0[i], lone.hint[i]);
-        b_.age.back() = lone.age[i];
-        b_.cls.back() = lone.cls[i];
-        b_.touchedSolid.back() = lone.touchedSolid[i];
-        b_.dv.back() = lone.dv[i];
-    }
+    // The last geometry's pairs follow their bubbles (its volumes do not).
+    for (auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
+        for (auto& [i, j] : *pairs) { i = foamTo[i]; j = foamTo[j]; }
+    for (auto& h : topo_.hidden) h = foamTo[h];
+    topo_.volumes.clear();
+    topo_.filmAreas.clear();
+    topo_.hasVolumes = topo_.hasFilms = false;
+    topoValid_ = false;
+    s_ = BubbleSamples();
+    exposed_.clear();
     st.seconds.lone += since(t0);
 }
 
@@ -577,7 +622,6 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
         st.maxSubstep = std::max(st.maxSubstep, h);
         return;
     }
-    if (n >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
     auto t0 = Clock::now();
     sampleCentres(liquid, solid, st);
     T.sampling += since(t0);

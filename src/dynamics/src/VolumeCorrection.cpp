@@ -94,7 +94,7 @@ int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>&
     Eigen::ConjugateGradient<Eigen::SparseMatrix<Scalar>, Eigen::Lower | Eigen::Upper> cg;
     // Converged to round-off: the step must not depend on where CG stops
     // (a restart, or a replica, sees the volumes to round-off only).
-    cg.setTolerance(1e-10);
+    cg.setTolerance(1e-13);
     cg.setMaxIterations(2000);
     cg.compute(J);
     const Eigen::VectorXd dw = cg.solve(rhs);

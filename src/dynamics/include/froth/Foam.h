@@ -171,7 +171,9 @@ private:
     std::vector<WallNormals> wallNormals_;
     std::vector<Mat3> wallP_; // a sub-step's wall projectors (kept: 72 bytes a bubble)
     StepLimits limits_;
-    std::size_t foamSize_ = 0; // b_[0, foamSize_) is the foam proper of the last advance, the rest its lone bubbles
+    // While a sub-step is split: the places in the foam's order of the foam
+    // proper's bubbles and of the lone ones (LoneBubbles.h).
+    std::vector<std::int32_t> foamPlace_, lonePlace_;
 };
 
 } // namespace froth

@@ -221,11 +221,13 @@ void Foam::bubbleInjectors::patchNucleation::inject
             reseed(s, n + 1);
             newBubble b;
             b.d = sampleDiameter();
-            // Sitting on the glass it grew on, a little into it (psi < r):
-            // the foam counts it as having touched a solid, so that solid
-            // adhesion, where configured, holds it there. The centre stays
-            // well inside the fluid.
-            b.x = sites_[s] + (0.5*b.d*0.95)*normals_[s];
+            // Sitting on the glass it grew on, its ball half a radius into
+            // it (psi = r/2: the contact patch of a bubble grown on a wetted
+            // wall): the foam counts it as having touched a solid, and solid
+            // adhesion, where configured, holds it there (its hold is
+            // largest near psi = r/2; doc/parameters.md). The centre stays
+            // inside the fluid.
+            b.x = sites_[s] + (0.25*b.d)*normals_[s];
             b.U = Zero;
             bubbles.append(b);
         }
