@@ -100,21 +100,7 @@ void PaperSceneRun::release()
     Placer placer(sc_.rMax);
     std::vector<Vec3> x;
     std::vector<Scalar> r;
-    for (std::size_t k = 0; k < sc_.bubbles; ++k)
-    {
-        const Scalar rk = radius();
-        for (int t = 0; t < 50; ++t)
-        {
-            const Vec3 c(sc_.lo[0] + rk + uniform() * (sc_.hi[0] - sc_.lo[0] - 2 * rk),
-                         sc_.lo[1] + rk + uniform() * (sc_.hi[1] - sc_.lo[1] - 2 * rk),
-                         sc_.lo[2] + rk + uniform() * (sc_.level - sc_.lo[2] - 2 * rk));
-            if (!placer.free(c, rk)) continue;
-            placer.add(c, rk);
-            x.push_back(c);
-            r.push_back(rk);
-            break;
-        }
-    }
+    for (std::size_t k = 0; k < sc_.bubbles; ++k) place(placer, radius(), true, x, r);
     foam_.inject(x, std::vector<Vec3>(x.size(), Vec3::Zero()), r);
 }
 
@@ -128,21 +114,26 @@ void PaperSceneRun::feed()
         if (b.x[i].z() < 3 * sc_.rMax) floor.add(b.x[i], b.r[i]);
     std::vector<Vec3> x;
     std::vector<Scalar> r;
-    for (; fed_ < due; ++fed_)
-    {
-        const Scalar rk = radius();
-        for (int t = 0; t < 50; ++t)
-        {
-            const Vec3 c(sc_.lo[0] + rk + uniform() * (sc_.hi[0] - sc_.lo[0] - 2 * rk),
-                         sc_.lo[1] + rk + uniform() * (sc_.hi[1] - sc_.lo[1] - 2 * rk), sc_.lo[2] + 1.01 * rk);
-            if (!floor.free(c, rk)) continue;
-            floor.add(c, rk);
-            x.push_back(c);
-            r.push_back(rk);
-            break;
-        }
-    }
+    for (; fed_ < due; ++fed_) place(floor, radius(), false, x, r);
     foam_.inject(x, std::vector<Vec3>(x.size(), Vec3::Zero()), r);
+}
+
+template <class P>
+void PaperSceneRun::place(P& placer, Scalar rk, bool inLiquid, std::vector<Vec3>& x, std::vector<Scalar>& r)
+{
+    // Up to 50 tries at a free place: anywhere in the liquid, or on the floor.
+    for (int t = 0; t < 50; ++t)
+    {
+        const Scalar cx = sc_.lo[0] + rk + uniform() * (sc_.hi[0] - sc_.lo[0] - 2 * rk);
+        const Scalar cy = sc_.lo[1] + rk + uniform() * (sc_.hi[1] - sc_.lo[1] - 2 * rk);
+        const Scalar cz = inLiquid ? sc_.lo[2] + rk + uniform() * (sc_.level - sc_.lo[2] - 2 * rk) : sc_.lo[2] + 1.01 * rk;
+        const Vec3 c(cx, cy, cz);
+        if (!placer.free(c, rk)) continue;
+        placer.add(c, rk);
+        x.push_back(c);
+        r.push_back(rk);
+        return;
+    }
 }
 
 StepStats PaperSceneRun::frame()

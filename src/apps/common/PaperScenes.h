@@ -71,6 +71,8 @@ private:
     Scalar radius();
     void release();
     void feed();
+    template <class P>
+    void place(P& placer, Scalar r, bool inLiquid, std::vector<Vec3>& x, std::vector<Scalar>& radii);
 };
 
 } // namespace froth

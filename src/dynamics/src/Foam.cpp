@@ -411,10 +411,13 @@ void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scala
         b_.touchedSolid.back() = from.touchedSolid[i];
         b_.dv.back() = from.dv[i];
     };
+    // (Places known for both parts, as they are unless a split went wrong;
+    // else the lone bubbles go after the foam proper.)
+    const bool ordered = foamPlace_.size() == foam.size() && lonePlace_.size() == lone.size();
     std::size_t f = 0, l = 0;
     while (f < foam.size() || l < lone.size())
     {
-        const bool takeLone = f == foam.size() || (l < lone.size() && lonePlace_[l] < foamPlace_[f]);
+        const bool takeLone = f == foam.size() || (ordered && l < lone.size() && lonePlace_[l] < foamPlace_[f]);
         if (takeLone)
         {
             if (keep[l]) { put(lone, l); if (withNormals) wallNormals_.emplace_back(); }
@@ -428,7 +431,14 @@ void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scala
             ++f;
         }
     }
-    // The last geometry's pairs follow their bubbles (its volumes do not).
+    // The last geometry's pairs follow their bubbles (its volumes do not);
+    // an empty foam proper computed none: the older one goes.
+    const std::int32_t nf = std::int32_t(foam.size());
+    bool current = true;
+    for (const auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
+        for (const auto& [i, j] : *pairs) current &= i < nf && j < nf;
+    for (const auto h : topo_.hidden) current &= h < nf;
+    if (!current) topo_.clear();
     for (auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
         for (auto& [i, j] : *pairs) { i = foamTo[i]; j = foamTo[j]; }
     for (auto& h : topo_.hidden) h = foamTo[h];
