@@ -23,9 +23,9 @@
 // the lubrication of the gap, |phi| - r or psi - r, that the step's path
 // closes to (ForceInput::lookahead): s h_film / gap, s the submerged
 // fraction (a gap of air drains freely), up to s where the path reaches
-// touch, in the surface band too: a bubble pushed up out of the liquid
-// drains less and less, so that a foam can rise; at a wall the full film
-// from touching on.
+// touch, on the way in only: a floating bubble drains no film (its meniscus
+// moves with it), and a bubble at a wall is held by the wall constraint and
+// the solid adhesion.
 #include <algorithm>
 #include <cmath>
 
@@ -130,8 +130,12 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             const Scalar psi = in.s.psi[i], r = b.r[i], gn = g.norm();
             if (!std::isfinite(psi) || !(gn > 0)) continue;
             const Vec3 n = g / gn;
+            // On the way in, as at the free surface: once touching, the wall
+            // constraint and the solid adhesion hold the bubble, and one
+            // that nothing holds leaves freely.
             const Scalar gap = psi - r;
-            const Scalar w = gap <= hf ? 1 : in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, -b.v[i].dot(n)), hf);
+            if (!(gap > hf)) continue;
+            const Scalar w = in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, -b.v[i].dot(n)), hf);
             if (w < 1e-3) continue;
             const Scalar c = cf * r * r * w;
             out.f[i] -= c * b.v[i].dot(n) * n;
