@@ -23,9 +23,12 @@
 // the lubrication of the gap, |phi| - r or psi - r, that the step's path
 // closes to (ForceInput::lookahead): s h_film / gap, s the submerged
 // fraction (a gap of air drains freely), up to s where the path reaches
-// touch, on the way in only: a floating bubble drains no film (its meniscus
-// moves with it), and a bubble at a wall is held by the wall constraint and
-// the solid adhesion.
+// touch, on the way in only: at the free surface until the centre has
+// reached it, and in the surface band by the surface weight (the exposed
+// part of the cap drains; a bubble arriving under others pushes into the
+// head freely); a floating bubble pushed further out drains no film (its
+// meniscus moves with it).  At a wall the full film while a touching bubble
+// presses further in, none while it leaves.
 #include <algorithm>
 #include <cmath>
 
@@ -111,13 +114,19 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             // its centre has reached the surface; a floating bubble pushed
             // further out drains nothing (its meniscus moves with it), so
             // that the foam rises freely as bubbles join it from below.
-            // Only on the way in: a floating bubble drains no film, its
+            // On the way in, until the centre has reached the surface: a
+            // floating bubble pushed further out drains no film, its
             // meniscus moves with it (the drag of its submerged part damps
             // it), and the foam it belongs to rises freely as bubbles join
             // it from below.
             const Scalar gap = std::abs(phi) - r;
-            if (!(gap > hf)) continue;
-            const Scalar w = in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, towards), hf);
+            const bool inBand = !(gap > hf);
+            if (inBand && !(phi < 0 && towards > 0)) continue;
+            // In the band only the exposed part of the cap drains against
+            // the free surface (the surface weight): a bubble arriving under
+            // others pushes into the head freely.
+            const Scalar w = (inBand ? in.s.surfaceWeight[i] : in.s.submerged[i]) *
+                             lubrication(gap - ahead(i) * std::max<Scalar>(0, towards), hf);
             if (w < 1e-3) continue;
             const Scalar c = cf * r * r * w;
             out.f[i] -= c * rel.dot(n) * n;
@@ -130,12 +139,13 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             const Scalar psi = in.s.psi[i], r = b.r[i], gn = g.norm();
             if (!std::isfinite(psi) || !(gn > 0)) continue;
             const Vec3 n = g / gn;
-            // On the way in, as at the free surface: once touching, the wall
-            // constraint and the solid adhesion hold the bubble, and one
-            // that nothing holds leaves freely.
-            const Scalar gap = psi - r;
-            if (!(gap > hf)) continue;
-            const Scalar w = in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, -b.v[i].dot(n)), hf);
+            // On the way in: before touching by the lubrication of the gap,
+            // once touching the full film while the bubble presses further
+            // in (the film is squeezed), none while it leaves (a bubble
+            // that nothing holds, a bead, leaves freely).
+            const Scalar gap = psi - r, in_ = -b.v[i].dot(n);
+            if (!(gap > hf) && !(in_ > 0)) continue;
+            const Scalar w = gap > hf ? in.s.submerged[i] * lubrication(gap - ahead(i) * std::max<Scalar>(0, in_), hf) : 1;
             if (w < 1e-3) continue;
             const Scalar c = cf * r * r * w;
             out.f[i] -= c * b.v[i].dot(n) * n;
