@@ -5,7 +5,7 @@ add_library(frothDynamics STATIC
   src/Bubbles.cpp
   src/Bursting.cpp
   src/Classification.cpp
-  src/Foam.cpp
+  src/BubbleFoam.cpp
   src/LoneBubbles.cpp
   src/LinearSystem.cpp
   src/SymmetricBlockMatrix.cpp

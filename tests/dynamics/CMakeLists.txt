@@ -11,7 +11,7 @@ endfunction()
 
 froth_dynamics_test(testForces)
 froth_dynamics_test(testLinearSystem)
-froth_dynamics_test(testFoam)
+froth_dynamics_test(testBubbleFoam)
 froth_dynamics_test(testStability)
 froth_dynamics_test(testPresets)
 froth_dynamics_test(testIntegrator)

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "froth/AnalyticFields.h"
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 
 using namespace froth;
 
@@ -55,7 +55,7 @@ TEST(Integrator, SymplecticEulerReachesTerminalVelocity)
     // the step must be sub-stepped, not blow up.
     ASSERT_GT(0.02, 0.9 * t.tau);
     const FlatLiquid liquid = FlatLiquid::still(10.0);
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
     int substeps = 0;
     for (int k = 0; k < 50; ++k) substeps += foam.advance(&liquid, nullptr, 0.02).substeps;
@@ -75,7 +75,7 @@ TEST(Integrator, SymplecticEulerIsFirstOrder)
     for (int N : {20, 40, 80, 160})
     {
         p.maxStep = T / N;
-        Foam foam(p);
+        BubbleFoam foam(p);
         foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
         int substeps = 0;
         for (int k = 0; k < N; ++k) substeps += foam.advance(&liquid, nullptr, T / N).substeps;
@@ -95,7 +95,7 @@ TEST(Integrator, ExplicitAndImplicitAgreeAtSmallSteps)
     {
         Parameters p = dragOnly(i);
         p.maxStep = 1e-4;
-        Foam foam(p);
+        BubbleFoam foam(p);
         foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
         foam.advance(&liquid, nullptr, 0.01);
         v[k++] = foam.bubbles().v[0].z();
@@ -119,7 +119,7 @@ TEST(Integrator, StiffClusterStaysBounded)
     std::uniform_real_distribution<Scalar> U(0, 1);
     std::vector<Vec3> x(n);
     for (auto& q : x) q = Vec3(U(rng) * L, U(rng) * L, (U(rng) - 1) * L);
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(x, std::vector<Vec3>(n, Vec3::Zero()), std::vector<Scalar>(n, r));
     int substeps = 0;
     for (int s = 0; s < 2; ++s)
@@ -141,7 +141,7 @@ TEST(Integrator, ExplicitLimitBelowMinStepIsAnError)
     p.stiffness = 8;
     p.integrator = Integrator::symplecticEuler;
     p.minStep = 1e-3; // the pair's limit is ~1e-5 s
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 0.3e-3);
     foam.inject(Vec3(0.4e-3, 0, 0), Vec3::Zero(), 0.3e-3);
     try

@@ -5,7 +5,7 @@
 
 #include "froth/AnalyticFields.h"
 #include "froth/Bursting.h"
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 
 using namespace froth;
 
@@ -16,7 +16,7 @@ TEST(Presets, BubblesRiseAtRealisticSpeeds)
     {
         Parameters p = Parameters::preset(name);
         p.burstRate = 0;
-        Foam foam(p);
+        BubbleFoam foam(p);
         foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 1e-3);
         const FlatLiquid deep = FlatLiquid::still(10);
         foam.advance(&deep, nullptr, 0.5);
@@ -33,7 +33,7 @@ TEST(Presets, CokeBubblesClusterOnTheSurface)
     Parameters p = Parameters::preset("coke");
     p.burstRate = 0;
     const Scalar r = 0.4e-3;
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
     foam.inject(Vec3(4 * r, 0, 0), Vec3::Zero(), r);
     const FlatLiquid liquid = FlatLiquid::still(0);
@@ -51,7 +51,7 @@ TEST(Presets, SoapBubblesStickToWalls)
     Parameters p = Parameters::preset("soap");
     p.burstRate = 0;
     const Scalar r = 3e-3;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const BoxContainer box(Vec3(0, -1, -1), Vec3(1, 1, 1), true);
     foam.inject(Vec3(0.5 * r, 0, 0), Vec3(0.02, 0, 0), r);
     const FlatLiquid liquid = FlatLiquid::still(0);
@@ -60,7 +60,7 @@ TEST(Presets, SoapBubblesStickToWalls)
     EXPECT_LT(foam.bubbles().x[0].x(), r); // still at the wall
     Parameters q = p;
     q.solidAdhesion = 0; q.solidAttraction = 0;
-    Foam free(q);
+    BubbleFoam free(q);
     free.inject(Vec3(0.5 * r, 0, 0), Vec3(0.02, 0, 0), r);
     free.advance(&liquid, &box, 2.0);
     EXPECT_GT(free.bubbles().x[0].x(), foam.bubbles().x[0].x());
@@ -76,14 +76,14 @@ TEST(Presets, CokeBubblesStayOnTheGlassBottom)
     const Scalar r = 0.4e-3;
     const BoxContainer glass(Vec3(-0.02, -0.02, 0), Vec3(0.02, 0.02, 0.1), true);
     const FlatLiquid liquid = FlatLiquid::still(0.08);
-    Foam stuck(p);
+    BubbleFoam stuck(p);
     stuck.inject(Vec3(0, 0, 0.9 * r), Vec3::Zero(), r);
     stuck.advance(&liquid, &glass, 1.0);
     EXPECT_TRUE(stuck.bubbles().touchedSolid[0]);
     EXPECT_LT(stuck.bubbles().x[0].z(), 1.1 * r);
     Parameters q = p;
     q.solidAdhesion = 0;
-    Foam bead(q);
+    BubbleFoam bead(q);
     bead.inject(Vec3(0, 0, 0.9 * r), Vec3::Zero(), r);
     bead.advance(&liquid, &glass, 1.0);
     EXPECT_GT(bead.bubbles().x[0].z(), 0.02);
@@ -110,7 +110,7 @@ TEST(Presets, SoapFoamPilesUp)
     Parameters p = Parameters::preset("soap");
     p.burstRate = 0;
     const Scalar r = 3e-3;
-    Foam foam(p);
+    BubbleFoam foam(p);
     std::vector<Vec3> x;
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
@@ -130,7 +130,7 @@ TEST(Presets, PouringWaterBurstsQuicklyBeerLasts)
 {
     auto burstFraction = [](const std::string& name, Scalar t) {
         Parameters p = Parameters::preset(name);
-        Foam foam(p);
+        BubbleFoam foam(p);
         for (int k = 0; k < 200; ++k) foam.inject(Vec3((k % 20) * 0.01, (k / 20) * 0.01, 0), Vec3::Zero(), 1.5e-3);
         const FlatLiquid liquid = FlatLiquid::still(0);
         foam.advance(&liquid, nullptr, t);
@@ -153,7 +153,7 @@ TEST(Presets, TallDrySoapPileKeepsItsVolumes)
         p.burstRate = 0;
         p.wetness = std::max(p.wetness, dry);
         p.dryWetness = dry;
-        Foam foam(p);
+        BubbleFoam foam(p);
         std::vector<Vec3> x;
         std::vector<Scalar> r;
         const Scalar R = 3e-3;

@@ -17,7 +17,7 @@
 #include <random>
 
 #include "froth/AnalyticFields.h"
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 
 using namespace froth;
 
@@ -36,7 +36,7 @@ std::vector<Row> table;
 
 // Energy that the scene can release: initial kinetic energy, buoyancy
 // (or weight) over the height H, and the initial spring energy.
-double energyBound(const Foam& foam, Scalar H)
+double energyBound(const BubbleFoam& foam, Scalar H)
 {
     const auto& b = foam.bubbles();
     const Parameters& p = foam.parameters();
@@ -55,7 +55,7 @@ double energyBound(const Foam& foam, Scalar H)
     return E + 1e-12;
 }
 
-void run(const std::string& name, Foam& foam, const LiquidField* liquid, const BoxContainer* box, int steps, Scalar h, Scalar H)
+void run(const std::string& name, BubbleFoam& foam, const LiquidField* liquid, const BoxContainer* box, int steps, Scalar h, Scalar H)
 {
     Row row;
     row.name = name;
@@ -116,7 +116,7 @@ TEST(Stability, StiffSmallBubblesAtLargeStep)
     Parameters p = scene();
     p.stiffness = 8;
     p.maxStep = 0.02;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const int n = size(200, 3000);
     const Scalar r = 0.15e-3, L = r * 2.2 * std::cbrt(double(n));
     const BoxContainer box(Vec3(0, 0, -L), Vec3(L, L, L), true);
@@ -127,7 +127,7 @@ TEST(Stability, StiffSmallBubblesAtLargeStep)
 
 TEST(Stability, RadiiSpread20x)
 {
-    Foam foam(scene());
+    BubbleFoam foam(scene());
     const int n = size(300, 3000);
     std::mt19937 rng(2);
     std::uniform_real_distribution<Scalar> U(0, 1);
@@ -142,7 +142,7 @@ TEST(Stability, RadiiSpread20x)
 
 TEST(Stability, ManyBubblesInjectedAtOnePoint)
 {
-    Foam foam(scene());
+    BubbleFoam foam(scene());
     const int n = size(200, 1000);
     const BoxContainer box(Vec3(-0.02, -0.02, -0.02), Vec3(0.02, 0.02, 0.02), true);
     const FlatLiquid liquid = FlatLiquid::still(0.0);
@@ -152,7 +152,7 @@ TEST(Stability, ManyBubblesInjectedAtOnePoint)
 
 TEST(Stability, DuplicateCentres)
 {
-    Foam foam(scene());
+    BubbleFoam foam(scene());
     const int n = size(150, 1500);
     auto x = randomPoints(n, Vec3(0, 0, -0.01), Vec3(0.01, 0.01, 0), 4);
     std::vector<Vec3> xx;
@@ -166,7 +166,7 @@ TEST(Stability, DuplicateCentres)
 
 TEST(Stability, StartedOverlappingWallsAndCorners)
 {
-    Foam foam(scene());
+    BubbleFoam foam(scene());
     const Scalar L = 0.01;
     const BoxContainer box(Vec3(0, 0, 0), Vec3(L, L, L));
     std::vector<Vec3> x;
@@ -189,7 +189,7 @@ TEST(Stability, StartedOverlappingWallsAndCorners)
 
 TEST(Stability, JetThroughAFoam)
 {
-    Foam foam(scene());
+    BubbleFoam foam(scene());
     const int n = size(300, 3000);
     const Scalar L = 2.2e-3 * std::cbrt(double(n));
     const BoxContainer box(Vec3(-0.05, 0, -L), Vec3(L + 0.05, L, L), true);
@@ -203,7 +203,7 @@ TEST(Stability, JetThroughAFoam)
 
 TEST(Stability, PerfectLattice)
 {
-    Foam foam(scene());
+    BubbleFoam foam(scene());
     const int s = size(6, 12);
     std::vector<Vec3> x;
     const Scalar a = 1.6e-3; // overlapping neighbours, co-spherical points everywhere
@@ -229,7 +229,7 @@ TEST(Stability, ZeroToThreeBubbles)
     };
     for (std::size_t k = 0; k < sets.size(); ++k)
     {
-        Foam foam(scene());
+        BubbleFoam foam(scene());
         if (!sets[k].empty())
             foam.inject(sets[k], std::vector<Vec3>(sets[k].size(), Vec3::Zero()), std::vector<Scalar>(sets[k].size(), 1e-3));
         run(std::to_string(sets[k].size()) + " bubbles" + (k == 3 ? " collinear" : k == 4 ? " coplanar" : ""), foam, &liquid, &box, 50, 0.02, 0.02);

@@ -2,7 +2,7 @@
 // Copyright froth authors
 // The paper's timing scenes (§7), rebuilt from its text: the container, the
 // liquid depth, the bubble sizes and counts, and how the bubbles enter.
-// Foam only, in a still liquid with a flat surface (FlatLiquid, a
+// BubbleFoam only, in a still liquid with a flat surface (FlatLiquid, a
 // BoxContainer open at the top).  Used by `frothBench --scene` and by
 // frothVerify's foam-head cases.
 #pragma once
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "froth/AnalyticFields.h"
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 
 namespace froth {
 
@@ -56,12 +56,12 @@ public:
     /// The checks of the current state; volumes: also the exact volumes
     /// (one geometry, not timed).
     FrameCheck check(bool volumes) const;
-    const Foam& foam() const { return foam_; }
+    const BubbleFoam& foam() const { return foam_; }
     const PaperScene& scene() const { return sc_; }
 
 private:
     PaperScene sc_;
-    Foam foam_;
+    BubbleFoam foam_;
     FlatLiquid liquid_;
     BoxContainer box_;
     std::uint64_t rng_;

@@ -3,9 +3,9 @@
 // frothBench --scene soap4k|coke16k|coke100k — the paper's timing scenes.
 //
 // Rebuilt from the paper's text (§7): the container, the liquid depth, the
-// bubble sizes and counts, and how the bubbles enter.  Foam only, in a
+// bubble sizes and counts, and how the bubbles enter.  BubbleFoam only, in a
 // still liquid with a flat surface (FlatLiquid, BoxContainer open at the
-// top), one Foam::advance(1/30 s) per frame, one core.  Each scene has an
+// top), one BubbleFoam::advance(1/30 s) per frame, one core.  Each scene has an
 // entry phase (soap: fed in at the floor at 2,000 bubbles/s; coke: released
 // at random in the liquid at t = 0) with the preset's bursting, then a rest
 // phase with no feeding and no bursting.
@@ -133,7 +133,7 @@ int runSceneBenchmark(int argc, char** argv)
     }
     const double maxSeconds = seconds.empty() ? 0 : *std::max_element(seconds.begin(), seconds.end());
     const double maxSub = substeps.empty() ? 0 : *std::max_element(substeps.begin(), substeps.end());
-    const Foam& foam = run.foam();
+    const BubbleFoam& foam = run.foam();
     std::printf("{\"scene\": \"%s\", \"summary\": true, \"bubbles\": %zu, \"frames\": %ld, \"seconds_median\": %.4f, "
                 "\"seconds_max\": %.4f, \"substeps_median\": %.1f, \"substeps_median_after_1s\": %.1f, \"substeps_max\": %.0f, "
                 "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_cluster_max\": %.3f, "

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
 // frothBench --scene: the paper's three timing scenes (§7), foam only, in a
-// still liquid with a flat surface, one Foam::advance(1/30 s) per frame.
+// still liquid with a flat surface, one BubbleFoam::advance(1/30 s) per frame.
 #pragma once
 
 namespace froth {

@@ -17,7 +17,7 @@
 #include <CGAL/Regular_triangulation_3.h>
 
 #include "froth/AnalyticFields.h"
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 #include "froth/RandomFoam.h"
 
 namespace froth {
@@ -129,7 +129,7 @@ int runStepBenchmark(int argc, char** argv)
     // Memory: the peak from here on (the foam, its geometry, system and
     // solver, through the timed steps) over the generated input.
     const double rssBase = resetPeak();
-    Foam foam(p, makePowerDiagramGeometry(keep != 0));
+    BubbleFoam foam(p, makePowerDiagramGeometry(keep != 0));
     foam.inject(x, std::vector<Vec3>(n, Vec3::Zero()), r);
     // At rest in volume: the generated packing is the foam's volume state
     // (V0 = its measured volume, at least 5 % of the ball's, so that nearly
@@ -137,7 +137,7 @@ int runStepBenchmark(int argc, char** argv)
     {
         Topology t;
         makePowerDiagramGeometry()->compute(foam.bubbles(), true, false, t);
-        Foam::State s = foam.state();
+        BubbleFoam::State s = foam.state();
         for (long i = 0; i < n; ++i)
             s.bubbles.V0[i] = std::max(t.volumes[i], 0.05 * s.bubbles.V0[i]);
         foam.restore(s);

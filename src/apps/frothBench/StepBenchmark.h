@@ -11,7 +11,7 @@
 // A dense foam (froth::makeRandomFoam(N, S), radii 0.1-1.2 mm) at rest in
 // an open box half filled with still liquid, under gravity, with every
 // default force, volume correction and bursting: R full steps
-// (Foam::advance(h): geometry, classification, forces, solve, walls, volume
+// (BubbleFoam::advance(h): geometry, classification, forces, solve, walls, volume
 // correction, topology changes) after W untimed ones, and R bare CGAL
 // Regular_triangulation_3 builds of the same weighted points (floor).
 // Prints one JSON object per step, then a summary whose last line has

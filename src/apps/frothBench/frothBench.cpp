@@ -6,7 +6,7 @@
 //   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
 //   frothBench --scene soap4k|coke16k|coke100k ...   (the paper's scenes, SceneBenchmark.h)
 //
-// Foam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
+// BubbleFoam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
 // over a 12x range, random sequential addition with overlapping hard cores:
 // dense, ~9 contacts per bubble).  Per repetition it times
 //   triangulation_s      PowerDiagram::build (CGAL regular triangulation, info = index)

@@ -20,7 +20,7 @@
 //               [--passes P[,P...]]
 #include <froth/AnalyticFields.h>
 #include <froth/Bursting.h>
-#include <froth/Foam.h>
+#include <froth/BubbleFoam.h>
 
 #include "PaperScenes.h"
 
@@ -87,7 +87,7 @@ void terminalRise()
     const FlatLiquid liquid = FlatLiquid::still(10.0);
     {
         p.maxStep = 0.01;
-        Foam foam(p);
+        BubbleFoam foam(p);
         foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
         foam.advance(&liquid, nullptr, 1.0); // ~100 tau
         const Scalar v = foam.bubbles().v[0].z();
@@ -107,7 +107,7 @@ void terminalRise()
     {
         const Scalar h = T / N;
         p.maxStep = h;
-        Foam foam(p);
+        BubbleFoam foam(p);
         foam.inject(Vec3(0, 0, 0), Vec3::Zero(), r);
         for (int k = 0; k < N; ++k) foam.advance(&liquid, nullptr, h);
         const Scalar e = std::abs(foam.bubbles().v[0].z() - vq * std::tanh(T / tau));
@@ -135,7 +135,7 @@ void twoBubblePlateau()
     p.laplacianDamping = 2 * std::sqrt(p.stiffness * m); // about critical
     p.viscousDamping = 0.1 * p.laplacianDamping;
     p.maxStep = 0.005;
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0, 0, 0), Vec3(0.01, 0, 0), r1);
     foam.inject(Vec3(1.5e-3, 0.1e-3, 0), Vec3(-0.02, 0.01, 0), r2);
     for (int k = 0; k < 400; ++k) foam.advance(nullptr, nullptr, 0.005);
@@ -170,7 +170,7 @@ void surfaceEquilibrium()
     }
     const Scalar root = 0.5 * (a + b);
     const FlatLiquid liquid = FlatLiquid::still(0.0);
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0, 0, -0.5 * r), Vec3::Zero(), r);
     for (int k = 0; k < 300; ++k) foam.advance(&liquid, nullptr, 0.01);
     const Scalar phi = foam.bubbles().x[0].z();
@@ -227,7 +227,7 @@ SqueezeResult squeeze(bool correct, int passes, int side, const Config& cfg = Co
     const Scalar r = 1e-3, a = 2 * r, L = side * a;
     const BoxContainer box(Vec3(0, 0, 0), Vec3(L + r, L + r, L));
     const FlatLiquid liquid = FlatLiquid::still(1.0); // level far above the lid
-    Foam foam(p);
+    BubbleFoam foam(p);
     std::vector<Vec3> x, v;
     std::vector<Scalar> rad;
     for (int i = 0; i < side; ++i)
@@ -345,7 +345,7 @@ double medianLifetime(BurstLaw law, Scalar h, int n, double& analytic)
     p.maxStep = h;
     analytic = tm;
     const FlatLiquid liquid = FlatLiquid::still(0.0);
-    Foam foam(p);
+    BubbleFoam foam(p);
     const int side = int(std::ceil(std::sqrt(double(n))));
     std::vector<Vec3> x, v;
     std::vector<Scalar> rad;
@@ -472,7 +472,7 @@ Run runSteps(Parameters p, const Config& c, Make make, Observe observe, const Li
     {
         do
         {
-            Foam foam(p);
+            BubbleFoam foam(p);
             make(foam);
             r.substeps = r.pcg = 0;
             for (int k = 0; k < N; ++k)
@@ -532,8 +532,8 @@ void sweepTerminalVelocity(const SweepOptions& o)
     const Scalar vq = std::sqrt(F / c), tau = inertialMass(p, V, 1.0) / (c * vq), T = 2 * tau;
     const Scalar exact = vq * std::tanh(T / tau);
     const FlatLiquid liquid = FlatLiquid::still(10.0);
-    auto make = [&](Foam& f) { f.inject(Vec3(0, 0, 0), Vec3::Zero(), r); };
-    auto observe = [&](const Foam& f) { return std::abs(f.bubbles().v[0].z() - exact) / exact; };
+    auto make = [&](BubbleFoam& f) { f.inject(Vec3(0, 0, 0), Vec3::Zero(), r); };
+    auto observe = [&](const BubbleFoam& f) { return std::abs(f.bubbles().v[0].z() - exact) / exact; };
     const auto N = stepCounts(o, T, o.quick ? std::vector<int>{2, 5, 20, 80} : std::vector<int>{2, 5, 10, 20, 40, 80, 160, 320, 640});
     // One bubble: the preconditioner is exact (block-Jacobi) or nearly so.
     for (const Config& cfg : configs(o, false))
@@ -577,11 +577,11 @@ void sweepTwoBubble(const SweepOptions& o)
     p.laplacianDamping = 2 * std::sqrt(p.stiffness * m);
     p.viscousDamping = 0.1 * p.laplacianDamping;
     const Scalar l = restLength(r1, r2, p.wetness);
-    auto make = [&](Foam& f) {
+    auto make = [&](BubbleFoam& f) {
         f.inject(Vec3(0, 0, 0), Vec3(0.01, 0, 0), r1);
         f.inject(Vec3(1.5e-3, 0.1e-3, 0), Vec3(-0.02, 0.01, 0), r2);
     };
-    auto observe = [&](const Foam& f) { return (f.bubbles().x[0] - f.bubbles().x[1]).norm() / l; };
+    auto observe = [&](const BubbleFoam& f) { return (f.bubbles().x[0] - f.bubbles().x[1]).norm() / l; };
     sweepAgainstFine(o, "two_bubble_plateau", "separation_error_at_2ms_in_l12", p, make, observe, nullptr, 2e-3,
                      o.quick ? std::vector<int>{4, 16, 64} : std::vector<int>{2, 4, 8, 16, 32, 64, 128, 256});
 }
@@ -596,8 +596,8 @@ void sweepSurface(const SweepOptions& o)
     p.volumeCorrection = 0; p.burstRate = 0; p.measureVolumes = false;
     p.viscousDamping = 1e-3;
     const FlatLiquid liquid = FlatLiquid::still(0.0);
-    auto make = [&](Foam& f) { f.inject(Vec3(0, 0, -0.5 * r), Vec3::Zero(), r); };
-    auto observe = [&](const Foam& f) { return f.bubbles().x[0].z() / r; };
+    auto make = [&](BubbleFoam& f) { f.inject(Vec3(0, 0, -0.5 * r), Vec3::Zero(), r); };
+    auto observe = [&](const BubbleFoam& f) { return f.bubbles().x[0].z() / r; };
     sweepAgainstFine(o, "surface_equilibrium", "phi_error_at_20ms_in_r", p, make, observe, &liquid, 0.02,
                      o.quick ? std::vector<int>{2, 8, 32} : std::vector<int>{1, 2, 4, 8, 16, 32, 64, 128});
 }

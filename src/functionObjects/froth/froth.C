@@ -20,7 +20,7 @@
 #include "OFstream.H"
 #include "addToRunTimeSelectionTable.H"
 
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 #include "froth/PowerDiagram.h"
 #include "froth/version.h"
 
@@ -684,7 +684,7 @@ void Foam::functionObjects::froth::syncReplicas()
     {
         return;
     }
-    ::froth::Foam::State s = foam_->state();
+    ::froth::BubbleFoam::State s = foam_->state();
     std::unordered_map<::froth::BubbleId, ::froth::Hint> hintOf;
     for (std::size_t i = 0; i < s.bubbles.size(); ++i)
     {
@@ -913,7 +913,7 @@ void Foam::functionObjects::froth::readRestart()
         [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); }
     );
 
-    ::froth::Foam::State s;
+    ::froth::BubbleFoam::State s;
     s.time = mesh_.time().value();
     for (const auto& t : all)
     {
@@ -1314,9 +1314,9 @@ bool Foam::functionObjects::froth::read(const dictionary& dict)
         previousSampler_.reset(new frothSampling::meshSampler(mesh_, solidPatches));
     }
 
-    foam_.reset(new ::froth::Foam(params_));
+    foam_.reset(new ::froth::BubbleFoam(params_));
     {
-        ::froth::Foam::State start;
+        ::froth::BubbleFoam::State start;
         start.time = mesh_.time().value();
         foam_->restore(start);
     }
@@ -1511,7 +1511,7 @@ bool Foam::functionObjects::froth::write()
     setProperty("left", label(c.left));
     setProperty("killed", label(c.killed));
     setProperty("step", label(foam_->stepCount()));
-    const ::froth::Foam::State state(foam_->state());
+    const ::froth::BubbleFoam::State state(foam_->state());
     setProperty("nextId", label(state.nextId));
     setProperty("nextStep", state.nextStep);
     setProperty("lastStep", state.lastStep);

@@ -165,7 +165,7 @@ SourceFiles
 
 namespace froth
 {
-    class Foam;
+    class BubbleFoam;
     struct StepStats;
 }
 
@@ -210,7 +210,7 @@ class froth
         ::froth::Parameters params_;
 
         //- The foam core
-        std::unique_ptr<::froth::Foam> foam_;
+        std::unique_ptr<::froth::BubbleFoam> foam_;
 
         //- Sampling of the current and (time interpolation) previous fields
         autoPtr<frothSampling::meshSampler> sampler_;

@@ -28,7 +28,7 @@ struct Bubbles
     bool empty() const { return id.empty(); }
     void reserve(std::size_t n);
     void clear();
-    /// Appends one bubble (no validation: see Foam::inject).
+    /// Appends one bubble (no validation: see BubbleFoam::inject).
     void push(BubbleId id, const Vec3& x, const Vec3& v, Scalar r, Scalar V0, Hint hint);
     /// Keeps the bubbles with keep[i] != 0, in order (all arrays together).
     void compact(const std::vector<std::uint8_t>& keep);

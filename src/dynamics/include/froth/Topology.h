@@ -24,7 +24,7 @@ struct Topology
     std::vector<Scalar> filmAreas;
     std::vector<std::int32_t> hidden;
     /// Weak neighbours that would touch within the step being taken: they
-    /// carry the film friction already (froth::Foam sets them per step;
+    /// carry the film friction already (froth::BubbleFoam sets them per step;
     /// the geometry leaves them empty).
     std::vector<std::pair<std::int32_t, std::int32_t>> approaching;
     bool hasVolumes = false;

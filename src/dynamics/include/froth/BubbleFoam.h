@@ -5,7 +5,7 @@
 // volume correction, bursting and coalescing) with adaptive sub-stepping.
 //
 // Typical driver (the function object):
-//     froth::Foam foam(froth::Parameters::preset("beer"));
+//     froth::BubbleFoam foam(froth::Parameters::preset("beer"));
 //     auto ids = foam.inject(x, v, r, &cells);
 //     FieldNeeds need = foam.needs();   // which fields to build and sample
 //     StepStats s = foam.advance(&liquid, &solid, deltaT);  // sub-cycles
@@ -78,10 +78,10 @@ struct WallNormals
     void clear() { count = 0; }
 };
 
-class Foam
+class BubbleFoam
 {
 public:
-    explicit Foam(const Parameters& p, std::unique_ptr<Geometry> geometry = makePowerDiagramGeometry());
+    explicit BubbleFoam(const Parameters& p, std::unique_ptr<Geometry> geometry = makePowerDiagramGeometry());
 
     const Parameters& parameters() const { return p_; }
     /// Changes parameters between steps (validated).

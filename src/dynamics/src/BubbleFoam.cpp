@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 
 #include <algorithm>
 #include <chrono>
@@ -89,15 +89,15 @@ void PhaseTimes::add(const PhaseTimes& o)
     volume += o.volume; topology += o.topology; lone += o.lone; total += o.total;
 }
 
-Foam::Foam(const Parameters& p, std::unique_ptr<Geometry> geometry) : p_(p), geometry_(std::move(geometry))
+BubbleFoam::BubbleFoam(const Parameters& p, std::unique_ptr<Geometry> geometry) : p_(p), geometry_(std::move(geometry))
 {
     p_.validate();
-    if (!geometry_) throw InvalidInput("Foam: geometry must not be null");
+    if (!geometry_) throw InvalidInput("BubbleFoam: geometry must not be null");
     directions_ = sphereDirections(p_.sphereSamples);
     hNext_ = p_.maxStep;
 }
 
-void Foam::setParameters(const Parameters& p)
+void BubbleFoam::setParameters(const Parameters& p)
 {
     p.validate();
     p_ = p;
@@ -105,7 +105,7 @@ void Foam::setParameters(const Parameters& p)
     hNext_ = std::min(hNext_, p_.maxStep);
 }
 
-FieldNeeds Foam::needs() const
+FieldNeeds BubbleFoam::needs() const
 {
     FieldNeeds n;
     n.liquid = true; // phi decides the class and the submerged fraction
@@ -116,7 +116,7 @@ FieldNeeds Foam::needs() const
     return n;
 }
 
-std::vector<BubbleId> Foam::inject(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
+std::vector<BubbleId> BubbleFoam::inject(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
                                    const std::vector<Scalar>& r, const std::vector<Hint>* hints)
 {
     const std::size_t n = x.size();
@@ -146,20 +146,20 @@ std::vector<BubbleId> Foam::inject(const std::vector<Vec3>& x, const std::vector
     return ids;
 }
 
-BubbleId Foam::inject(const Vec3& x, const Vec3& v, Scalar r, Hint hint)
+BubbleId BubbleFoam::inject(const Vec3& x, const Vec3& v, Scalar r, Hint hint)
 {
     std::vector<Hint> h{hint};
     return inject(std::vector<Vec3>{x}, std::vector<Vec3>{v}, std::vector<Scalar>{r}, &h)[0];
 }
 
-std::ptrdiff_t Foam::indexOf(BubbleId id) const
+std::ptrdiff_t BubbleFoam::indexOf(BubbleId id) const
 {
     // Not sorted by id: the foam keeps a spatial order.
     auto it = std::find(b_.id.begin(), b_.id.end(), id);
     return it != b_.id.end() ? it - b_.id.begin() : -1;
 }
 
-std::size_t Foam::remove(const std::vector<BubbleId>& ids, Removal why)
+std::size_t BubbleFoam::remove(const std::vector<BubbleId>& ids, Removal why)
 {
     if (why != Removal::left && why != Removal::killed)
         throw InvalidInput("remove: reason must be 'left' or 'killed' (burst and merged are the foam's own)");
@@ -174,7 +174,7 @@ std::size_t Foam::remove(const std::vector<BubbleId>& ids, Removal why)
     return n;
 }
 
-void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
+void BubbleFoam::removeIndices(const std::vector<std::uint8_t>& keep)
 {
     if (foamPlace_.size() == keep.size())
     {
@@ -233,12 +233,12 @@ void Foam::removeIndices(const std::vector<std::uint8_t>& keep)
     b_.compact(keep);
 }
 
-Foam::State Foam::state() const
+BubbleFoam::State BubbleFoam::state() const
 {
     return State{b_, counters_, step_, nextId_, time_, hNext_, lastStep_};
 }
 
-void Foam::restore(const State& s)
+void BubbleFoam::restore(const State& s)
 {
     s.bubbles.check("restore");
     {
@@ -263,14 +263,14 @@ void Foam::restore(const State& s)
     wallNormals_.clear();
 }
 
-StepStats Foam::advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t)
+StepStats BubbleFoam::advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t)
 {
     if (!std::isfinite(t)) throw InvalidInput("advanceTo: time must be finite");
     if (t <= time_) { StepStats s; s.time = time_; s.total = counters_; s.alive = b_.size(); return s; }
     return advance(liquid, solid, t - time_);
 }
 
-StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scalar dt)
+StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid, Scalar dt)
 {
     if (!(dt > 0) || !std::isfinite(dt))
     {
@@ -327,7 +327,7 @@ StepStats Foam::advance(const LiquidField* liquid, const SolidField* solid, Scal
     return st;
 }
 
-void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
+void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
 {
     const auto t0 = Clock::now();
     const std::size_t n = b_.size();
@@ -376,7 +376,7 @@ void Foam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar 
     st.seconds.lone += since(t0);
 }
 
-void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
+void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
 {
     const auto t0 = Clock::now();
     const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
@@ -451,7 +451,7 @@ void Foam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scala
     st.seconds.lone += since(t0);
 }
 
-void Foam::sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats&)
+void BubbleFoam::sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats&)
 {
     const std::size_t n = b_.size();
     s_.hasLiquid = liquid != nullptr;
@@ -518,7 +518,7 @@ void Foam::sampleCentres(const LiquidField* liquid, const SolidField* solid, Ste
     for (std::size_t i = 0; i < n; ++i) s_.submerged[i] = submergedFraction(s_.phi[i], b_.r[i]);
 }
 
-void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats&)
+void BubbleFoam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats&)
 {
     // Conservative advancement (sphere tracing): from x0 move towards x1 by
     // psi, the radius of a solid-free ball, so that no centre crosses a
@@ -618,7 +618,7 @@ void Foam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, St
     }
 }
 
-void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st)
+void BubbleFoam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st)
 {
     PhaseTimes& T = st.seconds;
     const std::size_t n = b_.size();
@@ -856,7 +856,7 @@ void Foam::substep(const LiquidField* liquid, const SolidField* solid, Scalar h,
     hNext_ = std::max(p_.minStep, std::min(p_.maxStep, grow * h));
 }
 
-std::vector<Scalar> Foam::solidFactors() const
+std::vector<Scalar> BubbleFoam::solidFactors() const
 {
     std::vector<Scalar> factor(b_.size(), 1.0);
     if (p_.solidVolumeFactor != 1 && s_.hasSolid)
@@ -865,7 +865,7 @@ std::vector<Scalar> Foam::solidFactors() const
     return factor;
 }
 
-void Foam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int passes, StepStats& st)
+void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int passes, StepStats& st)
 {
     PhaseTimes& T = st.seconds;
     const std::vector<Scalar> factor = solidFactors();
@@ -891,7 +891,7 @@ void Foam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int
     topoValid_ = false; // radii changed
 }
 
-void Foam::reorder()
+void BubbleFoam::reorder()
 {
     const std::vector<std::int32_t> order = spatialOrder(b_.x);
     if (isIdentity(order)) return;
@@ -906,7 +906,7 @@ void Foam::reorder()
     }
 }
 
-void Foam::computeGeometry(bool withVolumes, StepStats& st)
+void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)
 {
     const bool films = withVolumes && p_.volumeCorrection > 0; // the Jacobian and the move's prediction
     geometry_->compute(b_, withVolumes, films, topo_);
@@ -915,7 +915,7 @@ void Foam::computeGeometry(bool withVolumes, StepStats& st)
     st.triangulationRepairs += topo_.repairs;
 }
 
-void Foam::topologyChanges(Scalar h, StepStats&)
+void BubbleFoam::topologyChanges(Scalar h, StepStats&)
 {
     if (!(p_.burstRate > 0)) return;
     const std::size_t n = b_.size();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-// The Foam driver: injection and removal, bookkeeping, ids and hints,
+// The BubbleFoam driver: injection and removal, bookkeeping, ids and hints,
 // restart, keyed random numbers, which fields are sampled, walls, bursting
 // and coalescing.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 
 #include "froth/AnalyticFields.h"
 #include "froth/Bursting.h"
-#include "froth/Foam.h"
+#include "froth/BubbleFoam.h"
 #include "froth/Random.h"
 #include "froth/RandomFoam.h"
 #include "froth/SpatialOrder.h"
@@ -26,7 +26,7 @@ Parameters quiet()
 }
 
 // A random cluster of n bubbles in a cube of side L.
-void cluster(Foam& foam, int n, Scalar L, unsigned seed, Scalar r0 = 1e-3, Vec3 origin = Vec3::Zero())
+void cluster(BubbleFoam& foam, int n, Scalar L, unsigned seed, Scalar r0 = 1e-3, Vec3 origin = Vec3::Zero())
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<Scalar> U(0, 1);
@@ -45,9 +45,9 @@ void cluster(Foam& foam, int n, Scalar L, unsigned seed, Scalar r0 = 1e-3, Vec3 
 
 } // namespace
 
-TEST(Foam, InjectionValidatesAndCounts)
+TEST(BubbleFoam, InjectionValidatesAndCounts)
 {
-    Foam foam(quiet());
+    BubbleFoam foam(quiet());
     EXPECT_THROW(foam.inject(Vec3(0, 0, 0), Vec3::Zero(), -1e-3), InvalidInput);
     EXPECT_THROW(foam.inject(Vec3(NAN, 0, 0), Vec3::Zero(), 1e-3), InvalidInput);
     EXPECT_THROW(foam.inject(Vec3(0, 0, 0), Vec3(INFINITY, 0, 0), 1e-3), InvalidInput);
@@ -66,18 +66,18 @@ TEST(Foam, InjectionValidatesAndCounts)
     EXPECT_THROW(foam.advance(nullptr, nullptr, NAN), InvalidInput);
 }
 
-TEST(Foam, ParametersAreValidatedWithTheirName)
+TEST(BubbleFoam, ParametersAreValidatedWithTheirName)
 {
     Parameters p = quiet();
     p.wetness = 1.5;
-    try { Foam f(p); FAIL(); }
+    try { BubbleFoam f(p); FAIL(); }
     catch (const InvalidInput& e) { EXPECT_NE(std::string(e.what()).find("wetness"), std::string::npos); }
     p = quiet();
     p.stiffness = -1;
-    EXPECT_THROW(Foam f(p), InvalidInput);
+    EXPECT_THROW(BubbleFoam f(p), InvalidInput);
     p = quiet();
     p.pcgTolerance = NAN;
-    EXPECT_THROW(Foam f(p), InvalidInput);
+    EXPECT_THROW(BubbleFoam f(p), InvalidInput);
     PhysicalProperties q;
     q.sigma = 0;
     EXPECT_THROW(Parameters::fromPhysics(q), InvalidInput);
@@ -85,10 +85,10 @@ TEST(Foam, ParametersAreValidatedWithTheirName)
     for (const auto& name : Parameters::presetNames()) EXPECT_NO_THROW(Parameters::preset(name).validate()) << name;
 }
 
-TEST(Foam, PhysicalDefaultsGiveRealisticRiseSpeed)
+TEST(BubbleFoam, PhysicalDefaultsGiveRealisticRiseSpeed)
 {
     // A 1 mm air bubble in still water rises at 0.1 - 0.3 m/s.
-    Foam foam(quiet());
+    BubbleFoam foam(quiet());
     foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 1e-3);
     const FlatLiquid deep = FlatLiquid::still(10);
     foam.advance(&deep, nullptr, 0.5);
@@ -97,9 +97,9 @@ TEST(Foam, PhysicalDefaultsGiveRealisticRiseSpeed)
     EXPECT_LT(v, 0.3);
 }
 
-TEST(Foam, RemovalIsCountedAndKeepsIdsAndHints)
+TEST(BubbleFoam, RemovalIsCountedAndKeepsIdsAndHints)
 {
-    Foam foam(quiet());
+    BubbleFoam foam(quiet());
     cluster(foam, 50, 8e-3, 1);
     std::vector<BubbleId> gone{foam.bubbles().id[3], foam.bubbles().id[10], 999999};
     EXPECT_EQ(foam.remove(gone, Removal::left), 2u);
@@ -113,12 +113,12 @@ TEST(Foam, RemovalIsCountedAndKeepsIdsAndHints)
     EXPECT_EQ(foam.indexOf(gone[0]), -1);
 }
 
-TEST(Foam, FieldsThatAreNotNeededAreNotSampled)
+TEST(BubbleFoam, FieldsThatAreNotNeededAreNotSampled)
 {
     Parameters p = quiet();
     p.dragCoefficient = 0; p.liquidAdhesion = 0; p.weakAttraction = 0; p.solidAttraction = 0;
     p.solidAdhesion = 0; p.walls = false;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const FieldNeeds n = foam.needs();
     EXPECT_FALSE(n.liquidVelocity);
     EXPECT_FALSE(n.sphereSamples);
@@ -135,15 +135,15 @@ TEST(Foam, FieldsThatAreNotNeededAreNotSampled)
     p.liquidAdhesion = 0.45;
     p.dragCoefficient = 0.5;
     p.walls = true;
-    Foam f2(p);
+    BubbleFoam f2(p);
     EXPECT_TRUE(f2.needs().sphereSamples && f2.needs().liquidVelocity && f2.needs().solid);
 }
 
-TEST(Foam, BookkeepingExactWithBurstMergeAndRemoval)
+TEST(BubbleFoam, BookkeepingExactWithBurstMergeAndRemoval)
 {
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 200; // fast, so that both bursts and merges happen
-    Foam foam(p);
+    BubbleFoam foam(p);
     const FlatLiquid liquid = FlatLiquid::still(0);
     cluster(foam, 300, 6e-3, 3, 1e-3, Vec3(0, 0, -2e-3));
     for (int s = 0; s < 60; ++s)
@@ -201,10 +201,10 @@ TEST(Foam, BookkeepingExactWithBurstMergeAndRemoval)
     EXPECT_TRUE(foam.balanced());
 }
 
-TEST(Foam, CoalescenceConservesGasVolumeAndMomentum)
+TEST(BubbleFoam, CoalescenceConservesGasVolumeAndMomentum)
 {
     // A merged bubble takes the two bubbles' gas volume V0 and their
-    // volume-weighted velocity (Foam::topologyChanges): the foam's sums of V0
+    // volume-weighted velocity (BubbleFoam::topologyChanges): the foam's sums of V0
     // and of V0 v do not change.  No forces, so that nothing else changes a
     // velocity, and distinct velocities, so that a wrong weighting shows:
     // in a step without bursts both sums stay to round-off; a burst loses
@@ -214,7 +214,7 @@ TEST(Foam, CoalescenceConservesGasVolumeAndMomentum)
     p.liquidAdhesion = 0; p.solidAdhesion = 0; p.solidAttraction = 0; p.viscousDamping = 0; p.laplacianDamping = 0;
     p.filmDamping = 0;
     p.burstRate = 100; // slow enough for steps with merges and no burst
-    Foam foam(p);
+    BubbleFoam foam(p);
     std::mt19937 rng(4);
     std::uniform_real_distribution<Scalar> U(0, 1);
     std::vector<Vec3> x, v;
@@ -258,7 +258,7 @@ TEST(Foam, CoalescenceConservesGasVolumeAndMomentum)
     EXPECT_GT(mergeOnly, 0); // the momentum check saw merges
 }
 
-TEST(Foam, RandomNumbersAreKeyedNotOrdered)
+TEST(BubbleFoam, RandomNumbersAreKeyedNotOrdered)
 {
     EXPECT_EQ(uniform01(1, 2, 3), uniform01(1, 2, 3));
     EXPECT_NE(uniform01(1, 2, 3), uniform01(1, 3, 2));
@@ -268,7 +268,7 @@ TEST(Foam, RandomNumbersAreKeyedNotOrdered)
     EXPECT_NEAR(m / 100000, 0.5, 0.005);
 }
 
-TEST(Foam, BurstLawsAgreeAtTheReferenceStep)
+TEST(BubbleFoam, BurstLawsAgreeAtTheReferenceStep)
 {
     Parameters p;
     p.burstRate = 0.5;
@@ -292,7 +292,7 @@ TEST(Foam, BurstLawsAgreeAtTheReferenceStep)
     }
 }
 
-TEST(Foam, PairsSettleAtTheRestLengthOfTheirHeight)
+TEST(BubbleFoam, PairsSettleAtTheRestLengthOfTheirHeight)
 {
     // Springs and damping only (method.md §9, two bubbles converge to
     // |d| = l_12), with the wetness varying with height: a pair high above
@@ -307,7 +307,7 @@ TEST(Foam, PairsSettleAtTheRestLengthOfTheirHeight)
     p.weakAttraction = 0; p.volumeCorrection = 0; p.burstRate = 0;
     p.viscousDamping = 2e-4; p.laplacianDamping = 0;
     const Scalar r = 1e-3;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const Scalar zDry = 0.05, zWet = -0.05, zMid = 0.005; // phi: dry, wet, half way
     for (Scalar z : {zDry, zWet})
     {
@@ -324,7 +324,7 @@ TEST(Foam, PairsSettleAtTheRestLengthOfTheirHeight)
     EXPECT_NEAR((x[4] - x[5]).norm(), restLength(r, r, 0.35), 1e-3 * r);
 }
 
-TEST(Foam, WallBurstFactorScalesTheHazardAndStaysStepIndependent)
+TEST(BubbleFoam, WallBurstFactorScalesTheHazardAndStaysStepIndependent)
 {
     Parameters p;
     p.burstRate = 0.5;
@@ -356,7 +356,7 @@ TEST(Foam, WallBurstFactorScalesTheHazardAndStaysStepIndependent)
     EXPECT_THROW(bad.validate(), InvalidInput);
 }
 
-TEST(Foam, FewerBurstsAtTheWalls)
+TEST(BubbleFoam, FewerBurstsAtTheWalls)
 {
     // Floating bubbles far apart, a row against the wall x = 0 and a row in
     // the open: with wallBurstFactor 0.2 the wall row survives as S^0.2.
@@ -370,7 +370,7 @@ TEST(Foam, FewerBurstsAtTheWalls)
     p.weakAttraction = 0;
     p.solidAttraction = 0;
     const Scalar r = 1e-3;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const int n = 150;
     for (int k = 0; k < n; ++k) foam.inject(Vec3(0.5 * r, 5 * r * k, 0), Vec3::Zero(), r);      // at the wall
     for (int k = 0; k < n; ++k) foam.inject(Vec3(0.05, 5 * r * k, 0), Vec3::Zero(), r);         // in the open
@@ -391,28 +391,28 @@ TEST(Foam, FewerBurstsAtTheWalls)
     EXPECT_TRUE(foam.balanced());
 }
 
-TEST(Foam, RestartReproducesTheRun)
+TEST(BubbleFoam, RestartReproducesTheRun)
 {
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 50;
     const FlatLiquid liquid = FlatLiquid::still(0);
     auto make = [&] {
-        auto f = std::make_unique<Foam>(p);
+        auto f = std::make_unique<BubbleFoam>(p);
         cluster(*f, 150, 5e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
         return f;
     };
     auto a = make();
     for (int s = 0; s < 10; ++s) a->advance(&liquid, nullptr, 0.01);
-    const Foam::State mid = a->state();
+    const BubbleFoam::State mid = a->state();
     for (int s = 0; s < 10; ++s) a->advance(&liquid, nullptr, 0.01);
-    Foam b(p);
+    BubbleFoam b(p);
     b.restore(mid);
     for (int s = 0; s < 10; ++s) b.advance(&liquid, nullptr, 0.01);
     ASSERT_EQ(a->bubbles().id, b.bubbles().id);
     for (std::size_t i = 0; i < b.bubbles().size(); ++i)
         EXPECT_LT((a->bubbles().x[i] - b.bubbles().x[i]).norm(), 1e-9) << i;
     EXPECT_EQ(a->counters().burst, b.counters().burst);
-    Foam::State bad = mid;
+    BubbleFoam::State bad = mid;
     bad.counters.injected += 1;
     EXPECT_THROW(b.restore(bad), InvalidInput);
 }
@@ -422,7 +422,7 @@ TEST(Foam, RestartReproducesTheRun)
 // injected already sorted (bubble by bubble, to round-off: only summation
 // orders differ).  A field left out of the permutation moves bubbles by a
 // good fraction of their radius in these steps.
-TEST(Foam, SpatialOrderKeepsTheFoam)
+TEST(BubbleFoam, SpatialOrderKeepsTheFoam)
 {
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 0;
@@ -440,7 +440,7 @@ TEST(Foam, SpatialOrderKeepsTheFoam)
     std::normal_distribution<Scalar> N(0, 0.05);
     std::vector<Vec3> v(n);
     for (Vec3& vi : v) vi = Vec3(N(rng), N(rng), N(rng));
-    Foam a(p), b(p);
+    BubbleFoam a(p), b(p);
     std::vector<Vec3> xs(n), vs(n);
     std::vector<Scalar> rs(n);
     for (int k = 0; k < n; ++k)
@@ -483,11 +483,11 @@ TEST(Foam, SpatialOrderKeepsTheFoam)
     EXPECT_LT(worst, 1e-6) << "largest difference, in radii";
 }
 
-TEST(Foam, NoCentreCrossesAWallEvenAtHighSpeed)
+TEST(BubbleFoam, NoCentreCrossesAWallEvenAtHighSpeed)
 {
     Parameters p = quiet();
     p.maxStep = 0.02;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const BoxContainer box(Vec3(0, 0, 0), Vec3(0.01, 0.01, 0.01));
     std::mt19937 rng(9);
     std::uniform_real_distribution<Scalar> U(-1, 1);
@@ -537,7 +537,7 @@ struct BoxAroundObstacle : SolidField
 };
 }
 
-TEST(Foam, ContainerWallsAreNotSolids)
+TEST(BubbleFoam, ContainerWallsAreNotSolids)
 {
     // Bubbles thrown at the box walls and at the obstacle: none crosses
     // either, only those that met the obstacle count as having touched a
@@ -545,7 +545,7 @@ TEST(Foam, ContainerWallsAreNotSolids)
     Parameters p = quiet();
     p.gravity = p.buoyancy = false;
     p.solidAdhesion = 5;
-    Foam foam(p);
+    BubbleFoam foam(p);
     const BoxAroundObstacle solids;
     foam.inject(Vec3(0.0005, 0.005, 0.005), Vec3(-2, 0, 0), 3e-4);   // at a box wall
     foam.inject(Vec3(0.005, 0.005, 0.0035), Vec3(0, 0, -2), 3e-4);   // above the obstacle
@@ -571,11 +571,11 @@ TEST(Foam, ContainerWallsAreNotSolids)
     EXPECT_LT(psi, 2 * b.r[1]) << "adhesion holds it at the obstacle";
 }
 
-TEST(Foam, HiddenBubbleDoesNotBlowUp)
+TEST(BubbleFoam, HiddenBubbleDoesNotBlowUp)
 {
     Parameters p = quiet();
     p.gravity = false;
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 2e-3);
     foam.inject(Vec3(1e-4, 0, 0), Vec3::Zero(), 2e-4); // inside the big one: no power cell
     foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 2e-3);    // duplicate centre
@@ -593,11 +593,11 @@ TEST(Foam, HiddenBubbleDoesNotBlowUp)
     EXPECT_GT((foam.bubbles().x[0] - foam.bubbles().x[2]).norm(), 1e-3);
 }
 
-TEST(Foam, VortexCarriesBubbles)
+TEST(BubbleFoam, VortexCarriesBubbles)
 {
     Parameters p = quiet();
     p.buoyancy = false; p.gravity = false;
-    Foam foam(p);
+    BubbleFoam foam(p);
     foam.inject(Vec3(0.01, 0, -0.05), Vec3::Zero(), 5e-4);
     const FlatLiquid vortex = FlatLiquid::vortex(0, Vec3::Zero(), Vec3(0, 0, 2));
     foam.advance(&vortex, nullptr, 1.0);
@@ -608,7 +608,7 @@ TEST(Foam, VortexCarriesBubbles)
     EXPECT_GT(v.dot(u.normalized()), 0.6 * u.norm());
     EXPECT_LT((v - u).norm(), 0.5 * u.norm());
     const FlatLiquid flow = FlatLiquid::uniform(0, Vec3(0.1, 0, 0));
-    Foam f2(p);
+    BubbleFoam f2(p);
     f2.inject(Vec3(0, 0, -0.05), Vec3::Zero(), 5e-4);
     f2.advance(&flow, nullptr, 1.0);
     // Steady: drag c r^2 (U - v)^2 balances the (absolute) damping c_vis v.
