@@ -49,7 +49,6 @@ struct StepStats
     /// Lone bubbles (froth/LoneBubbles.h): the most in a sub-step, and their
     /// own steps summed.
     std::size_t lone = 0, loneSteps = 0;
-    Scalar minSubstep = 0, maxSubstep = 0;
     std::size_t alive = 0, liquid = 0, surface = 0, air = 0;
     std::size_t contacts = 0, weakNeighbours = 0, hidden = 0;
     Counters total;           ///< cumulative
@@ -60,7 +59,6 @@ struct StepStats
     Scalar maxVolumeErrorBeforeCorrection = 0; ///< after the move, before the first pass
     int pcgIterations = 0, pcgMaxIterations = 0;
     bool pcgConverged = true; ///< every accepted sub-step converged
-    bool preconditionerFailed = false;
     Scalar maxSpeed = 0, kineticEnergy = 0;
     /// Geometry computations, how many moved the last triangulation instead
     /// of rebuilding it, and the vertices those reinserted.
@@ -135,7 +133,18 @@ public:
     void restore(const State& s);
 
 private:
-    void substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st);
+    /// One sub-step of at most h (Substep.cpp); returns the step it took.
+    Scalar substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st);
+    // Its phases, in order.
+    void measureGeometry(bool withVolumes, StepStats& st);
+    void classifyBubbles(const LiquidField* liquid, StepStats& st);
+    void accumulateForces(Scalar h, StepStats& st);
+    void constrainWalls();
+    Scalar solveVelocities(Scalar h, Vector& dv, int& retries, StepStats& st);
+    /// Moves by h with v + dv; returns the factor of the next step.
+    Scalar moveBubbles(Scalar h, Vector& dv, int retries);
+    /// Advances the clock by h; next: the next step's suggestion.
+    void finishSubstep(Scalar h, Scalar next, StepStats& st);
     /// Moves the lone bubbles of a sub-step of dt out of b_ into lone.
     void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st);
     /// Advances them by dt on their own, bursts them, and appends them to b_.
@@ -165,11 +174,13 @@ private:
     std::uint64_t step_ = 0;
     BubbleId nextId_ = 0;
     Scalar time_ = 0;
-    Scalar hNext_ = 0, lastH_ = 0;
+    Scalar hNext_ = 0;
     Scalar lastStep_ = 0; // the last accepted sub-step (its dv is the warm start)
     std::vector<Vec3> directions_;
     std::vector<WallNormals> wallNormals_;
     std::vector<Mat3> wallP_; // a sub-step's wall projectors (kept: 72 bytes a bubble)
+    std::vector<Scalar> mass_; // a sub-step's inertial masses
+    std::vector<Vec3> xMoved_; // the centres before the move (for the walls)
     StepLimits limits_;
     // While a sub-step is split: the places in the foam's order of the foam
     // proper's bubbles and of the lone ones (LoneBubbles.h).
