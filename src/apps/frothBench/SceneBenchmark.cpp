@@ -14,6 +14,9 @@
 // Per frame one JSON line; at the end a summary line ("summary": true).
 // What they measure (doc/speed-vs-error.md, "The paper's scenes"):
 //   seconds             the advance (the foam's own timers, not the checks)
+//   cpu_s               the process's CPU time over the advance (one
+//                       thread: on a loaded machine, the time the frame
+//                       costs, where seconds counts the waits too)
 //   substeps, pcg       sub-steps and PCG iterations of the frame
 //   speed_ratio         the largest |v| / v_t(r) over the bubbles, v_t the
 //                       terminal rise velocity of that size under the drag
@@ -37,6 +40,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -45,6 +49,13 @@
 namespace froth {
 
 namespace {
+
+double cpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 double median(std::vector<double> v)
 {
@@ -98,32 +109,35 @@ int runSceneBenchmark(int argc, char** argv)
     PaperSceneRun run(sc, p, std::uint64_t(seed));
 
     const long frames = run.entryFrames() + long(std::lround(sc.rest * 30));
-    std::vector<double> seconds, substeps, substepsLater, pcg;
+    std::vector<double> seconds, cpuTimes, substeps, substepsLater, pcg;
     Scalar worstSpeed = 0, worstSpeedCluster = 0, worstVolume = 0;
     double keptEntry = 0, geomEntry = 0, keptRest = 0, geomRest = 0;
     FrameCheck last;
     for (long f = 0; f < frames; ++f)
     {
         const bool resting = run.resting();
+        const double cpu0 = cpuSeconds();
         const StepStats st = run.frame();
+        const double cpu = cpuSeconds() - cpu0;
         const FrameCheck c = run.check(volumes == "every" || f + 1 == frames);
         last = c;
         worstSpeed = std::max(worstSpeed, c.speedRatio);
         worstSpeedCluster = std::max(worstSpeedCluster, c.speedRatioCluster);
         worstVolume = std::max(worstVolume, c.volMax);
         seconds.push_back(st.seconds.total);
+        cpuTimes.push_back(cpu);
         substeps.push_back(st.substeps);
         if ((f + 1) / 30.0 > 1.0 + 1e-9) substepsLater.push_back(st.substeps);
         pcg.push_back(st.pcgIterations);
         (resting ? keptRest : keptEntry) += st.triangulationsKept;
         (resting ? geomRest : geomEntry) += st.geometries;
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
-                    "\"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
+                    "\"cpu_s\": %.4f, \"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
                     "\"lone\": %zu, \"lone_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
                     "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
                     "\"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, \"below_half\": %zu, "
                     "\"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
-                    sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, st.seconds.geometry,
+                    sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, cpu, st.seconds.geometry,
                     st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps,
                     st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster,
                     toString(c.fastestClass), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax,
@@ -135,12 +149,13 @@ int runSceneBenchmark(int argc, char** argv)
     const double maxSub = substeps.empty() ? 0 : *std::max_element(substeps.begin(), substeps.end());
     const BubbleFoam& foam = run.foam();
     std::printf("{\"scene\": \"%s\", \"summary\": true, \"bubbles\": %zu, \"frames\": %ld, \"seconds_median\": %.4f, "
-                "\"seconds_max\": %.4f, \"substeps_median\": %.1f, \"substeps_median_after_1s\": %.1f, \"substeps_max\": %.0f, "
+                "\"seconds_max\": %.4f, \"cpu_median\": %.4f, \"cpu_max\": %.4f, \"substeps_median\": %.1f, \"substeps_median_after_1s\": %.1f, \"substeps_max\": %.0f, "
                 "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_cluster_max\": %.3f, "
                 "\"restless_end\": %.4f, \"vol_p50_end\": %.4g, \"vol_p99_end\": %.4g, \"vol_max_end\": %.4g, \"vol_max_run\": %.4g, "
                 "\"below_half_end\": %zu, \"hidden_end\": %zu, \"layers_end\": %.2f, \"kept_entry\": %.3f, \"kept_rest\": %.3f, "
                 "\"alive_end\": %zu, \"balanced\": %s}\n",
-                sc.name.c_str(), sc.bubbles, frames, median(seconds), maxSeconds, median(substeps), median(substepsLater), maxSub,
+                sc.name.c_str(), sc.bubbles, frames, median(seconds), maxSeconds, median(cpuTimes),
+                cpuTimes.empty() ? 0.0 : *std::max_element(cpuTimes.begin(), cpuTimes.end()), median(substeps), median(substepsLater), maxSub,
                 substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, worstSpeedCluster, last.restless, last.volP50,
                 last.volP99, last.volMax, worstVolume, last.belowHalf, last.hidden, last.layers,
                 geomEntry ? keptEntry / geomEntry : 0.0, geomRest ? keptRest / geomRest : 0.0, foam.bubbles().size(),
