@@ -111,7 +111,6 @@ Parameters Parameters::preset(const std::string& name)
         q.sigma = 0.07; q.rhoLiquid = 1040; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
         p = fromPhysics(q);
         p.wetness = 0.4;        // one lambda for all: coke bubbles do not pile up (paper)
-        p.weakAttraction *= 10; // visible clustering at animation time scales
         // Bubbles nucleate on the glass and stay where the wall holds them
         // against buoyancy (the bottom): the same meniscus scale as the
         // liquid adhesion, 2 pi sigma.
