@@ -65,7 +65,7 @@ def read(sources):
 def main():
     src = Path(sys.argv[1])
     groups = {
-        "froth": (src / "froth.H", [src / "froth.C"]),
+        "froth": (src / "froth.H", sorted(src.glob("froth*.C"))),
         "forces": (src / "forces/frothForce.H", [src / "forces/frothForces.C"]),
     }
     for h in sorted((src / "injectors").glob("*.H")):

@@ -3,7 +3,7 @@
     Copyright froth authors
 -------------------------------------------------------------------------------
 Class
-    Foam::functionObjects::froth
+    Foam::functionObjects::frothFunctionObject
 
 Group
     grpLagrangianFunctionObjects
@@ -37,8 +37,9 @@ Description
     Parallel: every processor holds and steps the whole foam (the foam is
     small next to the fluid); samples come from the processor that holds a
     bubble. Round-off makes the copies drift apart, so after each advance
-    every processor takes the master's state (one broadcast, about 130 bytes
-    a bubble). Each processor writes the bubbles in its subdomain.
+    every processor takes the master's state (one broadcast of the bubbles
+    as the cloud holds them). Each processor writes the bubbles in its
+    subdomain.
 
 Usage
     Example of function object specification in system/controlDict:
@@ -141,8 +142,14 @@ Usage
     The inherited entries (region, enabled, log, timeStart, timeEnd,
     executeControl, writeControl, ...) are those of every function object.
 
+    The function object's type is froth (TypeName); its class is
+    frothFunctionObject, so that it does not hide the core's namespace froth.
+
 SourceFiles
-    froth.C
+    froth.C         the lifecycle: construct, read, execute, write
+    frothIO.C       reading and checking the dictionary
+    frothState.C    the foam's state: restart, parallel broadcast, cloud
+    frothOutput.C   froth.dat and the VTK series
 
 \*---------------------------------------------------------------------------*/
 
@@ -155,6 +162,7 @@ SourceFiles
 #include "PtrList.H"
 #include "boundBox.H"
 #include "HashSet.H"
+#include "Enum.H"
 #include "clockValue.H"
 #include "cpuTime.H"
 
@@ -184,14 +192,33 @@ namespace functionObjects
 {
 
 /*---------------------------------------------------------------------------*\
-                            Class froth Declaration
+                     Class frothFunctionObject Declaration
 \*---------------------------------------------------------------------------*/
 
-class froth
+class frothFunctionObject
 :
     public fvMeshFunctionObject,
     public writeFile
 {
+public:
+
+    // Static Data
+
+        //- Names of the solver's preconditioners
+        static const Enum<froth::Preconditioner> preconditionerNames;
+
+        //- Names of the volume correction methods
+        static const Enum<froth::VolumeMethod> volumeMethodNames;
+
+        //- Names of the bursting laws
+        static const Enum<froth::BurstLaw> burstLawNames;
+
+        //- Names of the ways phi is sampled on a bubble's sphere
+        static const Enum<froth::SphereSampling> sphereSamplingNames;
+
+
+private:
+
     // Private Data
 
         //- Name of the liquid phase-fraction field
@@ -204,13 +231,13 @@ class froth
         word cloudName_;
 
         //- The parameters before the forces list (preset or physical)
-        ::froth::Parameters defaults_;
+        froth::Parameters defaults_;
 
         //- The parameters of the foam
-        ::froth::Parameters params_;
+        froth::Parameters params_;
 
         //- The foam core
-        std::unique_ptr<::froth::BubbleFoam> foam_;
+        std::unique_ptr<froth::BubbleFoam> foam_;
 
         //- Sampling of the current and (time interpolation) previous fields
         autoPtr<frothSampling::meshSampler> sampler_;
@@ -247,74 +274,103 @@ class froth
 
     // Private Member Functions
 
-        //- The named field, or a FatalIOError that names field and keyword
-        template<class FieldType>
-        const FieldType* lookupField
-        (
-            const word& fieldName,
-            const word& keyword
-        ) const;
+        // Lifecycle (froth.C)
 
-        //- Parameters from the dictionary (preset, physics, sub-dicts)
-        void readParameters(const dictionary& dict);
+            //- The named field, or a FatalIOError that names field and keyword
+            template<class FieldType>
+            const FieldType* lookupField
+            (
+                const word& fieldName,
+                const word& keyword
+            ) const;
 
-        //- Injectors, kill zones, limits
-        void readInjection(const dictionary& dict);
+            //- Inject the bubbles born up to time t
+            void inject
+            (
+                const scalar t,
+                const volScalarField* alpha,
+                const volVectorField* U
+            );
 
-        //- Stop on unknown keywords in dict (typos)
-        void checkKeywords
-        (
-            const dictionary& dict,
-            const wordList& known,
-            const word& context
-        ) const;
+            //- Remove bubbles outside the domain or in kill zones (counted),
+            //- refilling the cloud with the others
+            void removeLost();
 
-        //- Restore the foam from the cloud of the start time, if any
-        void readRestart();
 
-        //- Inject the bubbles born up to time t
-        void inject(const scalar t, const volScalarField* alpha, const volVectorField* U);
+        // Dictionary (frothIO.C)
 
-        //- Remove bubbles outside the domain or in kill zones (counted),
-        //- refilling the cloud with the others
-        void removeLost();
+            //- The top-level keywords (checked), field names and controls
+            void readControls(const dictionary& dict);
 
-        //- Parallel: every processor takes the master's foam after an
-        //- advance (bit for bit; hints stay per processor)
-        void syncReplicas();
+            //- Parameters from the dictionary (preset, physics, sub-dicts)
+            void readParameters(const dictionary& dict);
 
-        //- Refill the registered cloud from the foam (this processor's
-        //- part: owner == this processor, not lost), cells as located
-        void updateCloud
-        (
-            const pointField& x,
-            const labelList& cells,
-            const labelList& owner,
-            const boolList& lost
-        );
+            //- Injectors, kill zones, limits
+            void readInjection(const dictionary& dict);
 
-        //- Write the VTK file of the bubbles (master)
-        void writeVTK() const;
+            //- The solid patches: those named, else every wall patch
+            labelHashSet readSolidPatches(const dictionary& dict) const;
 
-        //- Write the film polygons of the bubbles to a VTK file
-        void writeFilmsVTK(const fileName& file) const;
+            //- Stop on unknown keywords in dict (typos)
+            void checkKeywords
+            (
+                const dictionary& dict,
+                const wordList& known,
+                const word& context
+            ) const;
 
-        //- Write the header of froth.dat
-        void writeFileHeader(Ostream& os);
+            //- Log the models, samples and solver the foam runs with
+            void logModels() const;
 
-        //- A row of froth.dat
-        void writeStats
-        (
-            const ::froth::StepStats& s,
-            const scalar foSeconds,
-            const scalar foCpuSeconds
-        );
+
+        // The foam's state (frothState.C)
+
+            //- Restore the foam from the cloud of the start time, if any
+            void readRestart();
+
+            //- Write the foam's state (besides the cloud) to the properties
+            void writeState();
+
+            //- Parallel: every processor takes the master's foam after an
+            //- advance (bit for bit; hints stay per processor)
+            void syncReplicas();
+
+            //- Refill the registered cloud from the foam (this processor's
+            //- part: owner == this processor, not lost), cells as located
+            void updateCloud
+            (
+                const pointField& x,
+                const labelList& cells,
+                const labelList& owner,
+                const boolList& lost
+            );
+
+
+        // Output (frothOutput.C)
+
+            //- Write the header of froth.dat
+            void writeFileHeader(Ostream& os);
+
+            //- Log a foam advance and write its row of froth.dat
+            void writeStats
+            (
+                const froth::StepStats& s,
+                const scalar foSeconds,
+                const scalar foCpuSeconds
+            );
+
+            //- Write the VTK file of the bubbles and the series (master)
+            void writeVTK() const;
+
+            //- Write the film polygons of the bubbles to a VTK file
+            void writeFilmsVTK(const fileName& file) const;
+
 
         //- No copy construct
-        froth(const froth&) = delete;
+        frothFunctionObject(const frothFunctionObject&) = delete;
 
         //- No copy assignment
-        void operator=(const froth&) = delete;
+        void operator=(const frothFunctionObject&) = delete;
 
 
 public:
@@ -326,7 +382,7 @@ public:
     // Constructors
 
         //- Construct from Time and dictionary
-        froth
+        frothFunctionObject
         (
             const word& name,
             const Time& runTime,
@@ -335,7 +391,7 @@ public:
 
 
     //- Destructor
-    virtual ~froth();
+    virtual ~frothFunctionObject();
 
 
     // Member Functions
