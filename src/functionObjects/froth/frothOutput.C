@@ -3,8 +3,8 @@
     Copyright froth authors
 -------------------------------------------------------------------------------
     froth: the output besides the cloud: the log and froth.dat rows of each
-    advance, and the VTK series of the bubbles and films (OpenFOAM's vtk::
-    writers, inline base64 binary).
+    advance, and the VTK series of the bubbles and films (vtk::formatter
+    and vtk::seriesWriter, XML with inline base64 binary data).
 \*---------------------------------------------------------------------------*/
 
 #include "froth.H"
@@ -13,7 +13,6 @@
 #include "OFstream.H"
 #include "foamVtkOutput.H"
 #include "foamVtkSeriesWriter.H"
-#include "foamVtkSurfaceWriter.H"
 
 #include "froth/BubbleFoam.h"
 #include "froth/PowerDiagram.h"
@@ -264,30 +263,55 @@ void Foam::functionObjects::frothFunctionObject::writeFilmsVTK
     {
         points[k] = point(films.xyz[3*k], films.xyz[3*k + 1], films.xyz[3*k + 2]);
     }
-    faceList polys(nPoly);
-    labelList bubbleA(nPoly), bubbleB(nPoly);
+    labelList offsets(nPoly), bubbleA(nPoly), bubbleB(nPoly);
     for (label k = 0; k < nPoly; ++k)
     {
-        face& f = polys[k];
-        f.setSize(films.offsets[k + 1] - films.offsets[k]);
-        forAll(f, j)
-        {
-            f[j] = films.offsets[k] + j;
-        }
+        offsets[k] = films.offsets[k + 1];
         bubbleA[k] = label(b.id[pd.contacts()[k].i]);
         bubbleB[k] = label(b.id[pd.contacts()[k].j]);
     }
 
-    vtk::surfaceWriter writer
+    // By the formatter, as the bubbles (v1912's vtk::surfaceWriter writes a
+    // wrong size header for the XML connectivity). A film's points are its
+    // own, in order: the connectivity is the identity.
+    std::ofstream os(file);
+    autoPtr<vtk::formatter> format =
+        vtk::newFormatter(os, vtk::formatType::INLINE_BASE64);
+    format()
+        .xmlHeader()
+        .xmlComment("films time='" + mesh_.time().timeName() + "'")
+        .beginVTKFile<vtk::fileTag::POLY_DATA>();
+    format().tag
     (
-        points, polys, vtk::formatType::INLINE_BASE64, file, false
+        vtk::fileTag::PIECE,
+        vtk::fileAttr::NUMBER_OF_POINTS, nPts,
+        vtk::fileAttr::NUMBER_OF_POLYS, nPoly
     );
-    writer.writeGeometry();
-    writer.beginCellData();
-    writer.write("bubbleA", bubbleA);
-    writer.write("bubbleB", bubbleB);
-    writer.endCellData();
-    writer.close();
+
+    format().tag(vtk::fileTag::POINTS)
+        .beginDataArray<float, 3>(vtk::dataArrayAttr::POINTS);
+    format().writeSize(vtk::sizeofData<float, 3>(nPts));
+    vtk::writeList(format(), points);
+    format().flush();
+    format().endDataArray();
+    format().endTag(vtk::fileTag::POINTS);
+
+    format().tag(vtk::fileTag::POLYS);
+    format().beginDataArray<label>(vtk::dataArrayAttr::CONNECTIVITY);
+    format().writeSize(vtk::sizeofData<label>(nPts));
+    vtk::writeIdentity(format(), nPts);
+    format().flush();
+    format().endDataArray();
+    writeArray(format(), "offsets", offsets);
+    format().endTag(vtk::fileTag::POLYS);
+
+    format().beginCellData();
+    writeArray(format(), "bubbleA", bubbleA);
+    writeArray(format(), "bubbleB", bubbleB);
+    format().endCellData();
+
+    format().endPiece();
+    format().endTag(vtk::fileTag::POLY_DATA).endVTKFile();
 }
 
 
