@@ -5,32 +5,20 @@
 #include <algorithm>
 #include <cmath>
 
-#include "froth/Forces.h"
-
 namespace froth {
 
-void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples& s, const Parameters& p)
+void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement)
 {
     pairs_.clear();
     normals_.clear();
-    const Scalar maxDisplacement = p.maxDisplacement;
     if (!std::isfinite(maxDisplacement)) return;
-    // The rest lengths of the strong interaction (forces/StrongInteraction.cpp).
-    const bool drainage = p.drainage() && s.phi.size() == b.size();
     auto addPairs = [&](const auto& pairs, bool contact) {
         for (const auto& [i, j] : pairs)
         {
             const Vec3 d = b.x[i] - b.x[j];
             const Scalar len = d.norm(), gap = len - b.r[i] - b.r[j];
             const Vec3 n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
-            Scalar toRest = 0;
-            if (contact)
-            {
-                const Scalar w = drainage ? pairWetness(p.wetnessAt(s.phi[i]), p.wetnessAt(s.phi[j])) : p.wetness;
-                toRest = len - restLength(b.r[i], b.r[j], w);
-            }
-            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + (contact ? 0 : std::max<Scalar>(0, gap)),
-                              contact, n, toRest});
+            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap), contact, n});
         }
     };
     addPairs(t.contacts, true);
@@ -58,16 +46,8 @@ bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Sc
     {
         if (!p.contact && prediction) continue;
         const Vec3 rel = vel(p.i) - vel(p.j);
-        const Scalar vn = rel.dot(p.n);
-        if (!p.contact)
-        {
-            if (h * std::max<Scalar>(0, -vn) > target * p.allowance) return false;
-            continue;
-        }
-        // Towards the rest length: closing while longer, opening while shorter.
-        const Scalar rest = vn * p.toRest < 0 ? std::abs(p.toRest) : 0;
-        if (h * std::abs(vn) > target * (p.allowance + rest)) return false;
-        if (h * (rel - vn * p.n).norm() > target * p.allowance) return false;
+        const Scalar speed = p.contact ? rel.norm() : std::max<Scalar>(0, -rel.dot(p.n));
+        if (h * speed > target * p.allowance) return false;
     }
     if (!prediction)
     for (const Normal& q : normals_)

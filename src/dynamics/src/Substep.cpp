@@ -350,7 +350,7 @@ void BubbleFoam::accumulateForces(Scalar h, StepStats& st)
     for (std::size_t i = 0; i < n; ++i) mass_[i] = inertialMass(p_, b_.V0[i], s_.submerged[i]);
     // How far the step may move the foam (froth/StepLimits.h): relative
     // motion of neighbours, crossings of the surface and the walls.
-    limits_.build(b_, topo_, s_, p_);
+    limits_.build(b_, topo_, s_, p_.maxDisplacement);
 }
 
 void BubbleFoam::constrainWalls()

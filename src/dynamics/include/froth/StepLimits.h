@@ -5,16 +5,9 @@
 // other or a contact change go unnoticed, or a centre cross the liquid
 // surface or a wall unseen.  So the limits are on
 //   - the relative motion of every pair of Delaunay neighbours:
-//         h |v_i - v_j|_t <= maxDisplacement min(r_i, r_j)
-//         h |v_i - v_j|_n <= maxDisplacement min(r_i, r_j) + rest_ij
-//     for a contact, across and along the line of centres, rest_ij the
-//     distance to the spring's rest length when the pair moves towards it
-//     (a spring relaxing under the film friction, overdamped and implicit,
-//     moves towards its rest length and not past it: a new contact would
-//     otherwise set the step by its relaxation time, a millisecond for a
-//     coke bubble); for neighbours apart, only the speed at which they
+//         h |v_i - v_j| <= maxDisplacement min(r_i, r_j) + gap_ij
+//     for a contact; for neighbours apart, only the speed at which they
 //     close in counts (one sliding past another cannot pass through it),
-//         h max(0, -(v_i - v_j)_n) <= maxDisplacement min(r_i, r_j) + gap_ij,
 //     gap_ij = max(0, |x_i - x_j| - r_i - r_j) (two bubbles may close their
 //     gap and overlap by maxDisplacement radii in one step: a raft that
 //     moves as one is not limited, an arriving bubble arrives);
@@ -30,7 +23,6 @@
 #include <vector>
 
 #include "froth/LinearSystem.h"
-#include "froth/Parameters.h"
 #include "froth/Topology.h"
 
 namespace froth {
@@ -39,7 +31,7 @@ class StepLimits
 {
 public:
     /// The constraints of the current geometry and samples.
-    void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, const Parameters& p);
+    void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement);
     /// Whether every constraint holds, scaled by target, for a step of h at
     /// the velocities v + w dv (dv: 3n, a velocity change that scales with h).
     /// prediction: the contacts only (the next step's prediction: a longer
@@ -54,8 +46,7 @@ public:
     bool empty() const { return pairs_.empty() && normals_.empty(); }
 
 private:
-    // n: x_i - x_j, unit; toRest: |x_i - x_j| - l_ij of a contact (0 apart).
-    struct Pair { std::int32_t i, j; Scalar allowance; bool contact; Vec3 n; Scalar toRest; };
+    struct Pair { std::int32_t i, j; Scalar allowance; bool contact; Vec3 n; }; // n: x_i - x_j, unit
     struct Normal { std::int32_t i; Vec3 n; Scalar allowance; };
     std::vector<Pair> pairs_;
     std::vector<Normal> normals_;
