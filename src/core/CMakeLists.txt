@@ -1,7 +1,11 @@
-# frothCore: the OpenFOAM-free foam geometry (power diagram, contacts, volumes, films).
+# frothCore: the OpenFOAM-free foam geometry (power diagram, contacts, volumes,
+# films, a spatial order of the bubbles).
 # CGAL stays private: the public headers need Eigen only.
 add_library(frothCore STATIC
   src/PowerDiagram.cpp
+  src/PowerDiagramFilms.cpp
+  src/PowerDiagramSweeps.cpp
+  src/SpatialOrder.cpp
   src/version.cpp
 )
 target_include_directories(frothCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,7 +12,6 @@ add_library(frothDynamics STATIC
   src/SymmetricBlockMatrix.cpp
   src/Parameters.cpp
   src/PowerDiagramGeometry.cpp
-  src/SpatialOrder.cpp
   src/StepLimits.cpp
   src/Topology.cpp
   src/VolumeCorrection.cpp

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-// froth dynamics — a spatial order of the bubbles, for memory locality.
+// froth — a spatial order of the bubbles, for memory locality.
 //
 // Every per-contact loop (forces, assembly, the matrix product, adjacency)
 // reads the state of both bubbles of a pair.  Bubbles stored in the order
@@ -13,14 +13,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "froth/Types.h"
+#include <Eigen/Core>
 
 namespace froth {
 
 /// The indices 0..n-1 of the centres x along a Hilbert curve (CGAL's
 /// hilbert_sort, median policy: no random draw, so replicas that hold the
 /// same foam in the same order agree).  order[k] is the bubble to store at k.
-std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& x);
+std::vector<std::int32_t> spatialOrder(const std::vector<Eigen::Vector3d>& x);
 
 /// True if order is 0, 1, .. n-1.
 bool isIdentity(const std::vector<std::int32_t>& order);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-#include "froth/SpatialOrder.h"
+#include <froth/SpatialOrder.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
@@ -17,7 +17,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 
 } // namespace
 
-std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& x)
+std::vector<std::int32_t> spatialOrder(const std::vector<Eigen::Vector3d>& x)
 {
     std::vector<K::Point_3> p(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) p[i] = K::Point_3(x[i].x(), x[i].y(), x[i].z());
