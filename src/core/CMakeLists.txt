@@ -1,7 +1,8 @@
 # frothCore: the OpenFOAM-free foam geometry (power diagram, contacts, volumes,
-# films, a spatial order of the bubbles).
+# films, the foam as a surface mesh, a spatial order of the bubbles).
 # CGAL stays private: the public headers need Eigen only.
 add_library(frothCore STATIC
+  src/FoamSurface.cpp
   src/PowerDiagram.cpp
   src/PowerDiagramFilms.cpp
   src/PowerDiagramSweeps.cpp

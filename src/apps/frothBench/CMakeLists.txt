@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright froth authors
-# frothBench: the geometry, step and scene benchmarks (frothBench --help).
-add_executable(frothBench frothBench.cpp SceneBenchmark.cpp StepBenchmark.cpp)
+# frothBench: the geometry, step, surface and scene benchmarks (frothBench --help).
+add_executable(frothBench frothBench.cpp SceneBenchmark.cpp StepBenchmark.cpp SurfaceBenchmark.cpp)
 target_link_libraries(frothBench PRIVATE frothCore frothDynamics frothScenes CGAL::CGAL)

@@ -4,6 +4,7 @@
 //
 //   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T] [--jitter J]
 //   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
+//   frothBench --phase surface ...   (surface output per frame, SurfaceBenchmark.h)
 //   frothBench --scene soap4k|coke16k|coke100k ...   (the paper's scenes, SceneBenchmark.h)
 //
 // BubbleFoam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
@@ -33,6 +34,7 @@
 #include <froth/RandomFoam.h>
 #include "SceneBenchmark.h"
 #include "StepBenchmark.h"
+#include "SurfaceBenchmark.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
@@ -78,6 +80,7 @@ double median(std::vector<double> v)
                  "frothBench: %s\n"
                  "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2] [--jitter RADII]\n"
                  "       frothBench --phase step --bubbles N [options of the step benchmark]\n"
+                 "       frothBench --phase surface --bubbles N [--level L] [--repeat R] [--seed S] [--out FILE.ply]\n"
                  "       frothBench --scene soap4k|coke16k|coke100k [options of the scene benchmark]\n",
                  error.c_str());
     std::exit(2);
@@ -102,6 +105,12 @@ int main(int argc, char** argv)
         if (std::string(argv[k]) == "--phase" && std::string(argv[k + 1]) == "step")
         {
             return froth::runStepBenchmark(argc, argv);
+        }
+    // --phase surface: one frame of foam surface output (SurfaceBenchmark.h).
+    for (int k = 1; k + 1 < argc; ++k)
+        if (std::string(argv[k]) == "--phase" && std::string(argv[k + 1]) == "surface")
+        {
+            return froth::runSurfaceBenchmark(argc, argv);
         }
     // --scene: the paper's timing scenes (SceneBenchmark.h).
     for (int k = 1; k < argc; ++k)
