@@ -7,7 +7,7 @@
 #include <froth/RandomFoam.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,7 +18,9 @@ namespace froth {
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+// CPU seconds of this (single-threaded) process: on a shared, loaded
+// machine wall-clock times mostly measure the other processes.
+double now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 double median(std::vector<double> v)
 {

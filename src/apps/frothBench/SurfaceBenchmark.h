@@ -4,7 +4,8 @@
 //
 //   frothBench --phase surface --bubbles N [--level L] [--repeat R] [--seed S] [--out FILE.ply]
 //
-// On froth::makeRandomFoam(N, S) (RandomFoam.h), per repetition:
+// On froth::makeRandomFoam(N, S) (RandomFoam.h), per repetition, in CPU
+// seconds of the process:
 //   diagram_s   PowerDiagram::build + computeContacts (the writer builds its own)
 //   surface_s   froth::foamSurface at icosphere level L (default 2)
 //   ply_s       froth::writePly to FILE (default frothBench-surface.ply, removed after)
