@@ -108,6 +108,9 @@ CASES = [
     ("sigma 0 overridden by a negative physicalProperties.sigma", entry(WATER + " physicalProperties { sigma -1; }"),
      "keyword 'physicalProperties.sigma'", transport(r"^sigma\s+[^;]*;", "sigma 0;")),
     ("no constant/g", entry(WATER), ("constant/g", "physicalProperties { g"), remove("constant/g"), POST),
+    ("unknown surfaces format", entry(WATER + " surfaces { write yes; format (obj); }"), ("format", "obj")),
+    ("surfaces resolution out of range", entry(WATER + " surfaces { write yes; resolution 9; }"), "resolution"),
+    ("unknown surfaces keyword", entry(WATER + " surfaces { writ yes; }"), "writ"),
 ]
 
 

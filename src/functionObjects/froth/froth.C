@@ -415,6 +415,19 @@ bool Foam::functionObjects::frothFunctionObject::write()
     {
         writeVTK();
     }
+    if (surfaces_.active() && Pstream::master())
+    {
+        // Every processor holds the whole foam: the master writes it all.
+        const label nFaces = surfaces_.write
+        (
+            foam_->bubbles(),
+            mesh_.time().globalPath()/functionObject::outputPrefix/name()
+           /"surfaces",
+            instant(mesh_.time().value(), mesh_.time().timeName())
+        );
+        Log << type() << " " << name() << ": surfaces, " << nFaces
+            << " faces" << endl;
+    }
     return true;
 }
 

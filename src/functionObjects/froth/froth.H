@@ -101,6 +101,7 @@ Usage
         writeVTK          | Write a VTK series to postProcessing/<name>/VTK | no | true
         writeFilms        | Also the film polygons (films_<time>.vtp) | no     | false
         filmTolerance     | Largest sagitta of a film's arc chords [m] | no    | 0.05 x mean radius
+        surfaces          | Foam surfaces for rendering (frothSurfaces.H): write, format, resolution | no | none
     \endtable
 
     Sub-dictionary keywords:
@@ -137,6 +138,9 @@ Usage
         classification.samples            | sphere samples per bubble    | preset
         classification.sphereSampling     | phi on the sphere: tangentPlane (from the centre's phi and grad phi) or field (a surface query per sample) | tangentPlane
         killZones.<name>.box              | (min max) of a kill zone [m] | required
+        surfaces.write                    | write the foam surfaces at write times (postProcessing/<name>/surfaces) | false
+        surfaces.format                   | list of vtk (surfaces_<time>.vtp and a .series), ply (surfaces_<time>.ply) | (vtk)
+        surfaces.resolution               | icosphere level of a bubble, 20 x 4^level triangles (0 .. 6) | 2
     \endtable
 
     The inherited entries (region, enabled, log, timeStart, timeEnd,
@@ -168,6 +172,7 @@ SourceFiles
 
 #include <memory>
 #include "froth/Parameters.h"
+#include "frothSurfaces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -255,6 +260,9 @@ private:
         bool writeVTK_;
         bool writeFilms_;
         scalar filmTolerance_;
+
+        //- The foam surfaces for rendering
+        frothSurfaces surfaces_;
 
         //- Largest bubble diameter the injectors can give [m]
         scalar maxInjectedDiameter_;

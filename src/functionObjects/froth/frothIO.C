@@ -149,7 +149,8 @@ void Foam::functionObjects::frothFunctionObject::readControls(const dictionary& 
             "timeInterpolation", "walls", "solidPatches", "surfaceBand",
             "solver", "mass", "volumeCorrection", "bursting",
             "classification", "seed", "injectors", "maxBubbles",
-            "killZones", "writeVTK", "writeFilms", "filmTolerance"
+            "killZones", "writeVTK", "writeFilms", "filmTolerance",
+            "surfaces"
         },
         word::null
     );
@@ -163,6 +164,7 @@ void Foam::functionObjects::frothFunctionObject::readControls(const dictionary& 
     writeVTK_ = dict.getOrDefault<bool>("writeVTK", true);
     writeFilms_ = dict.getOrDefault<bool>("writeFilms", false);
     filmTolerance_ = dict.getOrDefault<scalar>("filmTolerance", 0);
+    surfaces_.read(dict, "froth '" + name() + "'");
     if (minInterval_ < 0)
     {
         FatalIOErrorInFunction(dict)
