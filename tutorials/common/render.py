@@ -1,14 +1,18 @@
 # froth: render the last state of a tutorial with ParaView (pvbatch):
 # bubbles as spheres coloured by class (liquid, surface, air), the films if
-# written, the alpha = 0.5 surface translucent.
+# written, the alpha = 0.5 surface translucent.  With --surfaces, the foam
+# as the paper draws it instead: the foam surfaces (froth's
+# surfaces { write yes; }), films and outer caps semi-transparent on a dark
+# background.
 #
 # usage: pvbatch render.py CASE_DIR OUTPUT.png [CLOUD] [--zoom F] [--focus X Y Z]
-#                          [--side X Y Z]
+#                          [--side X Y Z] [--surfaces]
 #   --zoom F        move the camera F times closer (default 1: the whole domain)
 #   --focus X Y Z   look at this point [m] (default the domain's centre)
 #   --side X Y Z    direction from the focus to the camera, made
 #                   perpendicular to "up" (default 1 -1.6 0.7)
 #   --size W H      picture size in pixels (default 1200 900)
+#   --surfaces      draw postProcessing/froth/surfaces/ instead of spheres
 import glob
 import json
 import os
@@ -23,6 +27,8 @@ while k < len(sys.argv):
         opts["zoom"] = float(sys.argv[k + 1]); k += 2
     elif a == "--size":
         opts["size"] = [int(sys.argv[k + 1]), int(sys.argv[k + 2])]; k += 3
+    elif a == "--surfaces":
+        opts["surfaces"] = True; k += 1
     elif a in ("--focus", "--side"):
         opts[a[2:]] = [float(x) for x in sys.argv[k + 1:k + 4]]; k += 4
     else:
@@ -39,7 +45,8 @@ last_time = last["time"]
 view = CreateView("RenderView")
 size = opts.get("size", [1200, 900])
 view.ViewSize = size
-view.Background = [1, 1, 1]
+surfacesMode = opts.get("surfaces", False)
+view.Background = [0.06, 0.07, 0.1] if surfacesMode else [1, 1, 1]
 view.OrientationAxesVisibility = 0
 try:
     view.UseColorPaletteForBackground = 0
@@ -94,34 +101,68 @@ else:
 od.ColorArrayName = ["POINTS", ""]
 od.DiffuseColor = [0.3, 0.3, 0.3]
 
-# The bubbles: spheres of their radius, coloured by class.
-bubbles = XMLPolyDataReader(FileName=[os.path.join(vtk, last["name"])])
-glyph = Glyph(Input=bubbles, GlyphType="Sphere")
-glyph.ScaleArray = ["POINTS", "radius"]
-glyph.ScaleFactor = 2.0
-glyph.GlyphMode = "All Points"
-glyph.GlyphType.ThetaResolution = 16
-glyph.GlyphType.PhiResolution = 12
-gd = Show(glyph, view)
-ColorBy(gd, ("POINTS", "type"))
-lut = GetColorTransferFunction("type")
-lut.InterpretValuesAsCategories = 1
-lut.Annotations = ["0", "liquid", "1", "surface", "2", "air"]
-lut.IndexedColors = [0.15, 0.35, 0.8, 0.95, 0.55, 0.1, 0.85, 0.85, 0.85]
-gd.SetScalarBarVisibility(view, True)
-bar = GetScalarBar(lut, view)
-bar.Title = "bubble class"
-bar.ComponentTitle = ""
-bar.TitleColor = [0, 0, 0]
-bar.LabelColor = [0, 0, 0]
 
-# The films, if written.
-films = os.path.join(vtk, "films_" + last["name"][len(cloud) + 1:])
-if os.path.exists(films):
-    fd = Show(XMLPolyDataReader(FileName=[films]), view)
-    fd.ColorArrayName = ["POINTS", ""]
-    fd.DiffuseColor = [0.9, 0.9, 1.0]
-    fd.Opacity = 0.5
+def threshold(source, lo, hi):
+    """Cells whose film value lies in [lo, hi]."""
+    t = Threshold(Input=source, Scalars=["CELLS", "film"])
+    try:
+        t.LowerThreshold, t.UpperThreshold = lo, hi
+    except AttributeError:
+        t.ThresholdRange = [lo, hi]
+    return t
+
+
+if surfacesMode:
+    # The foam surfaces of the write time nearest the bubbles': outer caps
+    # faint, films brighter, both seen through.
+    sdir = os.path.join(case, "postProcessing", "froth", "surfaces")
+    with open(os.path.join(sdir, "surfaces.vtp.series")) as f:
+        entry = min(json.load(f)["files"], key=lambda e: abs(e["time"] - last_time))
+    foam = XMLPolyDataReader(FileName=[os.path.join(sdir, entry["name"])])
+    for lo, hi, colour, opacity in ((0.0, 0.5, [0.75, 0.85, 1.0], 0.22), (0.5, 1.5, [1.0, 0.95, 0.85], 0.45)):
+        fd = Show(threshold(foam, lo, hi), view)
+        fd.ColorArrayName = ["POINTS", ""]
+        fd.DiffuseColor = colour
+        fd.Opacity = opacity
+        fd.Specular = 0.6
+    try:
+        view.UseDepthPeeling = 1
+        view.MaximumNumberOfPeels = 8
+    except AttributeError:
+        pass
+    sd.DiffuseColor = [0.25, 0.45, 0.75]
+    sd.Opacity = 0.25
+    od.DiffuseColor = [0.6, 0.6, 0.6]
+
+# The bubbles: spheres of their radius, coloured by class.
+if not surfacesMode:
+    bubbles = XMLPolyDataReader(FileName=[os.path.join(vtk, last["name"])])
+    glyph = Glyph(Input=bubbles, GlyphType="Sphere")
+    glyph.ScaleArray = ["POINTS", "radius"]
+    glyph.ScaleFactor = 2.0
+    glyph.GlyphMode = "All Points"
+    glyph.GlyphType.ThetaResolution = 16
+    glyph.GlyphType.PhiResolution = 12
+    gd = Show(glyph, view)
+    ColorBy(gd, ("POINTS", "type"))
+    lut = GetColorTransferFunction("type")
+    lut.InterpretValuesAsCategories = 1
+    lut.Annotations = ["0", "liquid", "1", "surface", "2", "air"]
+    lut.IndexedColors = [0.15, 0.35, 0.8, 0.95, 0.55, 0.1, 0.85, 0.85, 0.85]
+    gd.SetScalarBarVisibility(view, True)
+    bar = GetScalarBar(lut, view)
+    bar.Title = "bubble class"
+    bar.ComponentTitle = ""
+    bar.TitleColor = [0, 0, 0]
+    bar.LabelColor = [0, 0, 0]
+
+    # The films, if written.
+    films = os.path.join(vtk, "films_" + last["name"][len(cloud) + 1:])
+    if os.path.exists(films):
+        fd = Show(XMLPolyDataReader(FileName=[films]), view)
+        fd.ColorArrayName = ["POINTS", ""]
+        fd.DiffuseColor = [0.9, 0.9, 1.0]
+        fd.Opacity = 0.5
 
 # Look from the side and a little above, "up" against gravity (constant/g).
 import re  # noqa: E402
@@ -159,7 +200,7 @@ else:
     view.CameraParallelProjection = 0
 text = Text(Text="t = %.2f s" % last_time)
 td = Show(text, view)
-td.Color = [0, 0, 0]
+td.Color = [1, 1, 1] if surfacesMode else [0, 0, 0]
 td.WindowLocation = "Upper Left Corner"
 try:    # smallest file (pictures are committed)
     SaveScreenshot(out, view, ImageResolution=size, CompressionLevel="9")
