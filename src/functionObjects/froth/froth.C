@@ -14,6 +14,7 @@
 #include "bubbleInjector.H"
 #include "meshSampler.H"
 #include "meshFields.H"
+#include "containerPatches.H"
 #include "volFields.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -202,7 +203,11 @@ Foam::functionObjects::frothFunctionObject::frothFunctionObject
     maxInjectedDiameter_(0),
     injectedTo_(runTime.value()),
     runCpu_(),
-    cpuSeconds_(0)
+    cpuSeconds_(0),
+    dict_(),
+    defaultSolids_(true),
+    closedPatchesFound_(false),
+    meshChanged_(false)
 {
     // OpenFOAM turns a FatalError while constructing a function object into
     // a warning and runs on without it; bad input to froth must stop the run.
@@ -258,7 +263,12 @@ bool Foam::functionObjects::frothFunctionObject::read(const dictionary& dict)
         writeFileHeader(file());
     }
 
+    frothSampling::checkNotPeriodic(mesh_, dict, name());
+
+    // The solid patches; the patches that the velocity conditions close
+    // join them at the first step (addClosedPatches).
     const labelHashSet solidPatches(readSolidPatches(dict));
+    defaultSolids_ = !dict.found("solidPatches");
 
     sampler_.reset(new frothSampling::meshSampler(mesh_, solidPatches));
     if (timeInterpolation_)
@@ -272,11 +282,16 @@ bool Foam::functionObjects::frothFunctionObject::read(const dictionary& dict)
         start.time = mesh_.time().value();
         foam_->restore(start);
     }
+    checkRestartComplete();
     cloud_.reset(new frothCloud(mesh_, cloudName_, params_.rhoGas));
     // Written by write() after the foam has reached the write time, not
     // by the case's write before it.
     cloud_->writeOpt() = IOobject::NO_WRITE;
     readRestart();
+    if (const volVectorField* U = mesh_.findObject<volVectorField>(UName_))
+    {
+        addClosedPatches(*U);
+    }
 
     logModels();
 
@@ -292,6 +307,10 @@ bool Foam::functionObjects::frothFunctionObject::execute()
     const volScalarField* alpha = lookupField<volScalarField>(alphaName_, "alpha");
     const volVectorField* U = lookupField<volVectorField>(UName_, "U");
     const scalar t = mesh_.time().value();
+    if (!closedPatchesFound_)
+    {
+        addClosedPatches(*U);
+    }
 
     // Super-cycling: advance only every minInterval (and at write times).
     const bool due =
@@ -301,8 +320,9 @@ bool Foam::functionObjects::frothFunctionObject::execute()
         return true;
     }
 
-    if (mesh_.moving() || mesh_.topoChanging())
+    if (meshChanged_ || mesh_.moving() || mesh_.topoChanging())
     {
+        meshChanged_ = false;
         sampler_->moveMesh();
         if (previousSampler_.valid())
         {

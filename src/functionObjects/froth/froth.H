@@ -20,7 +20,9 @@ Description
     - builds phi, the signed distance to the alpha = 0.5 surface (negative in
       the liquid), in a band around the bubbles only, and psi, the distance
       to the walls (wall patches, and empty, wedge and symmetry patches,
-      which act as frictionless walls);
+      which act as frictionless walls; a patch of type patch whose
+      condition on U lets no fluid through, such as noSlip or
+      movingWallVelocity, is a wall too), where the mesh is now;
     - injects the bubbles its injectors give;
     - advances the foam core to the fluid time (sub-cycling its own step, or
       super-cycling over several fluid steps with minInterval) and removes,
@@ -32,7 +34,17 @@ Description
 
     Restart: the cloud of the start time is read back with the foam's state
     (ids, ages, target volumes, velocities, counters, the step counter that
-    keys the random numbers); the foam continues exactly.
+    keys the random numbers); the foam continues exactly. The state records
+    the size and checksum of every file of the cloud, and is written after
+    it: a restart reads the cloud only if its files match, and otherwise
+    (a run killed while writing that time) stops naming the incomplete
+    files.
+
+    Moving meshes and adaptive refinement: the foam holds the bubbles as
+    points in space; after a topology change the cloud's cells are found
+    again, and the walls and searches are rebuilt where the mesh moved.
+    Periodic (cyclic) patches stop the run at read time: the foam is not
+    periodic.
 
     Parallel: every processor holds and steps the whole foam (the foam is
     small next to the fluid); samples come from the processor that holds a
@@ -150,6 +162,8 @@ SourceFiles
     frothIO.C       reading and checking the dictionary
     frothState.C    the foam's state: restart, parallel broadcast, cloud
     frothOutput.C   froth.dat and the VTK series
+    frothMesh.C     the mesh's walls and changes (closed patches, refinement)
+    frothRestart.C  the record of a complete cloud write, checked at restart
 
 \*---------------------------------------------------------------------------*/
 
@@ -271,6 +285,15 @@ private:
         //- The froth dictionary (for error messages)
         dictionary dict_;
 
+        //- Whether the solid patches are the default (every wall patch)
+        bool defaultSolids_;
+
+        //- Whether the velocity conditions were searched for closed patches
+        bool closedPatchesFound_;
+
+        //- The mesh moved or changed topology since the last advance
+        bool meshChanged_;
+
 
     // Private Member Functions
 
@@ -330,6 +353,23 @@ private:
 
             //- Write the foam's state (besides the cloud) to the properties
             void writeState();
+
+
+        // Restart records (frothRestart.C)
+
+            //- Stop, naming the files, if the cloud or state of the start
+            //- time is not the one froth wrote completely (a killed run)
+            void checkRestartComplete();
+
+            //- Record the files of the cloud just written in the state
+            void recordCloudWrite();
+
+
+        // The mesh (frothMesh.C)
+
+            //- Patches of type patch that the velocity conditions close
+            //- (noSlip, movingWallVelocity, ...): walls to the bubbles
+            void addClosedPatches(const volVectorField& U);
 
             //- Parallel: every processor takes the master's foam after an
             //- advance (bit for bit; hints stay per processor)
@@ -404,6 +444,13 @@ public:
 
         //- Write the foam at write times
         virtual bool write();
+
+        //- The mesh changed topology (adaptive refinement): the foam keeps
+        //- the bubbles, the cell indices of the cloud are rebuilt
+        virtual void updateMesh(const mapPolyMesh& mpm);
+
+        //- The mesh moved
+        virtual void movePoints(const polyMesh& mesh);
 };
 
 

@@ -268,6 +268,21 @@ void Foam::functionObjects::frothFunctionObject::readRestart()
     s.counters.injected = all.size();
     s.nextId = all.empty() ? 0 : std::get<0>(all.back()) + 1;
     const dictionary& props = propertyDict();
+    if
+    (
+        props.getOrDefault<string>("cloudTime", string()) == mesh_.time().timeName()
+     && props.found("cloudBubbles")
+     && props.get<label>("cloudBubbles") != label(all.size())
+    )
+    {
+        FatalIOErrorInFunction(dict_)
+            << "froth '" << name() << "': the cloud of time "
+            << mesh_.time().timeName() << " holds " << all.size()
+            << " bubbles, but " << props.get<label>("cloudBubbles")
+            << " were written (uniform/functionObjects/functionObjectProperties,"
+            << " froth.cloudBubbles): the cloud is incomplete. Restart from"
+            << " an earlier time." << nl << exit(FatalIOError);
+    }
     foamScalars
     (
         s,
@@ -337,6 +352,8 @@ void Foam::functionObjects::frothFunctionObject::writeState()
         injState.add(inj.name(), d);
     }
     setProperty("injectors", injState);
+    // Last: a state cut short by a kill lacks the record.
+    recordCloudWrite();
     if (functionObject::postProcess)
     {
         // Time writes uniform/functionObjects/functionObjectProperties only

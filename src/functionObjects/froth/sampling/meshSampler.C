@@ -107,6 +107,21 @@ void Foam::frothSampling::meshSampler::moveMesh()
 }
 
 
+void Foam::frothSampling::meshSampler::addContainingPatches
+(
+    const labelHashSet& patches,
+    const bool solid
+)
+{
+    containingPatches_ |= patches;
+    if (solid)
+    {
+        solidPatches_ |= patches;
+    }
+    moveMesh();
+}
+
+
 void Foam::frothSampling::meshSampler::updateFields
 (
     const volScalarField* alpha,
@@ -208,7 +223,16 @@ Foam::label Foam::frothSampling::meshSampler::locate
     {
         return -1;
     }
-    return search_->findCell(p, (seed < mesh_.nCells() ? seed : -1), true);
+    const label walked =
+        search_->findCell(p, (seed < mesh_.nCells() ? seed : -1), true);
+    if (walked >= 0 || seed < 0 || seed >= mesh_.nCells() || !localBounds_.contains(p))
+    {
+        return walked;
+    }
+    // The walk from the seed goes to the neighbour whose centre is nearest
+    // and gives up where none is nearer (graded or skewed cells, a bubble
+    // that moved far, a moved mesh): it says "outside" of a point inside.
+    return search_->findCell(p, -1, true);
 }
 
 

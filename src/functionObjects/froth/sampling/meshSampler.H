@@ -102,6 +102,16 @@ public:
         //- The mesh moved or changed: rebuild searches and wall surfaces
         void moveMesh();
 
+        //- Also hold the bubbles by these patches (and, if solid, count
+        //- them as solids), from now on
+        void addContainingPatches(const labelHashSet& patches, const bool solid);
+
+        //- The patches that hold the bubbles in
+        const labelHashSet& containingPatches() const
+        {
+            return containingPatches_;
+        }
+
         //- New fluid fields. bubbles: the centres of all bubbles (all
         //- processors); band: how far from the bubbles phi must be exact
         void updateFields
@@ -112,7 +122,8 @@ public:
             const scalar band
         );
 
-        //- Cell containing p, walking from seed (-1: tree search only).
+        //- Cell containing p, walking from seed, by a tree search where the
+        //- walk gives up or seed is -1.
         //- -1 if p is not in this processor's mesh.
         label locate(const point& p, const label seed) const;
 
