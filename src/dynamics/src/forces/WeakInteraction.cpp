@@ -17,13 +17,25 @@
 
 namespace froth {
 
+namespace {
+// K1(a) / K1(b), kb = K1(b) when b < 600. Past x ~ 700 K1 underflows and
+// libstdc++'s cyl_bessel_k divides by zero (a trapped FPE under OpenFOAM):
+// beyond 600 the asymptote K1(x) ~ sqrt(pi / 2x) e^-x, within 3 / 8x.
+Scalar besselK1Ratio(Scalar a, Scalar b, Scalar kb)
+{
+    if (a < 600 && b < 600) return std::cyl_bessel_k(1.0, a) / kb;
+    return std::sqrt(b / a) * std::exp(std::min(b - a, Scalar(50)));
+}
+} // namespace
+
 FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator& out)
 {
     const Bubbles& b = in.b;
     const auto& w = in.s.surfaceWeight;
     const Scalar lc = in.p.capillaryLength, rr = in.p.referenceRadius;
     const Scalar Vhalf = 2.0 / 3.0 * 3.14159265358979323846 * rr * rr * rr;
-    const Scalar scale = in.p.weakAttraction / (Vhalf * Vhalf * std::cyl_bessel_k(1.0, 2 * rr / lc));
+    const Scalar scale = in.p.weakAttraction / (Vhalf * Vhalf);
+    const Scalar xRef = 2 * rr / lc, kRef = xRef < 600 ? std::cyl_bessel_k(1.0, xRef) : 0;
     for (const auto& [i, j] : in.topo.weakNeighbours)
     {
         const Scalar wij = w[i] * w[j];
@@ -34,7 +46,7 @@ FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator&
         const Scalar Wij = in.s.submerged[i] * in.volume[i] * in.s.submerged[j] * in.volume[j];
         // K1(x) ~ 1/x as x -> 0; bubbles closer than a hundredth of l_c are
         // in contact anyway (films, not menisci).
-        const Scalar F = scale * wij * Wij * std::cyl_bessel_k(1.0, std::max(len, 1e-2 * lc) / lc);
+        const Scalar F = scale * wij * Wij * besselK1Ratio(std::max(len, 1e-2 * lc) / lc, xRef, kRef);
         out.f[i] += F * (d / len);
         out.f[j] -= F * (d / len);
     }
