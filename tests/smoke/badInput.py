@@ -5,9 +5,11 @@
 interFoam with a FOAM FATAL (IO) ERROR that names the offending keyword,
 value, patch or field -- never a crash, a hang, a NaN or a silent run.
 
-A case may also change the case's own files (transportProperties, constant/g)
-and run another command (interFoam -postProcess: froth is constructed before
-the solver reads its fields). Its error must contain each of the given texts.
+A case may also change the case's own files (transportProperties, constant/g,
+the mesh, the fields) and run another command (interFoam -postProcess: froth
+is constructed before the solver reads its fields). Its error must contain
+each of the given texts. Odd but valid cases (RUNS) must run to the end with
+every froth.dat row finite and balanced, and print the given texts.
 
 usage: badInput.py CASE_DIR     (a meshed damBreak without a functions entry)
 Prints one line per case and "N passed, M failed"; exit status 1 on failure.
@@ -19,6 +21,9 @@ import sys
 from pathlib import Path
 
 SIZES = "sizeDistribution { type uniform; uniformDistribution { minValue 1e-3; maxValue 2e-3; } }"
+# 100 bubbles against the left wall and the floor of the damBreak slab.
+BOX = "(0.0005 0.0005 0.0005) (0.01 0.04 0.0141)"
+WALL_FILL = f"fill {{ type boxFill; box {BOX}; number 100; {SIZES} }}"
 POINT = f"nozzle {{ type pointSource; position (0.07 0.02 0.0073); rate 100; {SIZES} }}"
 
 
@@ -38,9 +43,65 @@ def transport(pattern, replacement):
 
 
 def remove(relative):
+    """Delete a file of the case."""
     def edit(case):
         (case / relative).unlink()
     return edit
+
+
+class RUNS:
+    """The case must run: exit 0, froth.dat finite and balanced every row,
+    no bubble left the domain unless allowed, and the log shows texts."""
+    def __init__(self, *texts, left=True):
+        self.texts = texts
+        self.left = left
+
+
+def foam(*args):
+    """Run an OpenFOAM utility in the case (mesh and field edits)."""
+    def edit(case):
+        subprocess.run(list(args), cwd=case, check=True, capture_output=True)
+    return edit
+
+
+def edits(*fs):
+    def edit(case):
+        for f in fs:
+            f(case)
+    return edit
+
+
+def setTo(relative, key, value):
+    return foam("foamDictionary", "-entry", key, "-set", value, relative)
+
+
+# 0.02 s instead of the table's 0.002 s
+END = setTo("system/controlDict", "endTime", "0.02")
+
+
+def wallsArePatches(case):
+    """The mesh's wall patches become plain patches (no wall group)."""
+    b = case / "constant" / "polyMesh" / "boundary"
+    text = re.sub(r"type\s+wall;", "type patch;", b.read_text())
+    b.write_text(re.sub(r"\s*inGroups\s+[^;]*wall[^;]*;", "", text))
+
+
+def openWalls(case):
+    """The former walls open: velocity and pressure of an outlet."""
+    for field, bc in (("U", "{ type zeroGradient; }"), ("p_rgh", "{ type fixedValue; value uniform 0; }")):
+        for patch in ("leftWall", "rightWall", "lowerWall"):
+            subprocess.run(["foamDictionary", "-entry", f"boundaryField.{patch}", "-set", bc, f"0/{field}"],
+                           cwd=case, check=True, capture_output=True)
+
+
+def alphaOnlyAtStart(case):
+    """Saved times 0.001 (no alpha.water) and 0.002 (all fields)."""
+    for t, keep in (("0.001", lambda n: n.name != "alpha.water"), ("0.002", lambda n: True)):
+        d = case / t
+        d.mkdir()
+        for f in (case / "0").iterdir():
+            if f.is_file() and keep(f) and not f.name.endswith(".orig"):
+                shutil.copy(f, d / f.name)
 
 
 WATER = "alpha alpha.water;"
@@ -108,6 +169,26 @@ CASES = [
     ("sigma 0 overridden by a negative physicalProperties.sigma", entry(WATER + " physicalProperties { sigma -1; }"),
      "keyword 'physicalProperties.sigma'", transport(r"^sigma\s+[^;]*;", "sigma 0;")),
     ("no constant/g", entry(WATER), ("constant/g", "physicalProperties { g"), remove("constant/g"), POST),
+    # A post-pass over saved times, one of which lacks the alpha field:
+    # OpenFOAM stops reading the fields, naming the file.
+    ("alpha at the start only (post-pass over a time without it)", entry(WATER),
+     ("cannot find file", "0.001/alpha.water"), alphaOnlyAtStart, POST),
+    # Odd cases that must run correctly.
+    ("no wall patches, closed by the velocity conditions", entry(WATER, WALL_FILL),
+     RUNS("treated as walls", left=False), edits(wallsArePatches, END)),
+    ("no wall patches and none closed", entry(WATER, WALL_FILL),
+     RUNS("nothing holds the bubbles in"), edits(wallsArePatches, openWalls, END)),
+    ("all-liquid domain", entry(WATER, WALL_FILL),
+     RUNS(left=False), edits(setTo("0/alpha.water", "internalField", "uniform 1"), END)),
+    ("all-gas domain", entry(WATER, WALL_FILL),
+     RUNS(left=False), edits(setTo("0/alpha.water", "internalField", "uniform 0"), END)),
+    # damBreak turned so that its empty direction is x, then y (gravity
+    # turned with it, along +z): the bubbles against the walls stay in.
+    ("2D, empty in x", entry(WATER, WALL_FILL.replace(BOX, "(0.0005 0.0005 -0.01) (0.0141 0.04 -0.0005)")),
+     RUNS(left=False), edits(foam("transformPoints", "-rotate", "((0 0 1) (1 0 0))"), END)),
+    ("2D, empty in y, gravity along z", entry(WATER, WALL_FILL.replace(BOX, "(0.0005 0.0005 -0.04) (0.01 0.0141 -0.0005)")),
+     RUNS(left=False), edits(foam("transformPoints", "-rotate", "((0 0 1) (0 1 0))"),
+                             setTo("constant/g", "value", "(0 0 9.81)"), END)),
 ]
 
 
@@ -125,6 +206,8 @@ def run(case_dir, name, text, expect, edit=None, command=("interFoam",)):
     except subprocess.TimeoutExpired:
         return False, "hung (no exit within 120 s)"
     out = p.stdout + p.stderr
+    if isinstance(expect, RUNS):
+        return runs(work, p, out, expect)
     if p.returncode == 0:
         return False, "interFoam ran to the end: the bad input was not caught"
     if p.returncode < 0 or p.returncode > 128:
@@ -138,6 +221,25 @@ def run(case_dir, name, text, expect, edit=None, command=("interFoam",)):
         return False, "the error does not name " + ", ".join(f"'{t}'" for t in missing)
     first = next((l for l in error.splitlines() if texts[0] in l), "").strip()
     return True, first[:110]
+
+
+def runs(work, p, out, expect):
+    if p.returncode != 0:
+        fatal = out[out.index("FOAM FATAL"):] if "FOAM FATAL" in out else out[-400:]
+        return False, f"exit status {p.returncode}: " + " ".join(fatal.split())[:200]
+    missing = [t for t in expect.texts if t not in out]
+    if missing:
+        return False, "the log does not show " + ", ".join(f"'{t}'" for t in missing)
+    dat = sorted(work.glob("postProcessing/froth/*/froth.dat"))
+    if not dat:
+        return False, "no froth.dat"
+    check = [sys.executable, str(Path(__file__).with_name("frothdat.py")), str(dat[-1])]
+    if not expect.left:
+        check.append("--no-left")
+    c = subprocess.run(check, capture_output=True, text=True)
+    if c.returncode != 0:
+        return False, "froth.dat: " + c.stdout.strip()
+    return True, "ran: " + c.stdout.strip()[:110]
 
 
 def main():
