@@ -66,10 +66,16 @@ void Foam::functionObjects::frothFunctionObject::checkRestartComplete()
     const fileName timeDir(time.path()/t);
     const fileName dir(timeDir/cloud::prefix/cloudName_);
     const fileName state(timeDir/"uniform"/"functionObjects"/"functionObjectProperties");
-    const fileName shown(fileName(t)/cloud::prefix/cloudName_);
+    // As the user finds them from the case: processorN/<time>/...
+    const std::string where
+    (
+        Pstream::parRun()
+      ? "processor" + Foam::name(Pstream::myProcNo()) + "/" + t : std::string(t)
+    );
+    const std::string shown(where + "/" + cloud::prefix + "/" + cloudName_);
     const std::string stateShown
     (
-        t + "/uniform/functionObjects/functionObjectProperties"
+        where + "/uniform/functionObjects/functionObjectProperties"
     );
 
     const dictionary& props = propertyDict();
