@@ -98,6 +98,12 @@ void Foam::functionObjects::frothFunctionObject::checkRestartComplete()
         bad = frothRestart::incompleteFiles(dir, files ? *files : dictionary());
         why = "its files differ from the record of their write in " + stateShown;
     }
+    else if (props.found("injected") && !props.found("cloudTime"))
+    {
+        // Written by a froth that kept no record: a state cut short does
+        // not parse, so this one is whole, and so is the cloud before it.
+        return;
+    }
     else if (isDir(dir) && readDir(dir, fileName::FILE).size())
     {
         for (const fileName& f : readDir(dir, fileName::FILE))
