@@ -48,4 +48,4 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/../tests ${PROJECT_BINARY_DIR}/tests)
 target_sources(frothCore PRIVATE ${PROJECT_SOURCE_DIR}/core/src/version.cpp)
 
 # Programs go to FOAM_USER_APPBIN (the install prefix Allwmake sets), on the PATH of etc/bashrc.
-install(TARGETS frothBench frothVerify RUNTIME DESTINATION bin)
+install(TARGETS frothBench frothVerify frothFuzz RUNTIME DESTINATION bin)
