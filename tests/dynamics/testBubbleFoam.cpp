@@ -417,6 +417,66 @@ TEST(BubbleFoam, RestartReproducesTheRun)
     EXPECT_THROW(b.restore(bad), InvalidInput);
 }
 
+// Bubbles risen into a corner of a closed box rest against three walls; the
+// normals of the walls they met are part of the state, so that a foam
+// restored from state() (a restart, the parallel broadcast every advance)
+// takes the same next step as the one never restored.  Without them the
+// corner bubbles would lose two of their constraints for a sub-step.
+TEST(BubbleFoam, StateKeepsTheWallNormalsOfACorner)
+{
+    Parameters p = quiet();
+    p.maxStep = 0.005;
+    // A current into the corner's two side walls, buoyancy into its top.
+    const FlatLiquid liquid = FlatLiquid::uniform(0.05, Vec3(0.05, 0.05, 0));
+    const BoxContainer box(Vec3(0, 0, 0), Vec3(0.01, 0.01, 0.01));
+    BubbleFoam a(p);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<Scalar> U(0, 1);
+    for (int k = 0; k < 40; ++k)
+        a.inject(Vec3(0.0075, 0.0075, 0.0075) + 0.0025 * Vec3(U(rng), U(rng), U(rng)), Vec3::Zero(),
+                 5e-4 * (0.8 + 0.4 * U(rng)));
+    // Until a bubble rests against two walls (they come and go as the
+    // cluster settles).
+    auto corners = [](const BubbleFoam::State& st) {
+        int c = 0;
+        for (const WallNormals& w : st.wallNormals) c += w.count >= 2;
+        return c;
+    };
+    for (int s = 0; s < 200 && corners(a.state()) == 0; ++s) a.advance(&liquid, &box, 0.005);
+    const BubbleFoam::State mid = a.state();
+    ASSERT_EQ(mid.wallNormals.size(), mid.bubbles.size());
+    const int corner = corners(mid);
+    ASSERT_GT(corner, 0) << "no bubble rests against two walls";
+
+    BubbleFoam b(p), c(p);
+    b.restore(mid);
+    BubbleFoam::State dropped = mid;
+    dropped.wallNormals.clear();
+    c.restore(dropped);
+    a.advance(&liquid, &box, 0.005);
+    b.advance(&liquid, &box, 0.005);
+    c.advance(&liquid, &box, 0.005);
+    ASSERT_EQ(a.bubbles().id, b.bubbles().id);
+    Scalar moved = 0, droppedMoved = 0;
+    for (std::size_t i = 0; i < a.bubbles().size(); ++i)
+    {
+        moved = std::max(moved, (a.bubbles().x[i] - b.bubbles().x[i]).norm());
+        droppedMoved = std::max(droppedMoved, (a.bubbles().x[i] - c.bubbles().x[i]).norm());
+    }
+    // To round-off (the restored foam rebuilds its triangulation and
+    // samples the fields again): 1e-12 radii.
+    EXPECT_LE(moved, 5e-16) << "restored with its wall normals";
+    EXPECT_GT(droppedMoved, 1e-9) << "the test does not depend on the normals";
+
+    BubbleFoam::State bad = mid;
+    bad.wallNormals.pop_back();
+    EXPECT_THROW(b.restore(bad), InvalidInput);
+    bad = mid;
+    bad.wallNormals[0].count = 1;
+    bad.wallNormals[0].n[0] = Vec3(2, 0, 0);
+    EXPECT_THROW(b.restore(bad), InvalidInput);
+}
+
 // A foam large enough to be kept in spatial order (froth/SpatialOrder.h):
 // injected in random order it is re-sorted, and must move as the same foam
 // injected already sorted (bubble by bubble, to round-off: only summation

@@ -194,7 +194,8 @@ void BubbleFoam::removeIndices(const std::vector<std::uint8_t>& keep)
 
 BubbleFoam::State BubbleFoam::state() const
 {
-    return State{b_, counters_, step_, nextId_, time_, hNext_, lastStep_};
+    return State{b_, counters_, step_, nextId_, time_, hNext_, lastStep_,
+                 wallNormals_.size() == b_.size() ? wallNormals_ : std::vector<WallNormals>()};
 }
 
 void BubbleFoam::restore(const State& s)
@@ -209,6 +210,14 @@ void BubbleFoam::restore(const State& s)
     if (s.counters.injected != s.bubbles.size() + s.counters.removed())
         throw InvalidInput("restore: counters do not balance (injected != alive + removed)");
     if (!std::isfinite(s.time)) throw InvalidInput("restore: time must be finite");
+    if (!s.wallNormals.empty() && s.wallNormals.size() != s.bubbles.size())
+        throw InvalidInput("restore: wall normals must be one per bubble, or none");
+    for (const WallNormals& w : s.wallNormals)
+    {
+        bool unit = w.count >= 0 && w.count <= 3;
+        for (int k = 0; unit && k < w.count; ++k) unit = std::abs(w.n[k].norm() - 1) < 1e-6;
+        if (!unit) throw InvalidInput("restore: wall normals must be at most 3 unit vectors");
+    }
     b_ = s.bubbles;
     counters_ = s.counters;
     step_ = s.step;
@@ -219,7 +228,7 @@ void BubbleFoam::restore(const State& s)
     topoValid_ = false;
     s_ = BubbleSamples();
     exposed_.clear();
-    wallNormals_.clear();
+    wallNormals_ = s.wallNormals;
 }
 
 StepStats BubbleFoam::advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t)

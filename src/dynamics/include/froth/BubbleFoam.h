@@ -117,8 +117,10 @@ public:
 
     /// Everything a restart needs: bubbles (ids, ages, V0, velocities, radii,
     /// classes, touchedSolid, hints, last Δv), counters, the step counter that
-    /// keys the random numbers, the next id, the time, the step suggestion
-    /// and the last step's length.
+    /// keys the random numbers, the next id, the time, the step suggestion,
+    /// the last step's length and the walls each bubble rests against (a
+    /// bubble in a corner keeps its constraints across a restore: the
+    /// parallel broadcast restores every advance).
     struct State
     {
         Bubbles bubbles;
@@ -128,6 +130,8 @@ public:
         Scalar time = 0;
         Scalar nextStep = 0; ///< adaptive step suggestion (0: maxStep)
         Scalar lastStep = 0; ///< the last sub-step's length, which dv belongs to (0: none)
+        /// One per bubble, or empty (none remembered).
+        std::vector<WallNormals> wallNormals;
     };
     State state() const;
     void restore(const State& s);
