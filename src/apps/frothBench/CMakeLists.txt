@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright froth authors
 # frothBench: the geometry, step and scene benchmarks (frothBench --help).
-add_executable(frothBench frothBench.cpp SceneBenchmark.cpp StepBenchmark.cpp)
+add_executable(frothBench frothBench.cpp SceneBenchmark.cpp SoakBenchmark.cpp StepBenchmark.cpp)
 target_link_libraries(frothBench PRIVATE frothCore frothDynamics frothScenes CGAL::CGAL)

@@ -5,6 +5,7 @@
 //   frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads T] [--jitter J]
 //   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
 //   frothBench --scene soap4k|coke16k|coke100k ...   (the paper's scenes, SceneBenchmark.h)
+//   frothBench --soak [--bubbles N] [--substeps S] ... (a long run's memory and bookkeeping, SoakBenchmark.h)
 //
 // BubbleFoam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
 // over a 12x range, random sequential addition with overlapping hard cores:
@@ -32,6 +33,7 @@
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
 #include "SceneBenchmark.h"
+#include "SoakBenchmark.h"
 #include "StepBenchmark.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -78,7 +80,8 @@ double median(std::vector<double> v)
                  "frothBench: %s\n"
                  "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2] [--jitter RADII]\n"
                  "       frothBench --phase step --bubbles N [options of the step benchmark]\n"
-                 "       frothBench --scene soap4k|coke16k|coke100k [options of the scene benchmark]\n",
+                 "       frothBench --scene soap4k|coke16k|coke100k [options of the scene benchmark]\n"
+                 "       frothBench --soak [--bubbles N] [--substeps S] [--warmup S] [--every A] [--seed K]\n",
                  error.c_str());
     std::exit(2);
 }
@@ -103,6 +106,9 @@ int main(int argc, char** argv)
         {
             return froth::runStepBenchmark(argc, argv);
         }
+    // --soak: a long run's memory and bookkeeping (SoakBenchmark.h).
+    for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]) == "--soak") return froth::runSoakBenchmark(argc, argv);
     // --scene: the paper's timing scenes (SceneBenchmark.h).
     for (int k = 1; k < argc; ++k)
         if (std::string(argv[k]) == "--scene")
