@@ -3,6 +3,7 @@
 // frothFuzz — the geometry core on random and adversarial sets of balls.
 //
 //   frothFuzz [--seconds S] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]
+//             [--allow KIND,KIND...]
 //   frothFuzz --replay CATEGORY SEED      (one case, its failures in full)
 //
 // Categories (round robin until --seconds are spent):
@@ -42,7 +43,9 @@
 //             a fresh build's contacts (ambiguous ones aside) and volumes
 //             (within 1e-7 of the ball: round-off of nearly cancelling pieces).
 // One JSON object per category and a summary are printed (and written to
-// --json); the exit status is 1 if any case failed.
+// --json); the exit status is 1 if any case failed, unless every failure is
+// of a kind --allow names (known and open: they are still counted and
+// printed, as "allowed").
 #include <froth/BallGeometry.h>
 #include <froth/PowerDiagram.h>
 
@@ -851,6 +854,7 @@ std::string jsonEscape(const std::string& s)
     std::fprintf(stderr,
                  "frothFuzz: %s\n"
                  "usage: frothFuzz [--seconds S] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]\n"
+                 "                 [--allow KIND,KIND...]\n"
                  "       frothFuzz --replay CATEGORY SEED\n",
                  error.c_str());
     std::exit(2);
@@ -863,7 +867,7 @@ int main(int argc, char** argv)
     double seconds = 45;
     std::uint64_t seed = 1;
     int caseSeconds = 20;
-    std::string json, replayCat;
+    std::string json, replayCat, allow;
     std::uint64_t replaySeed = 0;
     for (int a = 1; a < argc; ++a)
     {
@@ -877,6 +881,7 @@ int main(int argc, char** argv)
         else if (o == "--case-seconds") caseSeconds = std::atoi(value().c_str());
         else if (o == "--max-bubbles") maxBubbles = std::max(1, std::atoi(value().c_str()));
         else if (o == "--json") json = value();
+        else if (o == "--allow") allow = "," + value() + ",";
         else if (o == "--replay")
         {
             replayCat = value();
@@ -899,7 +904,7 @@ int main(int argc, char** argv)
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     Rng seeds(seed);
-    long total = 0;
+    long total = 0, unallowed = 0;
     while (elapsed() < seconds)
     {
         const int c = int(total++ % nCategories);
@@ -918,9 +923,12 @@ int main(int argc, char** argv)
             ++t.kinds[o.kind];
             if (o.kind == "crash") ++t.crashes;
             if (o.kind == "hang") ++t.hangs;
+            const bool allowed = allow.find("," + o.kind + ",") != std::string::npos;
+            unallowed += !allowed;
             const std::string line = std::string(categories[c]) + " " + std::to_string(s) + " " + o.kind + ": " + o.message;
             if (t.first.size() < 3) t.first.push_back(line);
-            std::fprintf(stderr, "frothFuzz: FAILED (replay: frothFuzz --replay %s)\n", line.c_str());
+            std::fprintf(stderr, "frothFuzz: FAILED%s (replay: frothFuzz --replay %s)\n", allowed ? " (allowed)" : "",
+                         line.c_str());
         }
     }
 
@@ -963,5 +971,8 @@ int main(int argc, char** argv)
         std::fputs(out.c_str(), f);
         std::fclose(f);
     }
-    return all.failed ? 1 : 0;
+    if (all.failed)
+        std::fprintf(stderr, "frothFuzz: %ld of %ld cases failed, %ld of a kind not allowed\n", all.failed, all.cases,
+                     unallowed);
+    return unallowed ? 1 : 0;
 }

@@ -92,8 +92,9 @@ struct CellGeometry
     double yv[4][3]; // c_c - x_v
     double pc;       // power of c_c
     double h[4];     // facet opposite l: signed distance of c_c, positive towards l
+    double pt[4];    // facet opposite l: power of its orthocentre c_t, pc - h^2 (exact in a flat cell)
     double a[6][2];  // edge e: plane position from x_i (a[e][0]) and from x_j (a[e][1])
-    double b[6][2];  // edge e, frame f (0 if the lens of e is empty)
+    double b[6][2];  // edge e, frame f
 };
 
 // Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
@@ -179,11 +180,13 @@ void exactFrames(CellGeometry& g)
         N[l] = CGAL::cross_product(P[q] - P[p], P[t] - P[p]);
         orientN[l] = Exact::FT(CGAL::sign(N[l] * (P[l] - P[p]))); // towards l
         g.h[l] = exactSignedDistance(Y[p], N[l], orientN[l]);
+        // pc - h^2 would cancel: c_c is far from a flat cell, c_t is not.
+        const Exact::Point_3 Ct = Exact().construct_weighted_circumcenter_3_object()(W[p], W[q], W[t]);
+        g.pt[l] = CGAL::to_double((Ct - P[p]) * (Ct - P[p]) - Exact::FT(g.w[p]));
     }
     for (int e = 0; e < 6; ++e)
     {
         const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
-        if (g.w[i] - g.a[e][0] * g.a[e][0] <= 0.0) continue; // empty lens: b stays 0
         const Exact::Vector_3 U = P[j] - P[i];
         const Exact::Vector_3 M0 = CGAL::cross_product(N[l], U), M1 = CGAL::cross_product(N[k], U);
         g.b[e][0] = exactSignedDistance(Y[i], M0, Exact::FT(CGAL::sign(M0 * (P[k] - P[i]))));
@@ -231,6 +234,7 @@ FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& radius,
             invN[l] = 1.0 / std::sqrt(dot(cr[l - 1], cr[l - 1]));
             g.h[l] = s * dot(y, cr[l - 1]) * invN[l];
         }
+        for (int l = 0; l < 4; ++l) g.pt[l] = g.pc - g.h[l] * g.h[l];
     }
     // b: with D = x_j - x_i, E = x_k - x_i and c_t - x_i = a u + b m in the
     // facet (u = D/|D|, m towards x_k), equal power to i and k gives
@@ -254,13 +258,10 @@ FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& radius,
         const double p = 0.5 * (Lsq + g.w[i] - g.w[j]);
         g.a[e][0] = p * invL;
         g.a[e][1] = L - g.a[e][0];
-        if (g.w[i] - g.a[e][0] * g.a[e][0] <= 0.0)
-        {
-            // Empty lens: never a contact, no piece of either ball reaches the
-            // face; b is not needed (0 makes every piece flat).
-            g.b[e][0] = g.b[e][1] = 0.0;
-            continue;
-        }
+        // Also for an empty lens (no piece of either ball reaches the face):
+        // b's sign says whether the edge is attached, and a lens that round-off
+        // empties here may not be empty where the contacts are emitted (a
+        // tangency).
         // Frame 0 lies in the facet opposite l (third vertex k), frame 1 in
         // the facet opposite k (third vertex l).
         const double qk = 0.5 * (L2[i][k] + g.w[i] - g.w[k]), ql = 0.5 * (L2[i][l] + g.w[i] - g.w[l]);
@@ -272,7 +273,7 @@ FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& radius,
 
 inline bool cellInK(const CellGeometry& g) { return g.pc <= 0.0; }
 
-inline bool facetCandidate(const CellGeometry& g, int l) { return g.h[l] >= 0.0 && g.pc - g.h[l] * g.h[l] <= 0.0; }
+inline bool facetCandidate(const CellGeometry& g, int l) { return g.h[l] >= 0.0 && g.pt[l] <= 0.0; }
 
 // Legs so long that the closed forms would lose precision: such (nearly flat)
 // cells take the general path, which treats them as infinite.
@@ -719,6 +720,16 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
         const double e2[3] = {p2.x() - p0.x(), p2.y() - p0.y(), p2.z() - p0.z()};
         cross(e1, e2, n);
         double len = std::sqrt(dot(n, n));
+        if (!(len > 1e-8 * std::sqrt(dot(e1, e1) * dot(e2, e2))))
+        {
+            // A facet that round-off makes (nearly) collinear, on the flat hull
+            // of a nearly collinear set: the normal from the exact cross product.
+            const Exact::Vector_3 E = CGAL::cross_product(
+                Exact::Point_3(p1.x(), p1.y(), p1.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()),
+                Exact::Point_3(p2.x(), p2.y(), p2.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()));
+            for (int k = 0; k < 3; ++k) n[k] = CGAL::to_double(E[k]);
+            len = std::sqrt(dot(n, n));
+        }
         // Exact side test: in a flat hull the fourth vertex is nearly in the
         // facet plane and a dot product would be noise.
         if (CGAL::orientation(p0.point(), p1.point(), p2.point(), p4.point()) == CGAL::POSITIVE) len = -len;
@@ -1028,14 +1039,31 @@ PowerDiagram& PowerDiagram::operator=(PowerDiagram&&) noexcept = default;
 
 namespace {
 
+// The sweep multiplies up to six lengths in plain doubles (the orthocentre's
+// flatness test: three squared edge lengths): lengths up to 1e50 stay
+// finite, and a set that spans at least 1e-35 keeps the sixth powers of its
+// (round-off limited) differences normal.
+constexpr double kMaxLength = 1e50, kMinSpan = 1e-35;
+
 void checkBubbles(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
     if (n > std::size_t(INT32_MAX)) throw std::invalid_argument("froth::PowerDiagram: too many bubbles");
+    double span = 0.0;
     for (std::size_t i = 0; i < n; ++i)
+    {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]) || !std::isfinite(r[i]) ||
             r[i] < 0.0)
             throw std::invalid_argument("froth::PowerDiagram: bubble " + std::to_string(i) +
                                         " has a non-finite centre or an invalid radius");
+        const double m = std::max(std::max(std::abs(x[i]), std::abs(y[i])), std::max(std::abs(z[i]), r[i]));
+        if (m > kMaxLength)
+            throw std::invalid_argument("froth::PowerDiagram: bubble " + std::to_string(i) +
+                                        " has a coordinate or radius beyond 1e50 (products of lengths would overflow)");
+        span = std::max(span, m);
+    }
+    if (span > 0.0 && span < kMinSpan)
+        throw std::invalid_argument("froth::PowerDiagram: every coordinate and radius is below 1e-35 in magnitude "
+                                    "(products of lengths would underflow): scale the set");
 }
 
 } // namespace

@@ -84,7 +84,10 @@ public:
     PowerDiagram& operator=(const PowerDiagram&) = delete;
 
     /// Rebuilds the regular triangulation of the n balls (structure of
-    /// arrays).  Radii must be >= 0 and finite; centres finite.  Clears all
+    /// arrays).  Radii must be >= 0 and finite, centres finite, and every
+    /// coordinate and radius at most 1e50 in magnitude, with at least one
+    /// of them at least 1e-35 (or all 0): else std::invalid_argument (the
+    /// sweep's products of lengths would overflow or underflow).  Clears all
     /// derived results.
     void build(std::size_t n, const double* x, const double* y, const double* z, const double* r);
     void build(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
