@@ -703,6 +703,74 @@ def scene_changes(data):
     return "\n".join(out)
 
 
+# The geometry fuzzer (frothFuzz): one object per category and a summary.
+FUZZ_WHAT = {
+    "random": "dense overlapping balls, radii over a 5x range, scales 1e-3 to 1e3",
+    "coincident": "centres repeated exactly, equal or other radii",
+    "nearCoincident": "centres repeated 1e-16 to 1e-6 radii apart",
+    "coplanar": "on z = const or a tilted plane (flat up to round-off), sometimes one ball off it",
+    "collinear": "on an axis or a tilted line, sometimes one ball off it",
+    "radiusSpread": "radii over up to 1e6, small balls on the big ones' spheres",
+    "huge": "scaled by up to 1e150 and/or moved by up to 1e300",
+    "tiny": "scaled by down to 1e-300",
+    "nested": "balls inside balls: concentric, internally tangent, chains",
+    "lattice": "cubic and square lattices, touching or overlapping",
+    "zeroRadius": "some or all radii 0",
+    "nonFinite": "NaN, +-Inf or a negative radius in build() or update(): must be refused",
+    "ballGeometry": "the orthoscheme closed forms on random legs (0, tiny, huge, infinite)",
+}
+
+
+def fuzz(data):
+    p = os.path.join(data, "fuzz.jsonl")
+    rows = read_jsonl(p)
+    cats = [r for r in rows if "category" in r]
+    summ = [r for r in rows if r.get("summary")]
+    if not cats or not summ:
+        return "*No data: section not run.*"
+    out = ["| category | what | cases | refused (InvalidInput) | pairs compared | ambiguous pairs | Monte Carlo samples | failed |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in cats:
+        fails = ", ".join(f"{k} {v}" for k, v in r["kinds"].items())
+        out.append(f"| {r['category']} | {FUZZ_WHAT.get(r['category'], '')} | {r['cases']} | {r['rejected']} | "
+                   f"{r['pairs']} | {r['ambiguous']} | {r['samples']} | {r['failed']}{' (' + fails + ')' if fails else ''} |")
+    s = summ[-1]
+    out.append(f"| **all** | | {s['cases']} | {s['rejected']} | {s['pairs']} | {s['ambiguous']} | {s['samples']} | "
+               f"{s['failed']} ({s['crashes']} crashes, {s['hangs']} hangs) |")
+    firsts = [f for r in cats for f in r.get("first", [])]
+    text = "\n".join(out)
+    if firsts:
+        text += "\n\nFirst failures (replay with `frothFuzz --replay CATEGORY SEED`):\n\n" + "\n".join(
+            f"- `{f}`" for f in firsts[:12])
+    return text + "\n\n" + caption(read_meta(data, "fuzz"),
+                                    f"frothFuzz, {g(s['seconds'])} s from seed {s['seed']}, up to {s['max_bubbles']} balls a set.")
+
+
+def soak(data):
+    p = os.path.join(data, "soak.jsonl")
+    rows = read_jsonl(p)
+    summ = [r for r in rows if r.get("summary")]
+    prog = [r for r in rows if r.get("soak") and not r.get("summary")]
+    if not summ and not prog:
+        return "*No data: section not run.*"
+    meta = read_meta(data, "soak")
+    if not summ:
+        r = prog[-1]
+        return (f"Stopped early at {r['substeps']} sub-steps ({r['alive']} alive, {r['injected']} injected, "
+                f"{r['burst']} burst, {r['merged']} merged, {r['killed']} killed; resident {g(r['rss_mb'])} MB; "
+                f"balanced: {r['balanced']}).\n\n" + caption(meta, "frothBench --soak."))
+    r = summ[-1]
+    out = ["| bubbles | sub-steps (advances) | foam time [s] | injected | burst | merged | killed | alive at the end | "
+           "resident after warm-up, at the end [MB] | growth | min, max after warm-up [MB] | bookkeeping errors | "
+           "non-finite | s per sub-step | |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    out.append(f"| {r['bubbles']} | {r['substeps']} ({r['advances']}) | {g(r['t'])} | {r['injected']} | {r['burst']} | "
+               f"{r['merged']} | {r['killed']} | {r['alive']} | {g(r['rss_warm_mb'])}, {g(r['rss_end_mb'])} | "
+               f"{g(100 * r['rss_growth'])} % | {g(r['rss_min_mb'])}, {g(r['rss_max_mb'])} | {r['bookkeeping_errors']} | "
+               f"{r['non_finite']} | {g(r['seconds_per_substep'])} | {'pass' if r['pass'] else '**fail**'} |")
+    return "\n".join(out) + "\n\n" + caption(meta, f"frothBench --soak, warm-up {r['warmup_substeps']} sub-steps.")
+
+
 def targets_table(rows):
     out = ["| target | goal | measured | |", "|---|---|---|---|"]
     for name, goal, value, ok in rows:
@@ -878,7 +946,7 @@ def main():
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     os.makedirs(a.images, exist_ok=True)
-    metas = {k: read_meta(a.data, k) for k in ("verify", "sweep", "stability", "tutorials")}
+    metas = {k: read_meta(a.data, k) for k in ("verify", "sweep", "stability", "tutorials", "fuzz", "soak")}
     sweep = read_jsonl(os.path.join(a.data, "sweep.jsonl"))
     sweep = [r for r in sweep if "sweep" in r]
     v = {}
@@ -906,6 +974,8 @@ def main():
     v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
     v["scenes_table"] = scenes(a.data)
     v["scene_changes_table"] = scene_changes(a.data)
+    v["fuzz_table"] = fuzz(a.data)
+    v["soak_table"] = soak(a.data)
     v["targets_table"] = targets_table(b.pop("_targets", []) + TUTORIAL_TARGETS)
     v["summary"] = summary(sweep, b) + ("\n" + tolerance_line if tolerance_line else "")
     text = string.Template(open(a.template).read()).substitute(v)
