@@ -108,6 +108,20 @@ namespace
             data[i] = toParticle(b, i);
         }
         os << ids << x << data;
+        // The walls each bubble rests against (count, three normals), when
+        // the foam remembers them: a bubble in a corner keeps its
+        // constraints.  The broadcast only: a restart starts without them.
+        const std::vector<froth::WallNormals>& wn = m.s.wallNormals;
+        List<scalar> walls(wn.size() == b.size() ? 10*n : 0);
+        for (label i = 0; i < walls.size()/10; ++i)
+        {
+            walls[10*i] = wn[i].count;
+            for (label k = 0; k < 9; ++k)
+            {
+                walls[10*i + 1 + k] = wn[i].n[k/3][k%3];
+            }
+        }
+        os << walls;
         return os;
     }
 
@@ -126,7 +140,18 @@ namespace
         labelList ids;
         pointField x;
         List<frothParticle::bubbleData> data;
-        is >> ids >> x >> data;
+        List<scalar> walls;
+        is >> ids >> x >> data >> walls;
+        m.s.wallNormals.assign(walls.size()/10, froth::WallNormals());
+        for (froth::WallNormals& w : m.s.wallNormals)
+        {
+            const label i = label(&w - m.s.wallNormals.data());
+            w.count = label(walls[10*i]);
+            for (label k = 0; k < 9; ++k)
+            {
+                w.n[k/3][k%3] = walls[10*i + 1 + k];
+            }
+        }
 
         froth::Bubbles& b = m.s.bubbles;
         std::unordered_map<froth::BubbleId, froth::Hint> hintOf;
