@@ -747,28 +747,38 @@ def fuzz(data):
 
 
 def soak(data):
-    p = os.path.join(data, "soak.jsonl")
-    rows = read_jsonl(p)
-    summ = [r for r in rows if r.get("summary")]
-    prog = [r for r in rows if r.get("soak") and not r.get("summary")]
-    if not summ and not prog:
-        return "*No data: section not run.*"
-    meta = read_meta(data, "soak")
-    if not summ:
-        r = prog[-1]
-        return (f"Stopped early at {r['substeps']} sub-steps ({r['alive']} alive, {r['injected']} injected, "
-                f"{r['burst']} burst, {r['merged']} merged, {r['killed']} killed; resident {g(r['rss_mb'])} MB; "
-                f"balanced: {r['balanced']}).\n\n" + caption(meta, "frothBench --soak."))
-    r = summ[-1]
+    """One row per soak run (data/soak*.jsonl); a run stopped early shows its last progress line."""
+    import glob
     out = ["| bubbles | sub-steps (advances) | foam time [s] | injected | burst | merged | killed | alive at the end | "
            "resident after warm-up, at the end [MB] | growth | min, max after warm-up [MB] | bookkeeping errors | "
            "non-finite | s per sub-step | |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    out.append(f"| {r['bubbles']} | {r['substeps']} ({r['advances']}) | {g(r['t'])} | {r['injected']} | {r['burst']} | "
-               f"{r['merged']} | {r['killed']} | {r['alive']} | {g(r['rss_warm_mb'])}, {g(r['rss_end_mb'])} | "
-               f"{g(100 * r['rss_growth'])} % | {g(r['rss_min_mb'])}, {g(r['rss_max_mb'])} | {r['bookkeeping_errors']} | "
-               f"{r['non_finite']} | {g(r['seconds_per_substep'])} | {'pass' if r['pass'] else '**fail**'} |")
-    return "\n".join(out) + "\n\n" + caption(meta, f"frothBench --soak, warm-up {r['warmup_substeps']} sub-steps.")
+    caps = []
+    for p in sorted(glob.glob(os.path.join(data, "soak*.jsonl"))):
+        rows = read_jsonl(p)
+        summ = [r for r in rows if r.get("summary")]
+        prog = [r for r in rows if r.get("soak") and not r.get("summary")]
+        name = os.path.basename(p)[:-len(".jsonl")]
+        meta = read_meta(data, name)
+        if summ:
+            r = summ[-1]
+            out.append(f"| {r['bubbles']} | {r['substeps']} ({r['advances']}) | {g(r['t'])} | {r['injected']} | "
+                       f"{r['burst']} | {r['merged']} | {r['killed']} | {r['alive']} | {g(r['rss_warm_mb'])}, "
+                       f"{g(r['rss_end_mb'])} | {g(100 * r['rss_growth'])} % | {g(r['rss_min_mb'])}, {g(r['rss_max_mb'])} | "
+                       f"{r['bookkeeping_errors']} | {r['non_finite']} | {g(r['seconds_per_substep'])} | "
+                       f"{'pass' if r['pass'] else '**fail**'} |")
+            caps.append(caption(meta, f"frothBench --soak, {r['bubbles']} bubbles, warm-up {r['warmup_substeps']} sub-steps."))
+        elif prog:
+            r = prog[-1]
+            out.append(f"| {r['alive']} alive, **stopped early** | {r['substeps']} ({r['advance']}) | {g(r['t'])} | "
+                       f"{r['injected']} | {r['burst']} | {r['merged']} | {r['killed']} | {r['alive']} | "
+                       f"–, {g(r['rss_mb'])} (min, max of the run {g(min(q['rss_mb'] for q in prog))}, "
+                       f"{g(max(q['rss_mb'] for q in prog))}) | – | – | balanced at every advance: "
+                       f"{all(q['balanced'] for q in prog)} | – | {g(r['seconds'] / max(r['substeps'], 1))} | |")
+            caps.append(caption(meta, "frothBench --soak, stopped before the end (the progress lines so far)."))
+    if len(out) == 2:
+        return "*No data: section not run.*"
+    return "\n".join(out) + "\n\n" + "\n\n".join(caps)
 
 
 def targets_table(rows):
@@ -946,7 +956,7 @@ def main():
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     os.makedirs(a.images, exist_ok=True)
-    metas = {k: read_meta(a.data, k) for k in ("verify", "sweep", "stability", "tutorials", "fuzz", "soak")}
+    metas = {k: read_meta(a.data, k) for k in ("verify", "sweep", "stability", "tutorials", "fuzz", "soak", "soak100k")}
     sweep = read_jsonl(os.path.join(a.data, "sweep.jsonl"))
     sweep = [r for r in sweep if "sweep" in r]
     v = {}
