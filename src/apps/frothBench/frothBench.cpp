@@ -6,6 +6,7 @@
 //   frothBench --phase step ...   (froth::runStepBenchmark, StepBenchmark.h)
 //   frothBench --phase surface ...   (surface output per frame, SurfaceBenchmark.h)
 //   frothBench --scene soap4k|coke16k|coke100k ...   (the paper's scenes, SceneBenchmark.h)
+//   frothBench --soak [--bubbles N] [--substeps S] ... (a long run's memory and bookkeeping, SoakBenchmark.h)
 //
 // BubbleFoam: froth::makeRandomFoam(N, S) (RandomFoam.h: truncated log-normal radii
 // over a 12x range, random sequential addition with overlapping hard cores:
@@ -33,6 +34,7 @@
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
 #include "SceneBenchmark.h"
+#include "SoakBenchmark.h"
 #include "StepBenchmark.h"
 #include "SurfaceBenchmark.h"
 
@@ -81,7 +83,8 @@ double median(std::vector<double> v)
                  "usage: frothBench --phase geometry --bubbles N [--repeat R] [--seed S] [--threads 1|2] [--jitter RADII]\n"
                  "       frothBench --phase step --bubbles N [options of the step benchmark]\n"
                  "       frothBench --phase surface --bubbles N [--level L] [--repeat R] [--seed S] [--out FILE.ply]\n"
-                 "       frothBench --scene soap4k|coke16k|coke100k [options of the scene benchmark]\n",
+                 "       frothBench --scene soap4k|coke16k|coke100k [options of the scene benchmark]\n"
+                 "       frothBench --soak [--bubbles N] [--substeps S] [--warmup S] [--every A] [--seed K]\n",
                  error.c_str());
     std::exit(2);
 }
@@ -112,6 +115,9 @@ int main(int argc, char** argv)
         {
             return froth::runSurfaceBenchmark(argc, argv);
         }
+    // --soak: a long run's memory and bookkeeping (SoakBenchmark.h).
+    for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]) == "--soak") return froth::runSoakBenchmark(argc, argv);
     // --scene: the paper's timing scenes (SceneBenchmark.h).
     for (int k = 1; k < argc; ++k)
         if (std::string(argv[k]) == "--scene")

@@ -31,14 +31,31 @@ PowerDiagram& PowerDiagram::operator=(PowerDiagram&&) noexcept = default;
 
 namespace {
 
+// The sweep multiplies up to six lengths in plain doubles (the orthocentre's
+// flatness test: three squared edge lengths): lengths up to 1e50 stay
+// finite, and a set that spans at least 1e-35 keeps the sixth powers of its
+// (round-off limited) differences normal.
+constexpr double kMaxLength = 1e50, kMinSpan = 1e-35;
+
 void checkBubbles(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
     if (n > std::size_t(INT32_MAX)) throw std::invalid_argument("froth::PowerDiagram: too many bubbles");
+    double span = 0.0;
     for (std::size_t i = 0; i < n; ++i)
+    {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]) || !std::isfinite(r[i]) ||
             r[i] < 0.0)
             throw std::invalid_argument("froth::PowerDiagram: bubble " + std::to_string(i) +
                                         " has a non-finite centre or an invalid radius");
+        const double m = std::max(std::max(std::abs(x[i]), std::abs(y[i])), std::max(std::abs(z[i]), r[i]));
+        if (m > kMaxLength)
+            throw std::invalid_argument("froth::PowerDiagram: bubble " + std::to_string(i) +
+                                        " has a coordinate or radius beyond 1e50 (products of lengths would overflow)");
+        span = std::max(span, m);
+    }
+    if (span > 0.0 && span < kMinSpan)
+        throw std::invalid_argument("froth::PowerDiagram: every coordinate and radius is below 1e-35 in magnitude "
+                                    "(products of lengths would underflow): scale the set");
 }
 
 } // namespace

@@ -280,6 +280,16 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
         const double e2[3] = {p2.x() - p0.x(), p2.y() - p0.y(), p2.z() - p0.z()};
         cross(e1, e2, n);
         double len = std::sqrt(dot(n, n));
+        if (!(len > 1e-8 * std::sqrt(dot(e1, e1) * dot(e2, e2))))
+        {
+            // A facet that round-off makes (nearly) collinear, on the flat hull
+            // of a nearly collinear set: the normal from the exact cross product.
+            const Exact::Vector_3 E = CGAL::cross_product(
+                Exact::Point_3(p1.x(), p1.y(), p1.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()),
+                Exact::Point_3(p2.x(), p2.y(), p2.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()));
+            for (int k = 0; k < 3; ++k) n[k] = CGAL::to_double(E[k]);
+            len = std::sqrt(dot(n, n));
+        }
         // Exact side test: in a flat hull the fourth vertex is nearly in the
         // facet plane and a dot product would be noise.
         if (CGAL::orientation(p0.point(), p1.point(), p2.point(), p4.point()) == CGAL::POSITIVE) len = -len;
