@@ -11,6 +11,11 @@ usage: cloud.py count DIR                      number of bubbles
        cloud.py stuck DIR XMIN YMIN ZMIN XMAX YMAX ZMAX
                  bubbles that touched a solid and still touch a face of the
                  box (all but its top): "N stuck (N on the floor, N on the sides)"
+       cloud.py pinned DIR XMIN YMIN ZMIN XMAX YMAX ZMAX LEVEL SPEED
+                 bubbles under the liquid surface at z = LEVEL that touched a
+                 solid and still touch a side face of the box, slower than SPEED
+                 (held on the glass; a bubble sliding up it moves at its rise
+                 speed): "N pinned on the sides of M there"
        cloud.py clusters DIR                   surface bubbles in contact with another
        cloud.py layers DIR LEVEL               layers of foam on a liquid surface at z = LEVEL
        cloud.py dryness DIR LEVEL H            sphere inflation d / d(V0) low in the foam
@@ -192,6 +197,20 @@ def main(argv):
             elif min(x[0] - lo[0], hi[0] - x[0], x[1] - lo[1], hi[1] - x[1]) < r + gap:
                 sides += 1
         print(f"{floor + sides} stuck ({floor} on the floor, {sides} on the sides)")
+        return 0
+    if argv[1] == "pinned":
+        lo = [float(x) for x in argv[3:6]]
+        hi = [float(x) for x in argv[6:9]]
+        level, speed = float(argv[9]), float(argv[10])
+        there = pinned = 0
+        for b in cloud(argv[2]).values():
+            x, r = b["position"], b["d"] / 2
+            if not b.get("touchedSolid") or x[2] - lo[2] < 1.5 * r or x[2] > level - r:
+                continue
+            if min(x[0] - lo[0], hi[0] - x[0], x[1] - lo[1], hi[1] - x[1]) < 1.5 * r:
+                there += 1
+                pinned += math.sqrt(sum(u * u for u in b["U"])) < speed
+        print(f"{pinned} pinned on the sides of {there} there")
         return 0
     if argv[1] == "clusters":
         c = cloud(argv[2])
