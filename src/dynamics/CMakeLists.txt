@@ -18,9 +18,12 @@ add_library(frothDynamics STATIC
   src/forces/Buoyancy.cpp
   src/forces/Damping.cpp
   src/forces/Drag.cpp
+  src/forces/DragLaws.cpp
   src/forces/ForceModels.cpp
+  src/forces/ForceTable.cpp
   src/forces/Gravity.cpp
   src/forces/LiquidAdhesion.cpp
+  src/forces/Pinning.cpp
   src/forces/SolidAdhesion.cpp
   src/forces/SolidAttraction.cpp
   src/forces/StrongInteraction.cpp

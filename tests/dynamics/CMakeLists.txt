@@ -16,6 +16,9 @@ froth_dynamics_test(testStability)
 froth_dynamics_test(testPresets)
 froth_dynamics_test(testIntegrator)
 froth_dynamics_test(testTopology)
+froth_dynamics_test(testDragLaws)
+froth_dynamics_test(testForceTable)
+froth_dynamics_test(testPinning)
 
 # frothVerify --sweep: both integrators on the terminal-velocity case, every
 # configuration ran (no "failed"), and bad options are refused.

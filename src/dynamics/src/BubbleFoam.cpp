@@ -13,6 +13,7 @@
 
 #include "froth/Bursting.h"
 #include "froth/Classification.h"
+#include "froth/ForceTable.h"
 #include "froth/Random.h"
 #include "froth/SpatialOrder.h"
 #include "froth/VolumeCorrection.h"
@@ -70,8 +71,8 @@ FieldNeeds BubbleFoam::needs() const
     n.liquid = true; // phi decides the class and the submerged fraction
     n.liquidVelocity = p_.dragCoefficient > 0;
     n.sphereSamples = p_.weakAttraction > 0 || p_.liquidAdhesion > 0 || p_.solidAttraction > 0 || p_.burstRate > 0;
-    n.solid = p_.walls || p_.solidAdhesion > 0 || p_.solidAttraction > 0
-           || (p_.burstRate > 0 && p_.wallBurstFactor != 1);
+    n.solid = p_.walls || (p_.burstRate > 0 && p_.wallBurstFactor != 1);
+    for (const ForceModel& m : forceModels()) n.solid = n.solid || (m.needsSolid && m.enabled(p_));
     return n;
 }
 
@@ -343,10 +344,16 @@ void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid,
     // a seed of their own, apart from the foam's per-step draws.
     std::vector<std::uint8_t> keep(lone.size(), 1);
     std::size_t burst = 0;
+    // A lone air bubble touches nothing: it hangs (froth/Bursting.h).
+    if (p_.hangingTime > 0)
+        for (std::size_t i = 0; i < lone.size(); ++i)
+            if (lone.cls[i] == BubbleClass::air &&
+                uniform01(p_.seed ^ 0x48616E67ull, lone.id[i], step_) < hangingProbability(p_, dt))
+            { keep[i] = 0; ++burst; }
     if (p_.burstRate > 0)
         for (std::size_t i = 0; i < lone.size(); ++i)
         {
-            if (lone.cls[i] == BubbleClass::liquid) continue;
+            if (lone.cls[i] == BubbleClass::liquid || !keep[i]) continue;
             const Scalar P = burstProbability(p_, lone.r[i], lone.age[i] - dt, dt);
             if (uniform01(p_.seed ^ 0x4C6F6E65ull, lone.id[i], step_) < P) { keep[i] = 0; ++burst; }
         }

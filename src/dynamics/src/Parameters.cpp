@@ -3,6 +3,8 @@
 // Defaults from physical properties; the derivation is doc/parameters.md.
 #include "froth/Parameters.h"
 
+#include "froth/ForceTable.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -17,7 +19,7 @@ void positive(const char* name, Scalar v)
     {
         std::ostringstream s;
         s << "parameter " << name << " = " << v << ": must be positive and finite";
-        throw InvalidInput(s.str());
+        throw InvalidInput(name, s.str());
     }
 }
 void nonNegative(const char* name, Scalar v)
@@ -26,7 +28,7 @@ void nonNegative(const char* name, Scalar v)
     {
         std::ostringstream s;
         s << "parameter " << name << " = " << v << ": must be >= 0 and finite";
-        throw InvalidInput(s.str());
+        throw InvalidInput(name, s.str());
     }
 }
 } // namespace
@@ -52,13 +54,15 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     positive("bubbleRadius", q.bubbleRadius);
     nonNegative("liquidFraction", q.liquidFraction);
     positive("referenceStep", q.referenceStep);
-    if (!q.g.allFinite()) throw InvalidInput("parameter g: must be finite");
+    if (!q.g.allFinite()) throw InvalidInput("g", "parameter g: must be finite");
 
     Parameters p;
     const Scalar r = q.bubbleRadius, V = 4.0 / 3.0 * pi * r * r * r, g = q.g.norm();
     p.rhoLiquid = q.rhoLiquid;
     p.rhoGas = q.rhoGas;
     p.g = q.g;
+    p.muLiquid = q.muLiquid;
+    p.surfaceTension = q.sigma;
     // A film of area pi r delta under the Laplace pressure 2 sigma / r.
     p.stiffness = 2 * pi * q.sigma;
     // Meniscus restoring force of the same scale for a floating bubble.
@@ -108,28 +112,38 @@ Parameters Parameters::preset(const std::string& name)
     {
         // Sugared carbonated water, 0.4-1.25 mm bubbles that cluster on the
         // surface and pop within seconds.
-        q.sigma = 0.07; q.rhoLiquid = 1040; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
+        q.sigma = 0.07; q.rhoLiquid = 1040; q.muLiquid = 1.3e-3; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
         p = fromPhysics(q);
+        // Small bubbles whose surface the liquid's impurities immobilise.
+        p.dragLaw = DragLaw::tomiyamaContaminated;
         p.wetness = 0.4;        // one lambda for all: coke bubbles do not pile up (paper)
         // Bubbles nucleate on the glass and stay where the wall holds them
         // against buoyancy (the bottom): the same meniscus scale as the
         // liquid adhesion, 2 pi sigma.
         p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
+        // Born on the glass, with a contact line there: contact-angle
+        // hysteresis of water on glass, theta_r ~ 15 deg, theta_a ~ 30 deg,
+        // holds bubbles up to r ~ 0.5 mm on the side walls (doc/parameters.md).
+        p.pinningHysteresis = 0.1;
         p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
+        p.hangingTime = 0.1;    // a weak film with nothing to feed it
     }
     else if (name == "beer")
     {
         // Proteins stabilise a wet, long-lived foam head of small bubbles.
-        q.sigma = 0.045; q.rhoLiquid = 1010; q.bubbleRadius = 0.3e-3; q.liquidFraction = 0.15;
+        q.sigma = 0.045; q.rhoLiquid = 1010; q.muLiquid = 1.5e-3; q.bubbleRadius = 0.3e-3; q.liquidFraction = 0.15;
         p = fromPhysics(q);
+        p.dragLaw = DragLaw::tomiyamaContaminated; // the proteins coat the bubbles
         p.wetness = 0.7;
         p.burstRate = 0.02;     // median lifetime ~50 s
+        p.hangingTime = 1;      // protein films, cut off from the head
     }
     else if (name == "soap")
     {
         // Dish-soap foam: large, dry bubbles that pile up and stick to walls.
         q.sigma = 0.03; q.rhoLiquid = 1000; q.bubbleRadius = 3e-3; q.liquidFraction = 0.01;
         p = fromPhysics(q);
+        p.dragLaw = DragLaw::tomiyamaContaminated; // surfactant-laden
         // Wet at the liquid surface, drained higher up (doc/parameters.md):
         // lambda 0.5 -> 0.2 over five bubble diameters.  Not drier: below
         // ~0.2 the pull of a new contact, k (r_i + r_j - l), squeezes a tall
@@ -141,6 +155,7 @@ Parameters Parameters::preset(const std::string& name)
         p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
         p.solidAttraction = p.weakAttraction * q.bubbleRadius;
         p.burstRate = 0.01;     // median lifetime ~20 s
+        p.hangingTime = 2;      // soap films drain for seconds before they break
         // The wetting film on the wall feeds the films that touch it: a
         // third of the rate within one radius of the wall (paper: "reduced
         // tau, especially close to solid walls").
@@ -152,8 +167,13 @@ Parameters Parameters::preset(const std::string& name)
         // Clean water: bubbles rise, reach the surface and burst at once.
         q.sigma = 0.072; q.rhoLiquid = 998; q.bubbleRadius = 1.5e-3; q.liquidFraction = 0.05;
         p = fromPhysics(q);
+        // No surfactant to hold a film is none to immobilise a surface either.
+        p.dragLaw = DragLaw::tomiyamaPure;
         p.wetness = 0.8;
         p.burstRate = 50;       // median lifetime ~0.4 s
+        // A water film without surfactant breaks within milliseconds once
+        // nothing feeds it: within a reference step.
+        p.hangingTime = q.referenceStep;
     }
     else
     {
@@ -169,57 +189,43 @@ void Parameters::validate() const
 {
     positive("rhoLiquid", rhoLiquid);
     nonNegative("rhoGas", rhoGas);
-    if (!g.allFinite()) throw InvalidInput("parameter g: must be finite");
-    if (!(wetness >= 0 && wetness <= 1))
-    {
-        std::ostringstream s;
-        s << "parameter wetness = " << wetness << ": must lie in [0, 1]";
-        throw InvalidInput(s.str());
-    }
-    if (!(dryWetness >= 0 && dryWetness <= 1))
-    {
-        std::ostringstream s;
-        s << "parameter dryWetness = " << dryWetness << ": must lie in [0, 1]";
-        throw InvalidInput(s.str());
-    }
-    nonNegative("drainageHeight", drainageHeight);
-    nonNegative("stiffness", stiffness);
-    nonNegative("weakAttraction", weakAttraction);
+    if (!g.allFinite()) throw InvalidInput("g", "parameter g: must be finite");
+    if (dragLaw == DragLaw::constant) nonNegative("muLiquid", muLiquid);
+    else positive("muLiquid", muLiquid); // the Reynolds number
+    positive("surfaceTension", surfaceTension);
+    // The force models' own coefficients (froth/ForceTable.h).
+    for (const ForceModel& m : forceModels()) m.check(*this);
     positive("referenceRadius", referenceRadius);
     positive("capillaryLength", capillaryLength);
-    nonNegative("dragCoefficient", dragCoefficient);
-    nonNegative("liquidAdhesion", liquidAdhesion);
-    nonNegative("solidAdhesion", solidAdhesion);
-    nonNegative("solidAttraction", solidAttraction);
-    positive("solidAttractionRange", solidAttractionRange);
-    nonNegative("viscousDamping", viscousDamping);
-    nonNegative("laplacianDamping", laplacianDamping);
-    nonNegative("filmDamping", filmDamping);
     positive("filmThickness", filmThickness);
     nonNegative("addedMass", addedMass);
     nonNegative("filmMassFraction", filmMassFraction);
     if (!(rhoGas > 0 || addedMass > 0 || filmMassFraction > 0))
-        throw InvalidInput("parameters rhoGas, addedMass, filmMassFraction: all zero gives massless bubbles");
+        throw InvalidInput("rhoGas", "parameters rhoGas, addedMass, filmMassFraction: all zero gives massless bubbles");
     positive("maxStep", maxStep);
     positive("minStep", minStep);
-    if (minStep > maxStep) throw InvalidInput("parameter minStep: must not exceed maxStep");
-    if (!(maxDisplacement > 0)) throw InvalidInput("parameter maxDisplacement: must be positive (inf allowed)");
+    if (minStep > maxStep) throw InvalidInput("minStep", "parameter minStep: must not exceed maxStep");
+    if (!(maxDisplacement > 0))
+        throw InvalidInput("maxDisplacement", "parameter maxDisplacement: must be positive (inf allowed)");
     if (!(explicitSafety > 0 && explicitSafety <= 1))
     {
         std::ostringstream s;
         s << "parameter explicitSafety = " << explicitSafety << ": must lie in (0, 1]";
-        throw InvalidInput(s.str());
+        throw InvalidInput("explicitSafety", s.str());
     }
     positive("pcgTolerance", pcgTolerance);
-    if (pcgMaxIterations < 1) throw InvalidInput("parameter pcgMaxIterations: must be >= 1");
+    if (pcgMaxIterations < 1) throw InvalidInput("pcgMaxIterations", "parameter pcgMaxIterations: must be >= 1");
     nonNegative("volumeCorrection", volumeCorrection);
-    if (volumePasses < 0 || volumePasses > 100) throw InvalidInput("parameter volumePasses: must lie in [0, 100]");
+    if (volumePasses < 0 || volumePasses > 100)
+        throw InvalidInput("volumePasses", "parameter volumePasses: must lie in [0, 100]");
     positive("solidVolumeFactor", solidVolumeFactor);
     nonNegative("burstRate", burstRate);
     positive("burstReferenceStep", burstReferenceStep);
     nonNegative("wallBurstFactor", wallBurstFactor);
     nonNegative("wallBurstDistance", wallBurstDistance);
-    if (sphereSamples < 4 || sphereSamples > 4096) throw InvalidInput("parameter sphereSamples: must lie in [4, 4096]");
+    nonNegative("hangingTime", hangingTime);
+    if (sphereSamples < 4 || sphereSamples > 4096)
+        throw InvalidInput("sphereSamples", "parameter sphereSamples: must lie in [4, 4096]");
 }
 
 } // namespace froth

@@ -27,6 +27,12 @@ constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
 // now and then; the margins were chosen from five such runs (method.md §5
 // describes the controller).
 constexpr Scalar retryMargin = 0.9, growMargin = 0.9, growVelocityChange = 0.5;
+// A centre within wallContact radii of a wall rests on it: the solve holds
+// it there as a constraint, and the wall pass slides it along the wall
+// (one threshold for both: a centre between two thresholds was held by the
+// solve but sphere-traced along the wall by steps of its tiny psi, and a
+// bubble sliding up a glass crawled at a tenth of its velocity).
+constexpr Scalar wallContact = 2e-3;
 
 // Stability limit of symplectic Euler on the linearised system
 // M dv/dt = K x + C v (K = ∂f/∂x, C = ∂f/∂v).  A mode with
@@ -167,7 +173,7 @@ void BubbleFoam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& 
             const Vec3 d = target[k] - p[k];
             const Scalar len = d.norm();
             if (ps[m] >= len) { p[k] = target[k]; continue; }
-            if (ps[m] <= 1e-3 * r)
+            if (ps[m] <= wallContact * r)
             {
                 hit[k] = 1;
                 normal[k] = gp[m].normalized();
@@ -367,7 +373,7 @@ void BubbleFoam::constrainWalls()
     wallNormals_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!(s_.wall[i] <= 2e-3 * b_.r[i]))
+        if (!(s_.wall[i] <= wallContact * b_.r[i]))
         {
             wallNormals_[i].clear();
             continue;
@@ -529,14 +535,25 @@ void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)
 
 void BubbleFoam::topologyChanges(Scalar h, StepStats&)
 {
-    if (!(p_.burstRate > 0)) return;
+    if (!(p_.burstRate > 0) && !(p_.hangingTime > 0)) return;
     const std::size_t n = b_.size();
     // Draws keyed by (seed, id, step): independent of order and restarts.
     std::vector<std::int32_t> chosen;
     const bool wallFactor = p_.wallBurstFactor != 1 && s_.hasSolid && s_.psi.size() == n;
+    // Hanging bubbles burst (froth/Bursting.h), on draws of their own;
+    // pops: those that do, and do not coalesce.
+    std::vector<std::uint8_t> pops(n, 0);
+    if (p_.hangingTime > 0)
+    {
+        const std::vector<std::uint8_t> hanging = hangingBubbles(b_, topo_, s_, p_);
+        const Scalar P = hangingProbability(p_, h);
+        for (std::size_t i = 0; i < n; ++i)
+            pops[i] = hanging[i] && uniform01(p_.seed ^ 0x48616E67ull, b_.id[i], step_) < P;
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (b_.cls[i] == BubbleClass::liquid) continue;
+        if (pops[i]) { chosen.push_back(i); continue; }
+        if (b_.cls[i] == BubbleClass::liquid || !(p_.burstRate > 0)) continue;
         // psi of the step's start (the walls kept the centre on the fluid side).
         const Scalar f = wallFactor ? burstFactor(p_, b_.r[i], s_.psi[i]) : 1;
         const Scalar P = burstProbability(p_, b_.r[i], b_.age[i] - h, h, f);
@@ -551,7 +568,7 @@ void BubbleFoam::topologyChanges(Scalar h, StepStats&)
     for (const auto i : chosen)
     {
         std::int32_t target = -1;
-        if (p_.coalesce && !exposedToAir(b_, adj_, s_, directions_, exposed_, i))
+        if (p_.coalesce && !pops[i] && !exposedToAir(b_, adj_, s_, directions_, exposed_, i))
         {
             // Inside the foam: coalesce with the closest neighbour.
             Scalar best = inf;

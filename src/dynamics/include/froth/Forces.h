@@ -108,6 +108,12 @@ void addSolidAttraction(const ForceInput& in, ForceAccumulator& out);
 // §4.8 gravity, damping (implicit in v).
 void addGravity(const ForceInput& in, ForceAccumulator& out);
 void addDamping(const ForceInput& in, ForceAccumulator& out);
+// Contact-line pinning on solids (implicit in v): after all the others,
+// whose sum it holds a bubble against.
+void addPinning(const ForceInput& in, ForceAccumulator& out);
+/// The pinning force F_pin [N] of a bubble of radius r whose centre is at
+/// distance psi from a solid (0 where its ball does not meet it).
+Scalar pinningForce(const Parameters& p, Scalar r, Scalar psi);
 
 /// Gravitational and inertial mass (method.md §4 "Mass"): the weight is
 /// that of the gas plus, out of the liquid, the film liquid; the inertia adds
@@ -116,12 +122,14 @@ Scalar gravitationalMass(const Parameters& p, Scalar V, Scalar submerged);
 Scalar inertialMass(const Parameters& p, Scalar V, Scalar submerged);
 
 /// Terminal rise velocity [m/s] of a submerged bubble of radius r in a still
-/// liquid: the speed at which drag and viscous damping balance buoyancy
-/// minus the gas weight under the configured laws (inf if nothing resists;
+/// liquid: the speed at which drag (under the configured law) and viscous
+/// damping balance buoyancy minus the gas weight (inf if nothing resists;
 /// 0 if nothing lifts).
 Scalar terminalVelocity(const Parameters& p, Scalar r);
+/// The force they balance there: buoyancy minus weight [N] (may be <= 0).
+Scalar terminalDrag(const Parameters& p, Scalar r);
 
-/// Calls every configured force.
+/// Calls every configured force, in the order of froth/ForceTable.h.
 void computeForces(const ForceInput& in, ForceAccumulator& out);
 
 } // namespace froth

@@ -42,12 +42,17 @@ enum class BurstLaw { hazard, paper };
 /// phi(x + r d) = phi(x) + r grad phi(x).d, which is exact for a flat surface
 /// (error r^2 kappa / 2 for surface curvature kappa) and needs no query.
 enum class SphereSampling { field, tangentPlane };
+/// Drag law (froth/DragLaws.h): a constant C_D, or C_D of the bubble's
+/// Reynolds (and Eötvös) number, clean or contaminated.
+enum class DragLaw { constant, schillerNaumann, meiKlausnerLawrence, tomiyamaPure, tomiyamaContaminated };
 
 struct Parameters
 {
     // Physical constants used by the forces.
     Scalar rhoLiquid = 998.0, rhoGas = 1.2;
     Vec3 g = Vec3(0, 0, -9.81);
+    Scalar muLiquid = 1e-3;         ///< [Pa s]: the drag laws' Reynolds number
+    Scalar surfaceTension = 0.072;  ///< sigma [N/m]: Eötvös number, pinning
 
     // §4 forces; a force with a zero coefficient is not evaluated.
     Scalar wetness = 0.4;           ///< lambda, [0, 1]; at the liquid surface if drainageHeight > 0
@@ -66,13 +71,23 @@ struct Parameters
     Scalar weakAttraction = 0;
     Scalar referenceRadius = 1e-3;  ///< r_ref of weakAttraction [m]
     Scalar capillaryLength = 2.7e-3; ///< l_c = sqrt(sigma / (rho_l g)) [m]
-    Scalar dragCoefficient = 0.5;   ///< C_D [-]; c_drag = pi/2 C_D rho_l
+    /// C_D [-] of the constant law, c_drag = pi/2 C_D rho_l; 0: no drag
+    /// (whatever the law).
+    Scalar dragCoefficient = 0.5;
+    DragLaw dragLaw = DragLaw::constant;
     bool buoyancy = true;
     bool gravity = true;
     Scalar liquidAdhesion = 0.45;   ///< sigma_lad [N/m]
     Scalar solidAdhesion = 0;       ///< sigma_sad [N/m]
     Scalar solidAttraction = 0;     ///< beta [N m]
     Scalar solidAttractionRange = 5e-3; ///< beta acts where psi < range [m]
+    /// Pinning on solids (contact-line hysteresis, doc/parameters.md): a
+    /// bubble whose ball meets a solid resists sliding along it with up to
+    /// F_pin = k sigma w (cos theta_r - cos theta_a), w = 2 sqrt(r^2 - psi^2)
+    /// the width of its contact; below F_pin it creeps at most at v_s.
+    Scalar pinningHysteresis = 0;   ///< cos theta_r - cos theta_a [-], [0, 2]; 0: no pinning
+    Scalar pinningFactor = 24 / 31.00627668029982; ///< k [-]: 24/pi^3, a circular contact (Extrand & Gent)
+    Scalar pinningCreep = 1e-5;     ///< v_s [m/s]
     Scalar viscousDamping = 0;      ///< c_vis [kg/s]
     Scalar laplacianDamping = 0;    ///< c_lap [kg/s]
     /// Film friction of a contact (Durian's bubble model): f_i = -b_ij (v_i - v_j)
@@ -132,6 +147,11 @@ struct Parameters
     /// wallBurstFactor times the rate (a wetted wall feeds their films).
     Scalar wallBurstFactor = 1;     ///< [-], >= 0; 1: no wall effect
     Scalar wallBurstDistance = 0;   ///< [m] beyond touching
+    /// Hanging bubbles: an air bubble whose cluster of contacts reaches
+    /// neither the liquid nor a solid it touches bursts at the rate
+    /// 1 / hangingTime (the films of a cluster cut off from the liquid
+    /// drain with nothing to feed them; doc/parameters.md).  0: never.
+    Scalar hangingTime = 0;         ///< [s]
     bool coalesce = true;
     std::uint64_t seed = 1;
 

@@ -30,11 +30,19 @@ enum class Removal : std::uint8_t { burst, merged, left, killed };
 
 const char* toString(BubbleClass c);
 
-/// Bad input: the message names the parameter and the reason.
+/// Bad input: the message names the parameter and the reason; parameter()
+/// is that name ("dragCoefficient"; empty where the input is not one
+/// parameter), so that a caller can say which of its own keywords set it.
 class InvalidInput : public std::invalid_argument
 {
 public:
     explicit InvalidInput(const std::string& what) : std::invalid_argument(what) {}
+    InvalidInput(const std::string& parameter, const std::string& what)
+        : std::invalid_argument(what), parameter_(parameter) {}
+    const std::string& parameter() const { return parameter_; }
+
+private:
+    std::string parameter_;
 };
 
 } // namespace froth

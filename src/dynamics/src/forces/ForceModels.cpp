@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-// Shared pieces of the force models and the dispatcher.
+// Shared pieces of the force models and the dispatcher (the table of
+// froth/ForceTable.h, in its order).
 #include "froth/Forces.h"
+#include "froth/ForceTable.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace froth {
 
@@ -52,30 +53,11 @@ Scalar inertialMass(const Parameters& p, Scalar V, Scalar s)
     return V * (p.rhoGas + p.rhoLiquid * (p.addedMass * s + p.filmMassFraction * (1 - s)));
 }
 
-Scalar terminalVelocity(const Parameters& p, Scalar r)
-{
-    const Scalar V = 4.0 / 3.0 * 3.14159265358979323846 * r * r * r, g = p.g.norm();
-    const Scalar lift = ((p.buoyancy ? p.rhoLiquid * V : 0) - (p.gravity ? gravitationalMass(p, V, 1) : 0)) * g;
-    if (!(lift > 0)) return 0;
-    // c_drag r^2 v^2 + c_vis v = lift.
-    const Scalar a = p.dragFactor() * r * r, b = p.viscousDamping;
-    if (a > 0) return (-b + std::sqrt(b * b + 4 * a * lift)) / (2 * a);
-    return b > 0 ? lift / b : std::numeric_limits<Scalar>::infinity();
-}
-
 void computeForces(const ForceInput& in, ForceAccumulator& out)
 {
-    const Parameters& p = in.p;
     out.reset(in.b.size(), in.topo.contacts.size(), in.topo.approaching.size());
-    if (p.stiffness > 0) addStrongInteraction(in, out);
-    if (p.weakAttraction > 0 && in.s.hasLiquid) addWeakInteraction(in, out);
-    if (p.dragCoefficient > 0 && in.s.hasLiquid) addDrag(in, out);
-    if (p.buoyancy && in.s.hasLiquid) addBuoyancy(in, out);
-    if (p.liquidAdhesion > 0 && in.s.hasLiquid) addLiquidAdhesion(in, out);
-    if (p.solidAdhesion > 0 && in.s.hasSolid) addSolidAdhesion(in, out);
-    if (p.solidAttraction > 0 && in.s.hasSolid && in.s.hasLiquid) addSolidAttraction(in, out);
-    if (p.gravity) addGravity(in, out);
-    if (p.viscousDamping > 0 || p.laplacianDamping > 0 || p.filmDamping > 0) addDamping(in, out);
+    for (const ForceModel& m : forceModels())
+        if (m.applies(in.p, in.s)) m.add(in, out);
 }
 
 } // namespace froth
