@@ -123,6 +123,99 @@ def verify_table(rows):
     return "\n".join(out)
 
 
+# --- drag laws against measured rise velocities -------------------------------
+
+DRAG_STYLE = {
+    "constant": dict(color="0.5", linestyle=":", label="constant C_D = 0.5"),
+    "schillerNaumann": dict(color="C1", linestyle="--", label="Schiller-Naumann (rigid sphere)"),
+    "meiKlausnerLawrence": dict(color="C0", linestyle="--", label="Mei-Klausner-Lawrence (clean sphere)"),
+    "tomiyamaPure": dict(color="C0", linestyle="-", label="Tomiyama, pure"),
+    "tomiyamaContaminated": dict(color="C1", linestyle="-", label="Tomiyama, contaminated"),
+}
+
+
+def read_rise_velocities(path):
+    rows = []
+    if os.path.exists(path):
+        for line in open(path):
+            line = line.strip()
+            if line and not line.startswith("#"):
+                d, pure, dirty = (float(x) for x in line.split(","))
+                rows.append((d, pure, dirty))
+    return rows
+
+
+def drag_laws(verify_rows, measured, meta, images):
+    """froth's terminal velocity of one bubble against its diameter, each law,
+    and the measured curves; a table of the errors."""
+    row = next((r for r in verify_rows if r.get("case") == "drag_laws"), None)
+    if not row or "curves" not in row:
+        return {"fig": "*No data: frothVerify --case drag_laws not run.*", "table": "", "facts": ""}
+    curves = row["curves"]
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    for name, pts in curves.items():
+        st = DRAG_STYLE.get(name, dict(label=name))
+        ax.semilogx([p[0] * 1e3 for p in pts], [p[1] for p in pts], **st)
+    if measured:
+        ax.semilogx([m[0] for m in measured], [m[1] for m in measured], "o", color="C0", fillstyle="none",
+                    label="pure water (Clift, Grace & Weber 1978)")
+        ax.semilogx([m[0] for m in measured], [m[2] for m in measured], "s", color="C1", fillstyle="none",
+                    label="contaminated water (same)")
+    ax.set_xlabel("volume-equivalent diameter d [mm]")
+    ax.set_ylabel("terminal rise velocity [m/s]")
+    ax.set_ylim(0, 0.5)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title("One air bubble rising in still water (froth)", fontsize=11)
+    fig.tight_layout()
+    figure = f"![terminal velocity against diameter]({save(fig, images, 'drag-laws.png')})\n\n" + caption(
+        meta, "frothVerify --case drag_laws; measured values in doc/report/rise-velocities.csv.")
+
+    def at(pts, d):
+        # log-linear interpolation of froth's curve at diameter d [m]
+        xs = [math.log(p[0]) for p in pts]
+        x = math.log(d)
+        for k in range(len(pts) - 1):
+            if xs[k] <= x <= xs[k + 1]:
+                t = (x - xs[k]) / (xs[k + 1] - xs[k])
+                return pts[k][1] * (1 - t) + pts[k + 1][1] * t
+        return None
+
+    names = [n for n in DRAG_STYLE if n in curves]
+    head = "| d mm | pure | contaminated | " + " | ".join(DRAG_STYLE[n]["label"] for n in names) + " |"
+    out = [head, "|" + "---|" * (3 + len(names))]
+    # Each law against the curve it is meant for (the constant: contaminated,
+    # the common case), below 2 mm (spherical bubbles) and over the range.
+    meant = {"constant": 2, "schillerNaumann": 2, "meiKlausnerLawrence": 1, "tomiyamaPure": 1,
+             "tomiyamaContaminated": 2}
+    err = {n: ([], []) for n in names}
+    for m in measured:
+        d = m[0]
+        cells = []
+        for n in names:
+            v = at(curves[n], d * 1e-3)
+            cells.append(g(v))
+            if v is not None:
+                ref = m[meant.get(n, 2)]
+                e = abs(v - ref) / ref
+                err[n][1].append(e)
+                if d <= 2:
+                    err[n][0].append(e)
+        out.append(f"| {g(d)} | {g(m[1])} | {g(m[2])} | " + " | ".join(cells) + " |")
+
+    def mean(xs):
+        return 100 * sum(xs) / len(xs) if xs else float("nan")
+
+    out += ["", "Mean relative deviation from the curve each law is meant for [%]:", "",
+            "| law | curve | d <= 2 mm | all d |", "|---|---|---|---|"]
+    for n in names:
+        out.append(f"| {DRAG_STYLE[n]['label']} | {'pure' if meant.get(n, 2) == 1 else 'contaminated'} | "
+                   f"{g(mean(err[n][0]), 2)} | {g(mean(err[n][1]), 2)} |")
+    facts = (f"Every law's simulated rise settles on its analytic terminal velocity "
+             f"(froth::terminalVelocity) to {g(row['value'])} relative (target {row['target']}).")
+    return {"fig": figure, "table": "\n".join(out), "facts": facts}
+
+
 def groups(rows):
     """Rows by (integrator, preconditioner) (one group for the explicit step)."""
     out = {}
@@ -882,8 +975,12 @@ def main():
     sweep = read_jsonl(os.path.join(a.data, "sweep.jsonl"))
     sweep = [r for r in sweep if "sweep" in r]
     v = {}
-    v["verify_table"] = verify_table(read_jsonl(os.path.join(a.data, "verify.jsonl"))) + "\n\n" + caption(
+    verify_rows = read_jsonl(os.path.join(a.data, "verify.jsonl"))
+    v["verify_table"] = verify_table(verify_rows) + "\n\n" + caption(
         metas["verify"], "frothVerify, as ./Alltest runs it.")
+    dl = drag_laws(verify_rows, read_rise_velocities(os.path.join(os.path.dirname(a.template), "rise-velocities.csv")),
+                   metas["verify"], a.images)
+    v["drag_fig"], v["drag_table"], v["drag_facts"] = dl["fig"], dl["table"], dl["facts"]
     tv = trajectory_case(sweep, "terminal_velocity", metas["sweep"], a.images,
                          "Terminal velocity (quadratic drag from rest)", "|v(2 tau) - v_exact| / v_exact")
     tb = trajectory_case(sweep, "two_bubble_plateau", metas["sweep"], a.images,

@@ -20,6 +20,7 @@
 //               [--passes P[,P...]]
 #include <froth/AnalyticFields.h>
 #include <froth/Bursting.h>
+#include <froth/DragLaws.h>
 #include <froth/BubbleFoam.h>
 
 #include "PaperScenes.h"
@@ -274,8 +275,9 @@ void volumeSqueezedCluster()
 // of 2.5-10 mm (a 4x size range): fed in at the floor for 1 s, 2 s for the
 // head to gather, then left alone for 2 s (no feeding, no bursting).
 //   - Speed: with a drag on every bubble and no shielding, no bubble in a
-//     still liquid can outrun the terminal velocity of the largest bubble
-//     there is, sqrt(rMax / rMin) = 2 times the smallest's: asserted.  The
+//     still liquid can outrun the fastest terminal velocity of the sizes
+//     there are (the largest's under quadratic drag, sqrt(rMax / rMin) = 2
+//     times the smallest's): asserted.  The
 //     largest speed over the terminal velocity of the bubble's own size and
 //     over that of the fastest member of its cluster (contacts and closing
 //     films) are reported against 1.5 (doc/speed-vs-error.md, the scenes).
@@ -310,7 +312,16 @@ void foamHead()
     }
     const FrameCheck end = run.check(true);
     const std::string size = kv("bubbles", double(run.foam().bubbles().size())) + ", " + kv("layers", end.layers);
-    const Scalar bound = std::sqrt(sc.rMax / sc.rMin); // v_t(rMax) / v_t(rMin), quadratic drag
+    // The fastest terminal velocity over the slowest under the preset's
+    // drag law (sqrt(rMax / rMin) for quadratic drag).
+    Scalar vtMin = INFINITY, vtMax = 0;
+    for (int k = 0; k <= 100; ++k)
+    {
+        const Scalar vt = terminalVelocity(run.foam().parameters(), sc.rMin * std::pow(sc.rMax / sc.rMin, k / 100.0));
+        vtMin = std::min(vtMin, vt);
+        vtMax = std::max(vtMax, vt);
+    }
+    const Scalar bound = vtMax / vtMin;
     report("foam_head", "speed_over_terminal_of_largest", speed / bound, "<= 1", speed <= bound,
            kv("own_size", speed) + ", " + kv("cluster", speedCluster) + ", \"issue_target\": \"<= 1.5 own size\", " + size);
     report("foam_head", "restless_share_after_2s_alone", end.restless, "<= 0.02", end.restless <= 0.02,
@@ -400,6 +411,49 @@ void burstLifetimeDt()
            "\"h\": [0.005, 0.01, 0.02], \"median_s\": [" + pp + "]");
 }
 
+
+// --- drag_laws ----------------------------------------------------------------
+// One air bubble released at rest in still water (20 C: sigma 0.072 N/m,
+// rho 998 kg/m^3, mu 1e-3 Pa s) under each drag law, 0.1 to 25 mm across:
+// its speed once settled against the law's terminal velocity
+// (froth::terminalVelocity), and the curves for doc/speed-vs-error.md,
+// which plots them against measured rise velocities.
+void dragLaws()
+{
+    Parameters p = bare();
+    p.buoyancy = true; p.gravity = true; p.dragCoefficient = 0.5;
+    p.rhoLiquid = 998; p.rhoGas = 1.2; p.muLiquid = 1e-3; p.surfaceTension = 0.072;
+    p.maxStep = 0.01;
+    p.maxDisplacement = INFINITY;
+    const FlatLiquid liquid = FlatLiquid::still(1e6);
+    double worst = 0;
+    std::string curves;
+    for (const std::string& name : dragLawNames())
+    {
+        p.dragLaw = dragLawFromName(name);
+        std::string pts;
+        for (double d = 0.1e-3; d < 26e-3; d *= std::pow(10.0, 0.1))
+        {
+            BubbleFoam foam(p);
+            foam.inject(Vec3(0, 0, 0), Vec3::Zero(), 0.5 * d);
+            // 25 times the time the lift takes to bring it to v_t: settled
+            // (a clean sphere of 20 mm, which no real bubble is, would rise
+            // at hundreds of m/s).
+            const double vt = terminalVelocity(p, 0.5 * d), V = pi * d * d * d / 6;
+            const double lift = (p.rhoLiquid * V - gravitationalMass(p, V, 1)) * p.g.norm();
+            foam.advance(&liquid, nullptr, std::min(600.0, std::max(1.0, 25 * inertialMass(p, V, 1) * vt / lift)));
+            const double v = foam.bubbles().v[0].z();
+            worst = std::max(worst, std::abs(v - vt) / vt);
+            char b[96];
+            std::snprintf(b, sizeof b, "%s[%.6g, %.6g, %.6g]", pts.empty() ? "" : ", ", d, v, vt);
+            pts += b;
+        }
+        curves += (curves.empty() ? "" : ", ") + std::string("\"") + name + "\": [" + pts + "]";
+    }
+    // The steady state is a fixed point of the implicit step: round-off only.
+    report("drag_laws", "steady_relative_error", worst, "<= 1e-6", worst <= 1e-6,
+           "\"curves\": {" + curves + "}");
+}
 
 // --- sweeps (--sweep) ---------------------------------------------------------
 // Each case run over a grid of configurations: its error (against the
@@ -843,6 +897,7 @@ int main(int argc, char** argv)
         {"volume_squeezed_cluster", volumeSqueezedCluster},
         {"burst_lifetime_dt", burstLifetimeDt},
         {"foam_head", foamHead},
+        {"drag_laws", dragLaws},
     };
     const std::vector<std::pair<std::string, std::function<void()>>> sweeps = {
         {"terminal_velocity", [&] { sweepTerminalVelocity(so); }},
