@@ -46,4 +46,8 @@ DragRate dragRate(const Parameters& p, Scalar r, Scalar s);
 /// C_D of a bubble of radius r at relative speed s (for the report and tests).
 Scalar dragCoefficientAt(const Parameters& p, Scalar r, Scalar s);
 
+/// The speed at which (a(v) + b) v = lift > 0 under a law other than
+/// constant (froth::terminalVelocity calls it).
+Scalar lawTerminalVelocity(const Parameters& p, Scalar r, Scalar lift, Scalar b);
+
 } // namespace froth

@@ -80,33 +80,7 @@ Scalar terminalVelocity(const Parameters& p, Scalar r)
         const Scalar a = p.dragFactor() * r * r;
         return (-b + std::sqrt(b * b + 4 * a * lift)) / (2 * a);
     }
-    // (a(v) + c_vis) v = lift, increasing in v: Newton on ln v (the drag is
-    // close to a power of v, so a few steps), kept in a bracket that
-    // bisection (in ln v) narrows when Newton leaves it.
-    auto residual = [&](Scalar u, Scalar& dres) {
-        const Scalar v = std::exp(u);
-        const DragRate d = dragRate(p, r, v);
-        const Scalar total = d.rate + b;
-        dres = 1 + d.rate * d.slope / total;
-        return std::log(total * v / lift);
-    };
-    // Start from a sphere of C_D = 1.
-    Scalar u = 0.5 * std::log(lift / (0.5 * pi * p.rhoLiquid * r * r));
-    Scalar lo = -std::numeric_limits<Scalar>::infinity(), hi = std::numeric_limits<Scalar>::infinity();
-    for (int it = 0; it < 200; ++it)
-    {
-        Scalar dres;
-        const Scalar res = residual(u, dres);
-        if (res == 0) break;
-        (res < 0 ? lo : hi) = u;
-        Scalar next = u - res / dres;
-        if (!(next > lo && next < hi))
-            next = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : u + (res < 0 ? 1 : -1);
-        const bool done = std::abs(next - u) < 1e-14;
-        u = next;
-        if (done) break;
-    }
-    return std::exp(u);
+    return lawTerminalVelocity(p, r, lift, b);
 }
 
 } // namespace froth
