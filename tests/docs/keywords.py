@@ -56,9 +56,8 @@ def read(sources):
         words |= set(ENUM.findall(text))
         for lst in LISTS.findall(text):
             words |= set(re.findall(r'"(\w+)"', lst))
-        # FROTH_FORCE(name, ({"k1", "k2"}), ...)
-        for lst in re.findall(r'FROTH_FORCE\(\w+,\s*\(\{([^}]*)\}\)', text):
-            words |= set(re.findall(r'"(\w+)"', lst))
+        # The core's force table: strength("kw", ...), number("kw", ...), choice("kw", ...)
+        words |= set(re.findall(r'\b(?:strength|number|choice)\(\s*"(\w+)"', text))
     return words
 
 
@@ -66,7 +65,8 @@ def main():
     src = Path(sys.argv[1])
     groups = {
         "froth": (src / "froth.H", sorted(src.glob("froth*.C"))),
-        "forces": (src / "forces/frothForce.H", [src / "forces/frothForces.C"]),
+        # The force models' keywords live in the core's table (froth/ForceTable.h).
+        "forces": (src / "forces/frothForce.H", [src.parent.parent / "dynamics/src/forces/ForceTable.cpp"]),
     }
     for h in sorted((src / "injectors").glob("*.H")):
         if h.stem == "bubbleInjector":

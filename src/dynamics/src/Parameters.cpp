@@ -122,9 +122,9 @@ Parameters Parameters::preset(const std::string& name)
         // liquid adhesion, 2 pi sigma.
         p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
         // Born on the glass, with a contact line there: contact-angle
-        // hysteresis of water on glass, theta_r ~ 15 deg, theta_a ~ 30 deg,
-        // holds bubbles up to r ~ 0.5 mm on the side walls (doc/parameters.md).
-        p.pinningHysteresis = 0.1;
+        // hysteresis of water on glass, theta_r ~ 22 deg, theta_a ~ 30 deg,
+        // holds bubbles up to r ~ 0.36 mm on the side walls (doc/parameters.md).
+        p.pinningHysteresis = 0.05;
         p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
         p.hangingTime = 0.1;    // a weak film with nothing to feed it
     }
