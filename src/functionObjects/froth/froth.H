@@ -92,7 +92,7 @@ Usage
         solver            | preconditioner, tolerance, maxIterations, warmStart, loneBubbles | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
         volumeCorrection  | method (newton, relaxation), gamma, passes, solidFactor, measure | no | preset
-        bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance | no | preset
+        bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance, hangingTime | no | preset
         classification    | samples, sphereSampling (classification of surface bubbles) | no | preset (32), tangentPlane
         seed              | Seed of all random numbers              | no       | 1
         injectors         | Injectors (bubbleInjector.H)            | no       | none
@@ -111,7 +111,7 @@ Usage
         physicalProperties.rhoLiquid      | liquid density [kg/m^3]      | transportProperties, else 998
         physicalProperties.rhoGas         | gas density [kg/m^3]         | transportProperties, else 1.2
         physicalProperties.muGas          | gas viscosity [Pa s]         | 1.8e-5
-        physicalProperties.muLiquid       | liquid viscosity [Pa s] (film friction) | transportProperties (nu rho of the liquid), else 1e-3
+        physicalProperties.muLiquid       | liquid viscosity [Pa s] (film friction, the drag laws' Reynolds number; with a preset too) | transportProperties (nu rho of the liquid), else 1e-3
         physicalProperties.g              | gravity [m/s^2]              | constant/g (none: an error)
         physicalProperties.filmThickness  | thickness of a draining film [m] (film friction) | 1e-6
         physicalProperties.bubbleRadius   | reference radius [m]         | 1e-3
@@ -135,6 +135,7 @@ Usage
         bursting.coalesce                 | inner bubbles merge          | preset
         bursting.wallFactor               | rate factor near a solid (psi < r + wallDistance) | preset (1)
         bursting.wallDistance             | reach of wallFactor beyond touching [m] | preset (0)
+        bursting.hangingTime              | an air bubble that nothing holds up (its contacts reach neither the liquid nor a solid it sticks to) bursts at the rate 1/hangingTime [s]; 0: never | preset (0 without one)
         classification.samples            | sphere samples per bubble    | preset
         classification.sphereSampling     | phi on the sphere: tangentPlane (from the centre's phi and grad phi) or field (a surface query per sample) | tangentPlane
         killZones.<name>.box              | (min max) of a kill zone [m] | required

@@ -103,19 +103,12 @@ namespace
         Foam::label line;       // of the keyword, -1: unknown
     };
 
-    // The core parameter an InvalidInput names ("parameter sigma = 0: ..."),
+    // The core parameter an error names (froth::InvalidInput::parameter),
     // else an empty string.
-    std::string parameterNamed(const std::string& what)
+    std::string parameterNamed(const std::exception& e)
     {
-        const std::string tag("parameter ");
-        const auto start = what.find(tag);
-        if (start == std::string::npos)
-        {
-            return std::string();
-        }
-        const auto begin = start + tag.size();
-        const auto end = what.find_first_of(" =:,", begin);
-        return what.substr(begin, end == std::string::npos ? end : end - begin);
+        const auto* bad = dynamic_cast<const froth::InvalidInput*>(&e);
+        return bad ? bad->parameter() : std::string();
     }
 }
 
@@ -291,9 +284,10 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
 
     // The core rejected a value froth took from a case file: name that file
     // and keyword, and the froth keyword that overrides it.
-    const auto rejectCaseValue = [&](const std::string& what)
+    const auto rejectCaseValue = [&](const std::exception& e)
     {
-        const auto it = fromCase.find(parameterNamed(what));
+        const std::string what(e.what());
+        const auto it = fromCase.find(parameterNamed(e));
         if (it == fromCase.end())
         {
             return;
@@ -329,6 +323,7 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
             (rhoG > 0 && sigmaPreset > 0) ? std::sqrt(sigmaPreset/rhoG) : 1;
         defaults_.rhoLiquid = q.rhoLiquid;
         defaults_.rhoGas = q.rhoGas;
+        defaults_.muLiquid = q.muLiquid;
         defaults_.g = q.g;
     }
     else
@@ -339,8 +334,8 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         }
         catch (const std::exception& e)
         {
-            rejectCaseValue(e.what());
-            const std::string parameter(parameterNamed(e.what()));
+            rejectCaseValue(e);
+            const std::string parameter(parameterNamed(e));
             FatalIOErrorInFunction(dict)
                 << "froth '" << name() << "', keyword 'physicalProperties"
                 << (parameter.size() ? ("." + parameter).c_str() : "")
@@ -423,7 +418,7 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         checkKeywords
         (
             bd,
-            {"law", "rate", "referenceStep", "coalesce", "wallFactor", "wallDistance"},
+            {"law", "rate", "referenceStep", "coalesce", "wallFactor", "wallDistance", "hangingTime"},
             " bursting"
         );
         params_.burstLaw = burstLawNames.getOrDefault("law", bd, params_.burstLaw);
@@ -435,6 +430,8 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
             bd.getOrDefault<scalar>("wallFactor", params_.wallBurstFactor);
         params_.wallBurstDistance =
             bd.getOrDefault<scalar>("wallDistance", params_.wallBurstDistance);
+        params_.hangingTime =
+            bd.getOrDefault<scalar>("hangingTime", params_.hangingTime);
     }
     if (dict.found("classification"))
     {
@@ -453,26 +450,17 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
     }
     catch (const std::exception& e)
     {
-        // The core names its parameters; say which keyword sets each.
+        // The core names its parameters; say which keyword sets each: a
+        // force model's from the core's table, the others here.
         static const std::pair<const char*, const char*> keywords[] =
         {
             {"rhoLiquid", "physicalProperties.rhoLiquid"},
             {"rhoGas", "physicalProperties.rhoGas"},
-            {"wetness", "forces.strongInteraction.wetness"},
-            {"dryWetness", "forces.strongInteraction.dryWetness"},
-            {"drainageHeight", "forces.strongInteraction.drainageHeight"},
-            {"stiffness", "forces.strongInteraction.stiffness"},
-            {"weakAttraction", "forces.weakInteraction.alpha"},
-            {"dragCoefficient", "forces.drag.Cd"},
-            {"liquidAdhesion", "forces.liquidAdhesion.sigma"},
-            {"solidAdhesion", "forces.solidAdhesion.sigma"},
-            {"solidAttractionRange", "forces.solidAttraction.range"},
-            {"solidAttraction", "forces.solidAttraction.beta"},
-            {"viscousDamping", "forces.damping.viscous"},
-            {"laplacianDamping", "forces.damping.laplacian"},
-            {"filmDamping", "forces.damping.film"},
+            {"muLiquid", "physicalProperties.muLiquid"},
+            {"surfaceTension", "physicalProperties.sigma"},
             {"referenceRadius", "physicalProperties.bubbleRadius"},
             {"capillaryLength", "physicalProperties"},
+            {"filmThickness", "physicalProperties.filmThickness"},
             {"addedMass", "mass.addedMass"},
             {"filmMassFraction", "mass.filmMassFraction"},
             {"maxStep", "maxDeltaT"},
@@ -487,18 +475,19 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
             {"burstRate", "bursting.rate"},
             {"wallBurstFactor", "bursting.wallFactor"},
             {"wallBurstDistance", "bursting.wallDistance"},
+            {"hangingTime", "bursting.hangingTime"},
             {"sphereSamples", "classification.samples"},
             {"g", "physicalProperties.g"}
         };
         const std::string what(e.what());
-        rejectCaseValue(what);
-        std::string keyword;
+        rejectCaseValue(e);
+        const std::string parameter(parameterNamed(e));
+        std::string keyword(frothForce::keywordOf(parameter));
         for (const auto& k : keywords)
         {
-            if (what.find(std::string("parameter ") + k.first) != std::string::npos)
+            if (keyword.empty() && parameter == k.first)
             {
                 keyword = k.second;
-                break;
             }
         }
         FatalIOErrorInFunction(dict)
@@ -618,31 +607,9 @@ void Foam::functionObjects::frothFunctionObject::logModels() const
         << "    liquid phase fraction " << alphaName_ << ", velocity " << UName_
         << ", cloud " << cloudName_ << nl
         << "    models:";
-    if (params_.stiffness > 0)
+    if (log)
     {
-        Log << " strongInteraction(k " << params_.stiffness << ", wetness " << params_.wetness;
-        if (params_.drainage())
-        {
-            Log << " to " << params_.dryWetness << " over " << params_.drainageHeight << " m";
-        }
-        Log << ")";
-    }
-    if (params_.weakAttraction > 0)
-    {
-        Log << " weakInteraction(alpha " << params_.weakAttraction
-            << ", l_c " << params_.capillaryLength << " m)";
-    }
-    if (params_.dragCoefficient > 0) Log << " drag(Cd " << params_.dragCoefficient << ")";
-    if (params_.buoyancy) Log << " buoyancy";
-    if (params_.gravity) Log << " gravity";
-    if (params_.liquidAdhesion > 0) Log << " liquidAdhesion(" << params_.liquidAdhesion << ")";
-    if (params_.solidAdhesion > 0) Log << " solidAdhesion(" << params_.solidAdhesion << ")";
-    if (params_.solidAttraction > 0) Log << " solidAttraction(" << params_.solidAttraction << ")";
-    if (params_.viscousDamping > 0 || params_.laplacianDamping > 0 || params_.filmDamping > 0)
-    {
-        Log << " damping(viscous " << params_.viscousDamping
-            << ", laplacian " << params_.laplacianDamping
-            << ", film " << params_.filmDamping << ")";
+        frothForce::log(Info, params_);
     }
     if (params_.walls) Log << " walls";
     if (params_.burstRate > 0)
@@ -651,6 +618,7 @@ void Foam::functionObjects::frothFunctionObject::logModels() const
         if (params_.wallBurstFactor != 1) Log << ", x" << params_.wallBurstFactor << " at walls";
         Log << ")";
     }
+    if (params_.hangingTime > 0) Log << " hanging(" << params_.hangingTime << " s)";
     Log << nl << "    sampled: phi" << (needs.liquidVelocity ? ", U" : "")
         << (needs.sphereSamples ? ", sphere samples" : "")
         << (needs.solid ? ", psi" : "") << nl

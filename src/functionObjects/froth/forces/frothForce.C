@@ -13,7 +13,7 @@
 
 Foam::frothForce::frothForce
 (
-    const ::froth::ForceModel& model,
+    const froth::ForceModel& model,
     const dictionary& dict
 )
 :
@@ -42,11 +42,11 @@ Foam::autoPtr<Foam::frothForce> Foam::frothForce::New
     const dictionary& dict
 )
 {
-    const ::froth::ForceModel* m = ::froth::findForceModel(modelType);
+    const froth::ForceModel* m = froth::findForceModel(modelType);
     if (!m)
     {
         wordList names;
-        for (const auto& n : ::froth::forceModelNames())
+        for (const auto& n : froth::forceModelNames())
         {
             names.append(word(n));
         }
@@ -61,8 +61,8 @@ Foam::autoPtr<Foam::frothForce> Foam::frothForce::New
 
 void Foam::frothForce::configure
 (
-    const ::froth::Parameters& d,
-    ::froth::Parameters& p
+    const froth::Parameters& d,
+    froth::Parameters& p
 ) const
 {
     if (model_.flag)
@@ -98,7 +98,7 @@ void Foam::frothForce::configure
         {
             c.set(p, w);
         }
-        catch (const ::froth::InvalidInput&)
+        catch (const froth::InvalidInput&)
         {
             wordList names;
             for (const auto& n : c.names())
@@ -114,15 +114,15 @@ void Foam::frothForce::configure
 }
 
 
-void Foam::frothForce::disableAll(::froth::Parameters& p)
+void Foam::frothForce::disableAll(froth::Parameters& p)
 {
-    ::froth::disableAllForces(p);
+    froth::disableAllForces(p);
 }
 
 
 std::string Foam::frothForce::keywordOf(const std::string& parameter)
 {
-    for (const auto& m : ::froth::forceModels())
+    for (const auto& m : froth::forceModels())
     {
         for (const auto& c : m.coefficients)
         {
@@ -143,9 +143,9 @@ std::string Foam::frothForce::keywordOf(const std::string& parameter)
 }
 
 
-void Foam::frothForce::log(Ostream& os, const ::froth::Parameters& p)
+void Foam::frothForce::log(Ostream& os, const froth::Parameters& p)
 {
-    for (const auto& m : ::froth::forceModels())
+    for (const auto& m : froth::forceModels())
     {
         if (!m.enabled(p))
         {

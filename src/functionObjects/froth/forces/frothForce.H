@@ -89,14 +89,14 @@ namespace Foam
 class frothForce
 {
     //- The core's row of this model
-    const ::froth::ForceModel& model_;
+    const froth::ForceModel& model_;
 
     //- The model's dictionary (may be empty)
     const dictionary dict_;
 
 public:
 
-    frothForce(const ::froth::ForceModel& model, const dictionary& dict);
+    frothForce(const froth::ForceModel& model, const dictionary& dict);
 
     //- Select by name from the core's table, with the model's dictionary
     static autoPtr<frothForce> New
@@ -109,19 +109,19 @@ public:
     //- coefficients not given default to those of d
     void configure
     (
-        const ::froth::Parameters& d,
-        ::froth::Parameters& p
+        const froth::Parameters& d,
+        froth::Parameters& p
     ) const;
 
     //- Switch every force off (before the listed ones are configured)
-    static void disableAll(::froth::Parameters& p);
+    static void disableAll(froth::Parameters& p);
 
     //- The keyword that sets a core force parameter,
     //- "forces.<model>.<keyword>", or empty if no model has it
     static std::string keywordOf(const std::string& parameter);
 
     //- The enabled models and their coefficients, for the log
-    static void log(Ostream& os, const ::froth::Parameters& p);
+    static void log(Ostream& os, const froth::Parameters& p);
 };
 
 
