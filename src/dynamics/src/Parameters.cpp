@@ -112,7 +112,7 @@ Parameters Parameters::preset(const std::string& name)
     {
         // Sugared carbonated water, 0.4-1.25 mm bubbles that cluster on the
         // surface and pop within seconds.
-        q.sigma = 0.07; q.rhoLiquid = 1040; q.muLiquid = 1.3e-3; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
+        q.sigma = 0.07; q.rhoLiquid = 1040; q.bubbleRadius = 0.4e-3; q.liquidFraction = 0.1;
         p = fromPhysics(q);
         // Small bubbles whose surface the liquid's impurities immobilise.
         p.dragLaw = DragLaw::tomiyamaContaminated;
@@ -131,7 +131,7 @@ Parameters Parameters::preset(const std::string& name)
     else if (name == "beer")
     {
         // Proteins stabilise a wet, long-lived foam head of small bubbles.
-        q.sigma = 0.045; q.rhoLiquid = 1010; q.muLiquid = 1.5e-3; q.bubbleRadius = 0.3e-3; q.liquidFraction = 0.15;
+        q.sigma = 0.045; q.rhoLiquid = 1010; q.bubbleRadius = 0.3e-3; q.liquidFraction = 0.15;
         p = fromPhysics(q);
         p.dragLaw = DragLaw::tomiyamaContaminated; // the proteins coat the bubbles
         p.wetness = 0.7;
