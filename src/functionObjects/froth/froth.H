@@ -111,7 +111,7 @@ Usage
         physicalProperties.rhoLiquid      | liquid density [kg/m^3]      | transportProperties, else 998
         physicalProperties.rhoGas         | gas density [kg/m^3]         | transportProperties, else 1.2
         physicalProperties.muGas          | gas viscosity [Pa s]         | 1.8e-5
-        physicalProperties.muLiquid       | liquid viscosity [Pa s] (film friction, the drag laws' Reynolds number; with a preset too) | transportProperties (nu rho of the liquid), else 1e-3
+        physicalProperties.muLiquid       | liquid viscosity [Pa s] (the film friction without a preset; the drag laws' Reynolds number, with a preset too) | transportProperties (nu rho of the liquid), else 1e-3
         physicalProperties.g              | gravity [m/s^2]              | constant/g (none: an error)
         physicalProperties.filmThickness  | thickness of a draining film [m] (film friction) | 1e-6
         physicalProperties.bubbleRadius   | reference radius [m]         | 1e-3
