@@ -5,6 +5,7 @@
 // form evaluated in double; the code under test sums a handful of closed-form
 // pieces, so only round-off (~1e-15 per term) separates them.
 #include <froth/BallGeometry.h>
+#include <froth/Constants.h>
 #include <froth/PowerDiagram.h>
 
 #include "../../src/core/src/Atan2.h"     // internal: the sweep's atan2
@@ -308,7 +309,7 @@ TEST(DiskClip, FarPolygonVerticesKeepTheFilmOnItsDisk)
         }
         const double theta = 2 * std::acos(c / rho);
         const double cap = 0.5 * rho * rho * (theta - std::sin(theta));
-        EXPECT_NEAR(area, M_PI * rho * rho - cap, 1e-9 * rho * rho) << far;
+        EXPECT_NEAR(area, froth::pi * rho * rho - cap, 1e-9 * rho * rho) << far;
     }
 }
 

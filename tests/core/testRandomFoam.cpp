@@ -9,6 +9,7 @@
 //   Σ volumes ~= Monte Carlo union of balls;
 //   film area == -2 d ∂V_i/∂w_j (moving j's weight moves only that face of i).
 // FROTH_TEST_FULL=1 runs larger sets with more samples.
+#include <froth/Constants.h>
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
 
@@ -227,7 +228,7 @@ TEST(RandomFoam, VolumesAgainstMonteCarlo)
     {
         EXPECT_TRUE(std::isfinite(v[i]));
         EXPECT_GE(v[i], 0.0);
-        EXPECT_LE(v[i], 4.0 / 3.0 * M_PI * f.r[i] * f.r[i] * f.r[i] * (1 + 1e-12));
+        EXPECT_LE(v[i], 4.0 / 3.0 * froth::pi * f.r[i] * f.r[i] * f.r[i] * (1 + 1e-12));
         total += v[i];
         const double p = v[i] / mc.boxVolume;
         if (p == 0.0)
@@ -345,7 +346,7 @@ TEST(RandomFoam, FilmPolygonsMatchFilmAreas)
         const double tessellated = 0.5 * std::sqrt(shoelace[0] * shoelace[0] + shoelace[1] * shoelace[1] +
                                                    shoelace[2] * shoelace[2]);
         EXPECT_LE(tessellated, poly.area[k] * (1 + 1e-9) + 1e-12);
-        EXPECT_GE(tessellated, poly.area[k] - tol * 2.0 * M_PI * 12.0);
+        EXPECT_GE(tessellated, poly.area[k] - tol * 2.0 * froth::pi * 12.0);
     }
 }
 
@@ -502,11 +503,11 @@ TEST(RandomFoam, LowDimensionalSets)
         }
         auto cap = [&](double a) { // beyond a plane at signed distance a
             if (a >= r[k]) return 0.0;
-            if (a <= -r[k]) return 4.0 / 3.0 * M_PI * r[k] * r[k] * r[k];
-            return M_PI * (r[k] - a) * (r[k] - a) * (2 * r[k] + a) / 3.0;
+            if (a <= -r[k]) return 4.0 / 3.0 * froth::pi * r[k] * r[k] * r[k];
+            return froth::pi * (r[k] - a) * (r[k] - a) * (2 * r[k] + a) / 3.0;
         };
         double v = 0.0;
-        if (lo < hi) v = 4.0 / 3.0 * M_PI * r[k] * r[k] * r[k] - cap(hi - t[k]) - cap(t[k] - lo);
+        if (lo < hi) v = 4.0 / 3.0 * froth::pi * r[k] * r[k] * r[k] - cap(hi - t[k]) - cap(t[k] - lo);
         if (lo < hi && hi - t[k] < -r[k]) v = 0.0; // cell entirely beyond the ball
         if (lo < hi && t[k] - lo < -r[k]) v = 0.0;
         EXPECT_NEAR(pd.volumes()[perm[k]], std::max(v, 0.0), tolerance * (4.0 * r[k] * r[k] * r[k])) << k << " tilted " << tilted;

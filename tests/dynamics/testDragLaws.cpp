@@ -16,7 +16,6 @@ using namespace froth;
 
 namespace {
 
-constexpr Scalar pi = 3.14159265358979323846;
 
 const DragLaw laws[] = {DragLaw::constant, DragLaw::schillerNaumann, DragLaw::meiKlausnerLawrence,
                         DragLaw::tomiyamaPure, DragLaw::tomiyamaContaminated};

@@ -25,7 +25,7 @@ struct Scene
     Scene() { p.stiffness = 0; p.liquidAdhesion = 0; p.dragCoefficient = 0; p.buoyancy = false; p.gravity = false; }
     void add(const Vec3& x, Scalar r, const Vec3& v = Vec3::Zero())
     {
-        b.push(b.size(), x, v, r, 4.0 / 3.0 * M_PI * r * r * r, -1);
+        b.push(b.size(), x, v, r, 4.0 / 3.0 * pi * r * r * r, -1);
     }
     void fields(Scalar level = 1e9) // flat surface at z = level, still liquid
     {
@@ -231,7 +231,7 @@ TEST(Forces, DragFormulaAndJacobian)
     sc.s.u[0] = Vec3(0.02, 0.01, 0);
     sc.run();
     const Vec3 w = sc.s.u[0] - sc.b.v[0];
-    const Scalar c = M_PI / 2 * 0.5 * sc.p.rhoLiquid * 1e-6;
+    const Scalar c = pi / 2 * 0.5 * sc.p.rhoLiquid * 1e-6;
     EXPECT_LT((sc.out.f[0] - c * w.norm() * w).norm(), 1e-12 * sc.out.f[0].norm());
     Mat3 J;
     for (int a = 0; a < 3; ++a)
@@ -300,7 +300,7 @@ TEST(Forces, WeakInteractionAttractsSurfaceNeighbours)
     sc.run();
     // The flotation law: alpha (s_i V_i)(s_j V_j) / (V_ref/2)^2 K1(d/l_c) / K1(2 r_ref/l_c),
     // equal and opposite.
-    const Scalar pi = 3.14159265358979323846, lc = sc.p.capillaryLength, rr = sc.p.referenceRadius;
+    const Scalar lc = sc.p.capillaryLength, rr = sc.p.referenceRadius;
     auto V = [&](Scalar r) { return 4.0 / 3.0 * pi * r * r * r; };
     const Scalar s0 = sc.s.submerged[0], s1 = sc.s.submerged[1];
     const Scalar F = 1e-5 * (s0 * V(1e-3)) * (s1 * V(0.5e-3)) / std::pow(V(rr) / 2, 2) * std::cyl_bessel_k(1.0, 4e-3 / lc) /

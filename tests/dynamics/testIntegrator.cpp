@@ -17,7 +17,6 @@ using namespace froth;
 
 namespace {
 
-constexpr Scalar pi = 3.14159265358979323846;
 
 /// One bubble in still liquid under buoyancy, gravity and quadratic drag.
 Parameters dragOnly(Integrator integrator)

@@ -273,7 +273,7 @@ TEST(LinearSystem, FloatBlocksMoveTheStepLessThanTheTolerance)
             Chain c(n);
             for (auto& K : c.f.dfdxEdge) K *= 2; // Chain's 4 N/m -> 8 N/m
             for (auto& K : c.f.dfdx) K *= 2;
-            c.mass.assign(std::size_t(n), 1000 * 4.0 / 3.0 * 3.141592653589793 * std::pow(1.5e-4, 3) * 0.5);
+            c.mass.assign(std::size_t(n), 1000 * 4.0 / 3.0 * pi * std::pow(1.5e-4, 3) * 0.5);
             LinearSystem sys;
             sys.assemble(c.b, c.t, c.f, c.mass, h);
             const int N = 3 * n;

@@ -19,7 +19,6 @@ using namespace froth;
 
 namespace {
 
-constexpr Scalar pi = 3.14159265358979323846;
 
 /// The coke preset without bursting: a glass wall at x = 0, liquid up to z = 0.05.
 Parameters glass()

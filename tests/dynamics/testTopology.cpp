@@ -13,7 +13,6 @@ using namespace froth;
 
 namespace {
 
-constexpr Scalar pi = 3.14159265358979323846;
 
 Bubbles randomBubbles(int n, unsigned seed, bool outlier, bool flat = false)
 {

@@ -6,11 +6,12 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "froth/Random.h"
+
 namespace froth {
 
 namespace {
 
-constexpr Scalar pi = 3.14159265358979323846;
 constexpr Scalar frameLength = 1.0 / 30;
 
 // Places balls without overlap (random sequential addition on a hash grid of
@@ -82,11 +83,8 @@ PaperSceneRun::PaperSceneRun(const PaperScene& scene, const Parameters& p, std::
 
 double PaperSceneRun::uniform()
 {
-    // splitmix64
-    std::uint64_t z = (rng_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return double((z ^ (z >> 31)) >> 11) / double(1ull << 53);
+    // SplitMix64
+    return double(splitMixFinalise(rng_ += splitMixIncrement) >> 11) / double(1ull << 53);
 }
 
 Scalar PaperSceneRun::radius() { return sc_.rMin * std::pow(sc_.rMax / sc_.rMin, uniform()); }

@@ -127,7 +127,7 @@ int runSoakBenchmark(int argc, char** argv)
     // few hundred sub-steps and burst there while new ones rise.
     PaperScene sc = paperScene("coke16k");
     sc.level = 0.03;
-    const Scalar meanVolume = 4 * 3.14159265358979323846 / 3 * (std::pow(sc.rMax, 3) - std::pow(sc.rMin, 3)) /
+    const Scalar meanVolume = 4 * pi / 3 * (std::pow(sc.rMax, 3) - std::pow(sc.rMin, 3)) /
                               (3 * std::log(sc.rMax / sc.rMin));
     const Scalar side = std::sqrt(Scalar(bubbles) * meanVolume / (0.2 * sc.level));
     sc.hi = Vec3(side, side, 2 * sc.level);

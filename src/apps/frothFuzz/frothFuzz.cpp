@@ -2,11 +2,13 @@
 // Copyright froth authors
 // frothFuzz — the geometry core on random and adversarial sets of balls.
 //
-//   frothFuzz [--seconds S] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]
+//   frothFuzz [--seconds S] [--cases C] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]
 //             [--allow KIND,KIND...]
+//   (--cases: stop after C cases, so that a test covers the same cases on a
+//   fast and a slow machine)
 //   frothFuzz --replay CATEGORY SEED      (one case, its failures in full)
 //
-// Categories (round robin until --seconds are spent):
+// Categories (round robin until --seconds are spent or --cases run):
 //   random          dense overlapping balls, radii over a 5x range
 //   coincident      some centres repeated exactly, equal or other radii
 //   nearCoincident  centres repeated up to 1e-16 .. 1e-6 radii apart
@@ -853,7 +855,7 @@ std::string jsonEscape(const std::string& s)
 {
     std::fprintf(stderr,
                  "frothFuzz: %s\n"
-                 "usage: frothFuzz [--seconds S] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]\n"
+                 "usage: frothFuzz [--seconds S] [--cases C] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]\n"
                  "                 [--allow KIND,KIND...]\n"
                  "       frothFuzz --replay CATEGORY SEED\n",
                  error.c_str());
@@ -865,6 +867,7 @@ std::string jsonEscape(const std::string& s)
 int main(int argc, char** argv)
 {
     double seconds = 45;
+    long maxCases = -1;
     std::uint64_t seed = 1;
     int caseSeconds = 20;
     std::string json, replayCat, allow;
@@ -877,6 +880,7 @@ int main(int argc, char** argv)
             return argv[++a];
         };
         if (o == "--seconds") seconds = std::atof(value().c_str());
+        else if (o == "--cases") maxCases = std::atol(value().c_str());
         else if (o == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
         else if (o == "--case-seconds") caseSeconds = std::atoi(value().c_str());
         else if (o == "--max-bubbles") maxBubbles = std::max(1, std::atoi(value().c_str()));
@@ -905,7 +909,7 @@ int main(int argc, char** argv)
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     Rng seeds(seed);
     long total = 0, unallowed = 0;
-    while (elapsed() < seconds)
+    while (elapsed() < seconds && (maxCases < 0 || total < maxCases))
     {
         const int c = int(total++ % nCategories);
         const std::uint64_t s = seeds();

@@ -41,7 +41,6 @@ using namespace froth;
 
 namespace {
 
-constexpr Scalar pi = 3.14159265358979323846;
 bool allPass = true;
 bool full = false;
 

@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froth/Constants.h"
+
 namespace froth {
 
 inline double atan2Fast(double y, double x)
@@ -37,7 +39,7 @@ inline double atan2Fast(double y, double x)
     p = p * z - 0.3333333333332844;
     double r = (upper ? 0.78539816339744830962 : 0.0) + (t + t * z * p);
     r = ay > ax ? 1.57079632679489661923 - r : r;
-    r = x < 0.0 ? 3.14159265358979323846 - r : r;
+    r = x < 0.0 ? pi - r : r;
     return std::copysign(r, y);
 }
 

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <vector>
 
+#include "froth/Constants.h"
+
 namespace froth {
 
 struct Point2
@@ -38,7 +40,6 @@ inline std::vector<Point2> clipDisk(std::vector<Point2> poly, double rho, double
         for (std::size_t k = 0; k < n / 2; ++k) std::swap(poly[k], poly[n - 1 - k]);
 
     const double r2 = rho * rho;
-    const double pi = 3.14159265358979323846;
     // Angular step with sagitta rho (1 - cos(step/2)) = tol.
     const double step = (tol > 0.0 && tol < rho) ? 2.0 * std::acos(1.0 - tol / rho) : pi / 8.0;
     auto arc = [&](double a0, double a1) { // counter-clockwise from a0 to a1, endpoints excluded

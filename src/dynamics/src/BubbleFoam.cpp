@@ -22,7 +22,6 @@
 namespace froth {
 
 namespace {
-constexpr Scalar pi = 3.14159265358979323846;
 constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
 // Bubbles are stored in a spatial order (froth/SpatialOrder.h), re-sorted
 // every reorderInterval sub-steps: a foam moves less than a radius in that

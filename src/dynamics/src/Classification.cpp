@@ -9,7 +9,7 @@ namespace froth {
 std::vector<Vec3> sphereDirections(int n)
 {
     std::vector<Vec3> d(n);
-    const Scalar golden = 3.14159265358979323846 * (3 - std::sqrt(5.0));
+    const Scalar golden = pi * (3 - std::sqrt(5.0));
     for (int k = 0; k < n; ++k)
     {
         const Scalar z = 1 - (2 * k + 1) / Scalar(n), s = std::sqrt(1 - z * z);

@@ -62,7 +62,7 @@ std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p,
     std::size_t deepCount = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Scalar req = std::cbrt(3 * b.V0[i] / (4 * 3.14159265358979323846)), vt = terminalVelocity(p, req);
+        const Scalar req = std::cbrt(3 * b.V0[i] / (4 * pi)), vt = terminalVelocity(p, req);
         const Vec3 ui = u.empty() ? Vec3::Zero().eval() : u[i];
         const bool deep = !phi.empty() && phi[i] < -b.r[i] - 3 * vt * dt;
         const Vec3 steady = (deep && std::isfinite(vt) ? Vec3(vt * up) : Vec3::Zero().eval()) + ui;

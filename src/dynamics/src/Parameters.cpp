@@ -11,7 +11,6 @@
 namespace froth {
 
 namespace {
-constexpr Scalar pi = 3.14159265358979323846;
 
 void positive(const char* name, Scalar v)
 {
@@ -120,7 +119,7 @@ Parameters Parameters::preset(const std::string& name)
         // Bubbles nucleate on the glass and stay where the wall holds them
         // against buoyancy (the bottom): the same meniscus scale as the
         // liquid adhesion, 2 pi sigma.
-        p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
+        p.solidAdhesion = 2 * pi * q.sigma;
         // Born on the glass, with a contact line there: contact-angle
         // hysteresis of water on glass, theta_r ~ 22 deg, theta_a ~ 30 deg,
         // holds bubbles up to r ~ 0.36 mm on the side walls (doc/parameters.md).
@@ -152,7 +151,7 @@ Parameters Parameters::preset(const std::string& name)
         p.wetness = 0.5;
         p.dryWetness = 0.2;
         p.drainageHeight = 10 * q.bubbleRadius;
-        p.solidAdhesion = 2 * 3.14159265358979323846 * q.sigma;
+        p.solidAdhesion = 2 * pi * q.sigma;
         p.solidAttraction = p.weakAttraction * q.bubbleRadius;
         p.burstRate = 0.01;     // median lifetime ~20 s
         p.hangingTime = 2;      // soap films drain for seconds before they break

@@ -80,7 +80,7 @@ int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>&
     for (auto h : t.hidden) hidden[h] = 1;
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Scalar r = b.r[i], sphere = 4 * 3.14159265358979323846 * r * r;
+        const Scalar r = b.r[i], sphere = 4 * pi * r * r;
         // Free sphere area, within round-off of [0, 4 pi r^2].
         const Scalar S = std::clamp((3 * t.volumes[i] - planeSum[i]) / r, 0.0, sphere);
         // A floor keeps J definite for a bubble whose films and free area
@@ -101,7 +101,7 @@ int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>&
     const Scalar lo = 1 / maxVolumeRatioRoot, hi = maxVolumeRatioRoot;
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Scalar r = b.r[i], req = std::cbrt(3 * b.V0[i] / (4 * 3.14159265358979323846));
+        const Scalar r = b.r[i], req = std::cbrt(3 * b.V0[i] / (4 * pi));
         Scalar q = hi; // hidden: grow by the bound until it shows
         if (!hidden[i])
         {
@@ -124,7 +124,7 @@ void correctVolumes(Bubbles& b, const std::vector<Scalar>& volumes, const std::v
         const Scalar q = V > 0 ? std::clamp(std::cbrt(b.V0[i] / V), lo, hi) : hi;
         // The ball stays within [0.5, 2.5] of the volume-equivalent radius:
         // a hidden bubble grows until it shows, not without bound.
-        const Scalar req = std::cbrt(3 * b.V0[i] / (4 * 3.14159265358979323846));
+        const Scalar req = std::cbrt(3 * b.V0[i] / (4 * pi));
         b.r[i] = std::clamp(b.r[i] * (1 + gh * (q - 1)), 0.5 * req, maxRadiusFactor * req);
     }
 }

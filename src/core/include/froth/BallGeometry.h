@@ -17,9 +17,10 @@
 #include <cmath>
 #include <limits>
 
+#include "froth/Constants.h"
+
 namespace froth {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 /// Volume of the cap of a ball of radius r cut off by a plane at signed

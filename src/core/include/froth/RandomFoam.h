@@ -26,6 +26,8 @@
 #include <random>
 #include <vector>
 
+#include "froth/Constants.h"
+
 namespace froth {
 
 struct RandomFoam
@@ -62,7 +64,7 @@ inline RandomFoam makeRandomFoam(std::size_t n, std::uint64_t seed, double sprea
         else
             radii[i] = rMin * std::exp(uni(rng) * std::log(spread));
         const double c = core * radii[i];
-        coreVolume += 4.0 / 3.0 * 3.14159265358979323846 * c * c * c;
+        coreVolume += 4.0 / 3.0 * pi * c * c * c;
     }
     std::sort(radii.begin(), radii.end(), std::greater<double>());
     f.side = std::cbrt(coreVolume / coreFill);

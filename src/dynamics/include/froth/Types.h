@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "froth/Constants.h"
+
 namespace froth {
 
 typedef double Scalar;

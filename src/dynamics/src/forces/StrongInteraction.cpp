@@ -31,7 +31,7 @@ Vec3 fallbackDirection(BubbleId a, BubbleId b)
     std::uint64_t h = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull);
     h ^= h >> 31; h *= 0xBF58476D1CE4E5B9ull; h ^= h >> 29;
     const double u = (h & 0xFFFFFF) / double(0x1000000), w = ((h >> 24) & 0xFFFFFF) / double(0x1000000);
-    const double z = 2 * u - 1, t = 2 * 3.14159265358979323846 * w, s = std::sqrt(1 - z * z);
+    const double z = 2 * u - 1, t = 2 * pi * w, s = std::sqrt(1 - z * z);
     return Vec3(s * std::cos(t), s * std::sin(t), z);
 }
 } // namespace
@@ -40,7 +40,7 @@ Scalar filmShare(Scalar area, Scalar ri, Scalar rj, Scalar l)
 {
     // Lens of two balls at distance l: plane at a from x_i, radius^2 ri^2 - a^2.
     const Scalar a = (l * l + ri * ri - rj * rj) / (2 * l), rho2 = ri * ri - a * a;
-    const Scalar rest = 3.14159265358979323846 * std::max(rho2, 0.01 * std::min(ri, rj) * std::min(ri, rj));
+    const Scalar rest = pi * std::max(rho2, 0.01 * std::min(ri, rj) * std::min(ri, rj));
     // Full force from a quarter of the isolated pair's film on: a film that
     // a dense foam's neighbours cut down still carries the whole spring (a
     // share that kept falling with the cut let a deep pile squeeze itself

@@ -33,7 +33,7 @@ FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator&
     const Bubbles& b = in.b;
     const auto& w = in.s.surfaceWeight;
     const Scalar lc = in.p.capillaryLength, rr = in.p.referenceRadius;
-    const Scalar Vhalf = 2.0 / 3.0 * 3.14159265358979323846 * rr * rr * rr;
+    const Scalar Vhalf = 2.0 / 3.0 * pi * rr * rr * rr;
     const Scalar scale = in.p.weakAttraction / (Vhalf * Vhalf);
     const Scalar xRef = 2 * rr / lc, kRef = xRef < 600 ? std::cyl_bessel_k(1.0, xRef) : 0;
     for (const auto& [i, j] : in.topo.weakNeighbours)

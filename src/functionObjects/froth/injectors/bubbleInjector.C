@@ -6,6 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bubbleInjector.H"
+#include "froth/Random.h"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -80,24 +81,12 @@ Foam::bubbleInjector::bubbleInjector
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
-namespace
-{
-    // splitmix64 finaliser: a well-mixed 64-bit hash
-    inline uint64_t mix64(uint64_t z)
-    {
-        z = (z ^ (z >> 30))*0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27))*0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-}
-
-
 void Foam::bubbleInjector::reseed(const int64_t key, const int64_t subKey) const
 {
     // Mix (seed, key, subKey) into the generator's 32-bit seed.
-    uint64_t z = mix64(uint64_t(seed_) + 0x9E3779B97F4A7C15ull);
-    z = mix64(z ^ uint64_t(key));
-    z = mix64(z ^ uint64_t(subKey));
+    uint64_t z = froth::mix64(uint64_t(seed_));
+    z = froth::splitMixFinalise(z ^ uint64_t(key));
+    z = froth::splitMixFinalise(z ^ uint64_t(subKey));
     rnd_.reset(label(z & 0x7FFFFFFF));
 }
 
