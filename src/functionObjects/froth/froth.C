@@ -19,6 +19,7 @@
 #include "addToRunTimeSelectionTable.H"
 
 #include "froth/BubbleFoam.h"
+#include "froth/PowerDiagram.h"
 
 #include <algorithm>
 
@@ -423,6 +424,9 @@ bool Foam::functionObjects::frothFunctionObject::write()
         return true;
     }
 
+    // A diagram of the bubbles as written, built when the first writer asks.
+    writtenDiagram_.reset();
+
     // 17 digits: a restart from this time continues exactly.
     const unsigned oldPrecision = IOstream::defaultPrecision();
     IOstream::defaultPrecision(17);
@@ -441,6 +445,7 @@ bool Foam::functionObjects::frothFunctionObject::write()
         const label nFaces = surfaces_.write
         (
             foam_->bubbles(),
+            writtenDiagram(),
             mesh_.time().globalPath()/functionObject::outputPrefix/name()
            /"surfaces",
             instant(mesh_.time().value(), mesh_.time().timeName())
@@ -448,6 +453,7 @@ bool Foam::functionObjects::frothFunctionObject::write()
         Log << type() << " " << name() << ": surfaces, " << nFaces
             << " faces" << endl;
     }
+    writtenDiagram_.reset();
     return true;
 }
 

@@ -194,6 +194,7 @@ SourceFiles
 namespace froth
 {
     class BubbleFoam;
+    class PowerDiagram;
     struct StepStats;
 }
 
@@ -258,6 +259,9 @@ private:
 
         //- The foam core
         std::unique_ptr<froth::BubbleFoam> foam_;
+
+        //- The diagram of the bubbles of the current write (writtenDiagram)
+        mutable std::unique_ptr<froth::PowerDiagram> writtenDiagram_;
 
         //- Sampling of the current and (time interpolation) previous fields
         autoPtr<frothSampling::meshSampler> sampler_;
@@ -413,6 +417,10 @@ private:
 
             //- Write the film polygons of the bubbles to a VTK file
             void writeFilmsVTK(const fileName& file) const;
+
+            //- The power diagram of the bubbles as written, with contacts:
+            //- built once a write time for the films and the surfaces
+            const froth::PowerDiagram& writtenDiagram() const;
 
 
         //- No copy construct

@@ -237,6 +237,20 @@ void Foam::functionObjects::frothFunctionObject::writeVTK() const
 }
 
 
+const froth::PowerDiagram&
+Foam::functionObjects::frothFunctionObject::writtenDiagram() const
+{
+    if (!writtenDiagram_)
+    {
+        const froth::Bubbles& b = foam_->bubbles();
+        writtenDiagram_.reset(new froth::PowerDiagram());
+        writtenDiagram_->build(b.x, b.r);
+        writtenDiagram_->computeContacts();
+    }
+    return *writtenDiagram_;
+}
+
+
 void Foam::functionObjects::frothFunctionObject::writeFilmsVTK
 (
     const fileName& file
@@ -244,9 +258,7 @@ void Foam::functionObjects::frothFunctionObject::writeFilmsVTK
 {
     // The films: power faces within the lenses of contacting bubbles.
     const froth::Bubbles& b = foam_->bubbles();
-    froth::PowerDiagram pd;
-    pd.build(b.x, b.r);
-    pd.computeContacts();
+    const froth::PowerDiagram& pd = writtenDiagram();
     scalar meanR = 0;
     for (const scalar r : b.r)
     {

@@ -122,6 +122,7 @@ void Foam::functionObjects::frothSurfaces::read
 Foam::label Foam::functionObjects::frothSurfaces::write
 (
     const ::froth::Bubbles& b,
+    const ::froth::PowerDiagram& pd,
     const fileName& dir,
     const instant& time
 ) const
@@ -130,9 +131,6 @@ Foam::label Foam::functionObjects::frothSurfaces::write
     {
         return 0;
     }
-    ::froth::PowerDiagram pd;
-    pd.build(b.x, b.r);
-    pd.computeContacts();
     ::froth::SurfaceOptions opt;
     opt.level = int(resolution_);
     const ::froth::FoamSurface s = ::froth::foamSurface(pd, b.x, b.r, opt);

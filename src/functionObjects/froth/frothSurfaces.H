@@ -17,7 +17,9 @@ Description
     - surfaces_<time>.ply (Blender, MeshLab, ParaView), binary, with the
       same face properties.
 
-    The writer builds its own power diagram of the bubbles; what a frame
+    The writer takes the power diagram of the written bubbles (built once a
+    write time, for the films and the surfaces both: the foam's own geometry
+    is of the state before its last move); what a frame
     costs at 16K and 100K bubbles is in doc/functionObject.md (measured with
     frothBench --phase surface).
 
@@ -50,6 +52,7 @@ SourceFiles
 namespace froth
 {
     struct Bubbles;
+    class PowerDiagram;
 }
 
 namespace Foam
@@ -106,6 +109,7 @@ public:
         label write
         (
             const ::froth::Bubbles& b,
+            const ::froth::PowerDiagram& pd,
             const fileName& dir,
             const instant& time
         ) const;
