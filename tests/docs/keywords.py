@@ -11,10 +11,16 @@ import re
 import sys
 from pathlib import Path
 
-# Read by OpenFOAM itself (function object selection and time controls).
-INHERITED = {"type", "libs", "region", "enabled", "log", "timeStart", "timeEnd",
-             "executeControl", "executeInterval", "writeControl", "writeInterval",
-             "writeToFile", "useUserTime", "updateHeader"}
+# Read by OpenFOAM itself (function object selection and time controls): the
+# keywords frothIO.C's checkKeywords lists under its "inherited" comment.
+INHERITED_BLOCK = re.compile(r'//\s*inherited from[^\n]*\n(.*?)//', re.S)
+
+
+def inherited(src):
+    m = INHERITED_BLOCK.search((src / "frothIO.C").read_text())
+    if not m:
+        sys.exit("keywords.py: no 'inherited from' keyword list in frothIO.C")
+    return set(re.findall(r'"(\w+)"', m.group(1)))
 
 READ = re.compile(r'(\w+)(?:\(\))?(?:->|\.)(?:get|getOrDefault|readEntry|readIfPresent|found|isDict|subDict|findDict)'
                   r'(?:<[^()]*>)?\s*\(\s*"(\w+)"|(readRange)\(\s*"(\w+)"')
@@ -63,6 +69,7 @@ def read(sources):
 
 def main():
     src = Path(sys.argv[1])
+    INHERITED = inherited(src)
     groups = {
         "froth": (src / "froth.H", sorted(src.glob("froth*.C"))),
         # The force models' keywords live in the core's table (froth/ForceTable.h).
