@@ -116,10 +116,7 @@ int runStepBenchmark(int argc, char** argv)
     p.measureVolumes = measure != 0;
     p.pcgTolerance = tol;
     p.maxDisplacement = maxDisp;
-    if (pc == "jacobi") p.preconditioner = Preconditioner::jacobi;
-    else if (pc == "blockJacobi") p.preconditioner = Preconditioner::blockJacobi;
-    else if (pc == "incompleteCholesky") p.preconditioner = Preconditioner::incompleteCholesky;
-    else return usage("unknown preconditioner " + pc);
+    if (!preconditionerNamed(pc, p.preconditioner)) return usage("unknown preconditioner " + pc);
     p.validate();
 
     const RandomFoam rf = makeRandomFoam(std::size_t(n), std::uint64_t(seed), 12.0, 0.58, 0.3, 1e-4);

@@ -467,17 +467,13 @@ struct SweepOptions
 {
     bool quick = false;
     std::vector<Integrator> integrators{Integrator::implicitEuler, Integrator::symplecticEuler};
-    std::vector<Preconditioner> preconditioners{Preconditioner::jacobi, Preconditioner::blockJacobi,
-                                                Preconditioner::incompleteCholesky};
+    std::vector<Preconditioner> preconditioners{std::begin(allPreconditioners), std::end(allPreconditioners)};
     std::vector<double> dt;    ///< overrides each case's step grid
     std::vector<int> passes;   ///< overrides the squeeze's pass grid (0: no correction)
 };
 
 const char* name(Integrator i) { return i == Integrator::implicitEuler ? "implicitEuler" : "symplecticEuler"; }
-const char* name(Preconditioner p)
-{
-    return p == Preconditioner::jacobi ? "jacobi" : p == Preconditioner::blockJacobi ? "blockJacobi" : "incompleteCholesky";
-}
+const char* name(Preconditioner p) { return toString(p); }
 
 struct Run
 {
@@ -873,10 +869,9 @@ int main(int argc, char** argv)
             else if (a == "--preconditioner")
             {
                 const std::string v = argv[++k];
-                if (v == "all") so.preconditioners = {Preconditioner::jacobi, Preconditioner::blockJacobi, Preconditioner::incompleteCholesky};
-                else if (v == "jacobi") so.preconditioners = {Preconditioner::jacobi};
-                else if (v == "blockJacobi") so.preconditioners = {Preconditioner::blockJacobi};
-                else if (v == "incompleteCholesky") so.preconditioners = {Preconditioner::incompleteCholesky};
+                Preconditioner one;
+                if (v == "all") so.preconditioners.assign(std::begin(allPreconditioners), std::end(allPreconditioners));
+                else if (preconditionerNamed(v, one)) so.preconditioners = {one};
                 else throw InvalidInput("--preconditioner: unknown '" + v + "' (jacobi, blockJacobi, incompleteCholesky, all)");
             }
         }

@@ -101,6 +101,28 @@ Parameters Parameters::fromPhysics(const PhysicalProperties& q)
     return p;
 }
 
+const char* toString(Preconditioner p)
+{
+    switch (p)
+    {
+        case Preconditioner::jacobi: return "jacobi";
+        case Preconditioner::blockJacobi: return "blockJacobi";
+        case Preconditioner::incompleteCholesky: return "incompleteCholesky";
+    }
+    return "?";
+}
+
+bool preconditionerNamed(const std::string& name, Preconditioner& p)
+{
+    for (const Preconditioner q : allPreconditioners)
+        if (name == toString(q))
+        {
+            p = q;
+            return true;
+        }
+    return false;
+}
+
 std::vector<std::string> Parameters::presetNames() { return {"coke", "beer", "soap", "pouringWater"}; }
 
 Parameters Parameters::preset(const std::string& name)

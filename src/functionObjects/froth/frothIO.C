@@ -28,9 +28,14 @@ using namespace Foam::frothCore;
 const Foam::Enum<froth::Preconditioner>
 Foam::functionObjects::frothFunctionObject::preconditionerNames
 ({
-    {froth::Preconditioner::jacobi, "jacobi"},
-    {froth::Preconditioner::blockJacobi, "blockJacobi"},
-    {froth::Preconditioner::incompleteCholesky, "incompleteCholesky"}
+    // The names are the core's (froth::toString), as frothBench and
+    // frothVerify spell them.
+    {froth::Preconditioner::jacobi, froth::toString(froth::Preconditioner::jacobi)},
+    {froth::Preconditioner::blockJacobi, froth::toString(froth::Preconditioner::blockJacobi)},
+    {
+        froth::Preconditioner::incompleteCholesky,
+        froth::toString(froth::Preconditioner::incompleteCholesky)
+    }
 });
 
 

@@ -28,6 +28,13 @@ struct PhysicalProperties
 };
 
 enum class Preconditioner { jacobi, blockJacobi, incompleteCholesky };
+/// Every preconditioner, in the enumeration's order.
+constexpr Preconditioner allPreconditioners[] = {Preconditioner::jacobi, Preconditioner::blockJacobi,
+                                                 Preconditioner::incompleteCholesky};
+/// The name of a preconditioner in the dictionary and on the command line.
+const char* toString(Preconditioner p);
+/// The preconditioner of that name; false if there is none.
+bool preconditionerNamed(const std::string& name, Preconditioner& p);
 /// Time integrator (method.md §5): backward Euler linearised once per step
 /// (Baraff–Witkin, the default), or symplectic (semi-implicit) Euler as an
 /// explicit baseline: no linear solve, sub-stepped to its stability limit.
