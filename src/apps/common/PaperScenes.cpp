@@ -14,44 +14,6 @@ namespace {
 
 constexpr Scalar frameLength = 1.0 / 30;
 
-// Places balls without overlap (random sequential addition on a hash grid of
-// cell 2 rMax).
-class Placer
-{
-public:
-    explicit Placer(Scalar rMax) : cell_(2 * rMax) {}
-    void add(const Vec3& x, Scalar r)
-    {
-        grid_[key(x)].push_back(pts_.size());
-        pts_.push_back({x, r});
-    }
-    bool free(const Vec3& x, Scalar r) const
-    {
-        const long i0 = idx(x[0]), j0 = idx(x[1]), k0 = idx(x[2]);
-        for (long i = i0 - 1; i <= i0 + 1; ++i)
-            for (long j = j0 - 1; j <= j0 + 1; ++j)
-                for (long k = k0 - 1; k <= k0 + 1; ++k)
-                {
-                    auto it = grid_.find(pack(i, j, k));
-                    if (it == grid_.end()) continue;
-                    for (auto m : it->second)
-                        if ((pts_[m].first - x).norm() < pts_[m].second + r) return false;
-                }
-        return true;
-    }
-
-private:
-    long idx(Scalar c) const { return long(std::floor(c / cell_)); }
-    static std::uint64_t pack(long i, long j, long k)
-    {
-        return (std::uint64_t(i + (1 << 20)) << 42) | (std::uint64_t(j + (1 << 20)) << 21) | std::uint64_t(k + (1 << 20));
-    }
-    std::uint64_t key(const Vec3& x) const { return pack(idx(x[0]), idx(x[1]), idx(x[2])); }
-    Scalar cell_;
-    std::vector<std::pair<Vec3, Scalar>> pts_;
-    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid_;
-};
-
 Scalar percentile(std::vector<Scalar> v, Scalar q)
 {
     if (v.empty()) return 0;
@@ -95,7 +57,7 @@ void PaperSceneRun::release()
 {
     // Every bubble at rest at a random place in the liquid, none overlapping
     // (a bubble is given up after 50 tries).
-    Placer placer(sc_.rMax);
+    FreePlaces placer(sc_.rMax);
     std::vector<Vec3> x;
     std::vector<Scalar> r;
     for (std::size_t k = 0; k < sc_.bubbles; ++k) place(placer, radius(), true, x, r);
@@ -107,7 +69,7 @@ void PaperSceneRun::feed()
     // The frame's share of the feed, at rest on the floor, spread over it.
     const std::size_t due = std::min(sc_.bubbles, std::size_t(std::lround(sc_.feedRate * (frames_ + 1) * frameLength)));
     const Bubbles& b = foam_.bubbles();
-    Placer floor(sc_.rMax);
+    FreePlaces floor(sc_.rMax);
     for (std::size_t i = 0; i < b.size(); ++i)
         if (b.x[i].z() < 3 * sc_.rMax) floor.add(b.x[i], b.r[i]);
     std::vector<Vec3> x;

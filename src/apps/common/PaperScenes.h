@@ -7,7 +7,10 @@
 // frothVerify's foam-head cases.
 #pragma once
 
+#include <cmath>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "froth/AnalyticFields.h"
@@ -40,6 +43,49 @@ struct FrameCheck
     Scalar volP50 = 0, volP99 = 0, volMax = 0; ///< |V - V0| / V0 of a fresh exact geometry
     std::size_t belowHalf = 0, hidden = 0;
     Scalar layers = 0;             ///< foam height above the surface in median diameters
+};
+
+/// Free places for new balls, none overlapping another (random sequential
+/// addition on a hash grid of cell 2 rMax): the scenes' feed and the soak's.
+class FreePlaces
+{
+public:
+    explicit FreePlaces(Scalar rMax) : cell_(2 * rMax) {}
+    /// With the bubbles of b in place.
+    FreePlaces(const Bubbles& b, Scalar rMax) : cell_(2 * rMax)
+    {
+        for (std::size_t i = 0; i < b.size(); ++i) add(b.x[i], b.r[i]);
+    }
+    void add(const Vec3& x, Scalar r)
+    {
+        grid_[key(x)].push_back(pts_.size());
+        pts_.push_back({x, r});
+    }
+    bool free(const Vec3& x, Scalar r) const
+    {
+        const long i0 = idx(x[0]), j0 = idx(x[1]), k0 = idx(x[2]);
+        for (long i = i0 - 1; i <= i0 + 1; ++i)
+            for (long j = j0 - 1; j <= j0 + 1; ++j)
+                for (long k = k0 - 1; k <= k0 + 1; ++k)
+                {
+                    auto it = grid_.find(pack(i, j, k));
+                    if (it == grid_.end()) continue;
+                    for (auto m : it->second)
+                        if ((pts_[m].first - x).norm() < pts_[m].second + r) return false;
+                }
+        return true;
+    }
+
+private:
+    long idx(Scalar c) const { return long(std::floor(c / cell_)); }
+    static std::uint64_t pack(long i, long j, long k)
+    {
+        return (std::uint64_t(i + (1 << 20)) << 42) | (std::uint64_t(j + (1 << 20)) << 21) | std::uint64_t(k + (1 << 20));
+    }
+    std::uint64_t key(const Vec3& x) const { return pack(idx(x[0]), idx(x[1]), idx(x[2])); }
+    Scalar cell_;
+    std::vector<std::pair<Vec3, Scalar>> pts_;
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid_;
 };
 
 /// A scene being run: the foam, its fields and its bubble source.

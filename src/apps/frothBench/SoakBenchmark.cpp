@@ -60,45 +60,6 @@ double residentBytes()
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// Free places for new bubbles: a hash grid of the foam's bubbles (cell 2 rMax).
-class FreePlaces
-{
-public:
-    FreePlaces(const Bubbles& b, Scalar rMax) : cell_(2 * rMax)
-    {
-        for (std::size_t i = 0; i < b.size(); ++i) add(b.x[i], b.r[i]);
-    }
-    void add(const Vec3& x, Scalar r)
-    {
-        grid_[key(idx(x[0]), idx(x[1]), idx(x[2]))].push_back(pts_.size());
-        pts_.push_back({x, r});
-    }
-    bool free(const Vec3& x, Scalar r) const
-    {
-        const long i0 = idx(x[0]), j0 = idx(x[1]), k0 = idx(x[2]);
-        for (long i = i0 - 1; i <= i0 + 1; ++i)
-            for (long j = j0 - 1; j <= j0 + 1; ++j)
-                for (long k = k0 - 1; k <= k0 + 1; ++k)
-                {
-                    const auto it = grid_.find(key(i, j, k));
-                    if (it == grid_.end()) continue;
-                    for (std::size_t m : it->second)
-                        if ((pts_[m].first - x).norm() < pts_[m].second + r) return false;
-                }
-        return true;
-    }
-
-private:
-    long idx(Scalar c) const { return long(std::floor(c / cell_)); }
-    static std::uint64_t key(long i, long j, long k)
-    {
-        return (std::uint64_t(i + (1 << 20)) << 42) | (std::uint64_t(j + (1 << 20)) << 21) | std::uint64_t(k + (1 << 20));
-    }
-    Scalar cell_;
-    std::vector<std::pair<Vec3, Scalar>> pts_;
-    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid_;
-};
-
 } // namespace
 
 int runSoakBenchmark(int argc, char** argv)
