@@ -18,41 +18,9 @@
 #include "froth/PowerDiagram.h"
 
 #include <fstream>
-#include <type_traits>
+#include "frothVtk.H"
 
 using namespace Foam::frothCore;
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
-
-namespace
-{
-    // One named data array: labels as labels, the rest as floats (the vtk::
-    // formatters write doubles as floats).
-    template<class Type>
-    void writeArray
-    (
-        Foam::vtk::formatter& fmt,
-        const Foam::word& name,
-        const Foam::UList<Type>& values
-    )
-    {
-        constexpr Foam::direction nCmpt = Foam::pTraits<Type>::nComponents;
-        if constexpr (std::is_same<typename Foam::pTraits<Type>::cmptType, Foam::label>::value)
-        {
-            fmt.beginDataArray<Foam::label, nCmpt>(name);
-            fmt.writeSize(Foam::vtk::sizeofData<Foam::label, nCmpt>(values.size()));
-        }
-        else
-        {
-            fmt.beginDataArray<float, nCmpt>(name);
-            fmt.writeSize(Foam::vtk::sizeofData<float, nCmpt>(values.size()));
-        }
-        Foam::vtk::writeList(fmt, values);
-        fmt.flush();
-        fmt.endDataArray();
-    }
-}
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -201,11 +169,11 @@ void Foam::functionObjects::frothFunctionObject::writeVTK() const
         format().endTag(vtk::fileTag::VERTS);
 
         format().beginPointData();
-        writeArray(format(), "radius", radius);
-        writeArray(format(), "type", type);
-        writeArray(format(), "age", age);
-        writeArray(format(), "id", id);
-        writeArray(format(), "U", U);
+        Foam::frothVtk::writeArray(format(), "radius", radius);
+        Foam::frothVtk::writeArray(format(), "type", type);
+        Foam::frothVtk::writeArray(format(), "age", age);
+        Foam::frothVtk::writeArray(format(), "id", id);
+        Foam::frothVtk::writeArray(format(), "U", U);
         format().endPointData();
 
         format().endPiece();
@@ -314,12 +282,12 @@ void Foam::functionObjects::frothFunctionObject::writeFilmsVTK
     vtk::writeIdentity(format(), nPts);
     format().flush();
     format().endDataArray();
-    writeArray(format(), "offsets", offsets);
+    Foam::frothVtk::writeArray(format(), "offsets", offsets);
     format().endTag(vtk::fileTag::POLYS);
 
     format().beginCellData();
-    writeArray(format(), "bubbleA", bubbleA);
-    writeArray(format(), "bubbleB", bubbleB);
+    Foam::frothVtk::writeArray(format(), "bubbleA", bubbleA);
+    Foam::frothVtk::writeArray(format(), "bubbleB", bubbleB);
     format().endCellData();
 
     format().endPiece();

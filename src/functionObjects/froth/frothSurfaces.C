@@ -18,27 +18,7 @@
 
 #include <fstream>
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
-
-namespace
-{
-    // A named array of labels (one component), data array of the formatter.
-    template<class Name>
-    void writeLabels
-    (
-        Foam::vtk::formatter& fmt,
-        const Name& name,
-        const Foam::labelUList& values
-    )
-    {
-        fmt.beginDataArray<Foam::label>(name);
-        fmt.writeSize(Foam::vtk::sizeofData<Foam::label>(values.size()));
-        Foam::vtk::writeList(fmt, values);
-        fmt.flush();
-        fmt.endDataArray();
-    }
-}
-
+#include "frothVtk.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -184,14 +164,14 @@ Foam::label Foam::functionObjects::frothSurfaces::write
         format().endTag(vtk::fileTag::POINTS);
 
         format().tag(vtk::fileTag::POLYS);
-        writeLabels(format(), vtk::dataArrayAttr::CONNECTIVITY, connectivity);
-        writeLabels(format(), vtk::dataArrayAttr::OFFSETS, offsets);
+        Foam::frothVtk::writeArray(format(), vtk::dataArrayAttr::CONNECTIVITY, connectivity);
+        Foam::frothVtk::writeArray(format(), vtk::dataArrayAttr::OFFSETS, offsets);
         format().endTag(vtk::fileTag::POLYS);
 
         format().beginCellData();
-        writeLabels(format(), "bubble", bubble);
-        writeLabels(format(), "other", other);
-        writeLabels(format(), "film", film);
+        Foam::frothVtk::writeArray(format(), "bubble", bubble);
+        Foam::frothVtk::writeArray(format(), "other", other);
+        Foam::frothVtk::writeArray(format(), "film", film);
         format().endCellData();
         format().endPiece();
         format().endTag(vtk::fileTag::POLY_DATA).endVTKFile();
