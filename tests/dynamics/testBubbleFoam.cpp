@@ -464,8 +464,9 @@ TEST(BubbleFoam, StateKeepsTheWallNormalsOfACorner)
         droppedMoved = std::max(droppedMoved, (a.bubbles().x[i] - c.bubbles().x[i]).norm());
     }
     // To round-off (the restored foam rebuilds its triangulation and
-    // samples the fields again): 1e-12 radii.
-    EXPECT_LE(moved, 5e-16) << "restored with its wall normals";
+    // samples the fields again; its film areas, which the film shear
+    // reads, differ in the last bits): 1e-11 radii.
+    EXPECT_LE(moved, 5e-15) << "restored with its wall normals";
     EXPECT_GT(droppedMoved, 1e-9) << "the test does not depend on the normals";
 
     BubbleFoam::State bad = mid;

@@ -252,9 +252,11 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     Scalar left = dt;
     while (left > 1e-12 * dt)
     {
-        Scalar h = std::min({left, p_.maxStep, hNext_});
-        // Avoid a sliver at the end of the interval.
-        if (left - h < 1e-3 * h) h = left;
+        // The rest of the interval in equal steps no longer than the
+        // controller's: no sliver at its end.
+        Scalar h = std::min(p_.maxStep, hNext_);
+        if (h < left) h = left / std::ceil(left / h * (1 - 1e-9));
+        else h = left;
         // Lone bubbles over this sub-step take their own steps
         // (froth/LoneBubbles.h); the foam proper sub-steps together.
         if (b_.size() >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();

@@ -484,11 +484,16 @@ Scalar BubbleFoam::moveBubbles(Scalar h, Vector& dv, int retries)
     }
     // The next step: as large as the prediction from the new velocities and
     // this step's change allows (at most doubled), never larger after a retry.
+    // It grows from the step the controller wanted, not from this one where
+    // the end of the interval cut it short: else every interval would start
+    // again from that cut step and take sub-steps to grow back.
+    const Scalar base = retries ? h : std::max(h, hNext_);
     Scalar grow = 2;
     if (!limits_.empty())
-        grow = limits_.factor(b_.v, dv, growVelocityChange, h, growMargin, {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5},
-                              true);
+        grow = limits_.factor(b_.v, dv, growVelocityChange * base / h, base, growMargin,
+                              {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5}, true);
     if (retries) grow = std::min<Scalar>(grow, 1);
+    grow *= base / h;
     return grow;
 }
 

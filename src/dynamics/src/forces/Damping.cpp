@@ -8,7 +8,8 @@
 // between two spheres of reduced radius R* = r_i r_j / (r_i + r_j)): on
 // every contact f_i = -(c_t (I - n nᵀ) + c_n n nᵀ)(v_i - v_j), squeezing
 // the film costing c_n = filmDamping R*^2 (6 pi mu R*^2 / h), sliding along
-// it c_t = filmDamping h R* (8/15) ln(R* / h).  It dissipates relative
+// it c_t = filmDamping h R* (8/15) ln(R* / h) plus, once the film has an
+// area A, its Couette shear filmDamping A / (6 pi).  It dissipates relative
 // motion only, so a raft that moves as one feels none of it, and it cannot
 // feed energy when a contact forms or ends; implicit, so an overdamped
 // contact costs no stability.  Two bubbles that would touch within the step
@@ -32,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froth/Constants.h"
 #include "froth/CpuClones.h"
 #include "froth/Forces.h"
 
@@ -63,12 +65,25 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             const Scalar len = d.norm();
             n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
         };
+        // Once a film has formed, sliding shears it: a plane film of area A
+        // and thickness h_film between surfaces that the surfactant makes
+        // tangentially immobile is a Couette flow, mu A / h_film =
+        // filmDamping A / (6 pi), over the gap around it as between spheres.
+        const bool films = in.topo.hasFilms && in.topo.filmAreas.size() == in.topo.contacts.size();
+        auto filmArea = [&](std::size_t e, std::int32_t i, std::int32_t j) -> Scalar {
+            if (films) return in.topo.filmAreas[e];
+            // The lens of the pair: the film of an isolated pair.
+            const Scalar d = (b.x[i] - b.x[j]).norm(), ri = b.r[i], rj = b.r[j];
+            const Scalar x = d > 0 ? (d * d + ri * ri - rj * rj) / (2 * d) : 0;
+            return pi * std::max<Scalar>(0, ri * ri - x * x);
+        };
         for (std::size_t e = 0; e < in.topo.contacts.size(); ++e)
         {
             const auto [i, j] = in.topo.contacts[e];
             Scalar cn, ct;
             Vec3 n;
             pairFrame(i, j, cn, ct, n);
+            ct += cf * filmArea(e, i, j) / (6 * pi);
             const Vec3 dv = b.v[i] - b.v[j];
             const Vec3 f = -ct * dv - (cn - ct) * dv.dot(n) * n;
             const Mat3 D = ct * I + (cn - ct) * n * n.transpose();
