@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "froth/AnalyticFields.h"
+#include "froth/BesselK1.h"
 #include "froth/Classification.h"
 #include "froth/Forces.h"
 
@@ -306,8 +307,9 @@ TEST(Forces, WeakInteractionAttractsSurfaceNeighbours)
     const Scalar F = 1e-5 * (s0 * V(1e-3)) * (s1 * V(0.5e-3)) / std::pow(V(rr) / 2, 2) * std::cyl_bessel_k(1.0, 4e-3 / lc) /
                      std::cyl_bessel_k(1.0, 2 * rr / lc) * sc.s.surfaceWeight[0] * sc.s.surfaceWeight[1];
     EXPECT_GT(F, 0);
-    EXPECT_NEAR(sc.out.f[0].x(), F, 1e-12 * F);
-    EXPECT_NEAR(sc.out.f[1].x(), -F, 1e-12 * F);
+    // Within the K1 approximation's error (froth/BesselK1.h), twice.
+    EXPECT_NEAR(sc.out.f[0].x(), F, 6e-7 * F);
+    EXPECT_NEAR(sc.out.f[1].x(), -F, 6e-7 * F);
     EXPECT_EQ((sc.out.f[0] + sc.out.f[1]).norm(), 0.0);
     // Not surface bubbles: nothing.
     Scene deep = sc;
@@ -480,4 +482,23 @@ TEST(Classification, TangentPlaneMatchesFieldSamples)
         surface += clsPlane[i] == BubbleClass::surface;
     }
     EXPECT_GT(surface, 4);
+}
+
+TEST(Forces, BesselK1MatchesTheLibraryWithinItsStatedError)
+{
+    // Abramowitz & Stegun's approximations against libstdc++'s series, from
+    // touching floaters (1e-2 l_c) to far beyond any neighbour.
+    Scalar worst = 0;
+    for (Scalar x = 1e-2; x < 500; x *= 1.05)
+    {
+        const Scalar exact = std::cyl_bessel_k(1.0, x) * std::exp(x);
+        worst = std::max(worst, std::abs(scaledBesselK1(x) / exact - 1));
+    }
+    EXPECT_LT(worst, 3e-7);
+    // Far out, where K1 itself underflows, the ratio stays finite and 0 < it < 1.
+    const Scalar far = besselK1Ratio(800, 0.7);
+    EXPECT_TRUE(std::isfinite(far));
+    EXPECT_GE(far, 0);
+    EXPECT_LT(far, 1e-20);
+    EXPECT_NEAR(besselK1Ratio(0.3, 0.3), 1, 1e-15);
 }

@@ -40,7 +40,10 @@ Scalar exposure(const Bubbles& b, const Adjacency& adj, std::size_t i, const Vec
     for (auto k = adj.offset[i]; k < adj.offset[i + 1]; ++k)
     {
         const auto j = adj.index[k];
-        const Scalar d = (p - b.x[j]).norm() / b.r[j];
+        // Most neighbours are beyond (1 + eps) r_j: no root for them.
+        const Scalar d2 = (p - b.x[j]).squaredNorm(), rj = b.r[j];
+        if (d2 >= (1 + eps) * (1 + eps) * rj * rj) continue;
+        const Scalar d = std::sqrt(d2) / rj;
         if (d <= 1) return 0;
         if (d < 1 + eps)
         {

@@ -12,21 +12,12 @@
 // leaves the surface class.
 #include <cmath>
 
+#include "froth/BesselK1.h"
 #include "froth/CpuClones.h"
 #include "froth/Forces.h"
 
 namespace froth {
 
-namespace {
-// K1(a) / K1(b), kb = K1(b) when b < 600. Past x ~ 700 K1 underflows and
-// libstdc++'s cyl_bessel_k divides by zero (a trapped FPE under OpenFOAM):
-// beyond 600 the asymptote K1(x) ~ sqrt(pi / 2x) e^-x, within 3 / 8x.
-Scalar besselK1Ratio(Scalar a, Scalar b, Scalar kb)
-{
-    if (a < 600 && b < 600) return std::cyl_bessel_k(1.0, a) / kb;
-    return std::sqrt(b / a) * std::exp(std::min(b - a, Scalar(50)));
-}
-} // namespace
 
 FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator& out)
 {
@@ -35,7 +26,7 @@ FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator&
     const Scalar lc = in.p.capillaryLength, rr = in.p.referenceRadius;
     const Scalar Vhalf = 2.0 / 3.0 * pi * rr * rr * rr;
     const Scalar scale = in.p.weakAttraction / (Vhalf * Vhalf);
-    const Scalar xRef = 2 * rr / lc, kRef = xRef < 600 ? std::cyl_bessel_k(1.0, xRef) : 0;
+    const Scalar xRef = 2 * rr / lc;
     for (const auto& [i, j] : in.topo.weakNeighbours)
     {
         const Scalar wij = w[i] * w[j];
@@ -46,7 +37,7 @@ FROTH_CPU_CLONES void addWeakInteraction(const ForceInput& in, ForceAccumulator&
         const Scalar Wij = in.s.submerged[i] * in.volume[i] * in.s.submerged[j] * in.volume[j];
         // K1(x) ~ 1/x as x -> 0; bubbles closer than a hundredth of l_c are
         // in contact anyway (films, not menisci).
-        const Scalar F = scale * wij * Wij * besselK1Ratio(std::max(len, 1e-2 * lc) / lc, xRef, kRef);
+        const Scalar F = scale * wij * Wij * besselK1Ratio(std::max(len, 1e-2 * lc) / lc, xRef);
         out.f[i] += F * (d / len);
         out.f[j] -= F * (d / len);
     }
