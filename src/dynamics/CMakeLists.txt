@@ -6,6 +6,7 @@ add_library(frothDynamics STATIC
   src/Bursting.cpp
   src/Classification.cpp
   src/BubbleFoam.cpp
+  src/BubbleFoamLone.cpp
   src/Substep.cpp
   src/LoneBubbles.cpp
   src/LinearSystem.cpp

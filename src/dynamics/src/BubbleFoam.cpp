@@ -249,6 +249,12 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     const auto t0 = std::chrono::steady_clock::now();
     StepStats st;
     const Counters before = counters_;
+    // Bubbles lone over the whole interval take their own steps over it,
+    // outside every sub-step of the rest (froth/LoneBubbles.h); the others
+    // are split again at each sub-step.
+    const bool splitting = p_.loneBubbles && p_.integrator == Integrator::implicitEuler;
+    IntervalLone apart;
+    if (splitting && b_.size() > 1) splitLoneInterval(liquid, solid, dt, apart, st);
     Scalar left = dt;
     while (left > 1e-12 * dt)
     {
@@ -261,14 +267,14 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         // (froth/LoneBubbles.h); the foam proper sub-steps together.
         if (b_.size() >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
         Bubbles lone;
-        if (p_.loneBubbles && p_.integrator == Integrator::implicitEuler && b_.size() > 1)
-            splitLone(liquid, solid, h, lone, st);
+        if (splitting && b_.size() > 1) splitLone(liquid, solid, h, lone, foamPlace_, lonePlace_, st);
         h = substep(liquid, solid, h, st);
         if (!lone.empty()) advanceLone(liquid, solid, h, lone, st);
         foamPlace_.clear();
         lonePlace_.clear();
         left -= h;
     }
+    if (!apart.bubbles.empty()) mergeLoneInterval(liquid, solid, dt, apart, st);
     st.dt = dt;
     st.time = time_;
     st.total = counters_;
@@ -293,134 +299,6 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     st.hidden = topo_.hidden.size();
     st.seconds.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
-}
-
-void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
-{
-    PhaseTimer timer(st.seconds.lone);
-    const std::size_t n = b_.size();
-    std::vector<Scalar> phi(n), wall;
-    std::vector<Vec3> gradPhi(n), u;
-    if (liquid)
-    {
-        if (p_.dragCoefficient > 0) u.resize(n);
-        liquid->sample(n, b_.x.data(), b_.hint.data(), phi.data(), gradPhi.data(), u.empty() ? nullptr : u.data());
-    }
-    if (solid && needs().solid)
-    {
-        std::vector<Vec3> g(n);
-        wall.resize(n);
-        solid->sampleContainer(n, b_.x.data(), b_.hint.data(), wall.data(), g.data());
-    }
-    if (!liquid) phi.clear();
-    std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, phi, wall, u, dt);
-    // The foam proper keeps its order (a subsequence of the foam's), so that
-    // an unchanged split keeps the kept triangulation; the merge puts every
-    // bubble back at its place, so that the foam's order (which the cloud
-    // writes and a restart reads) does not depend on the split.
-    if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t c) { return c; })) return;
-    topoValid_ = false;
-    std::vector<std::uint8_t> keep(n);
-    foamPlace_.clear();
-    lonePlace_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        keep[i] = !isLone[i];
-        (keep[i] ? foamPlace_ : lonePlace_).push_back(std::int32_t(i));
-    }
-    lone = b_;
-    lone.compact(isLone);
-    b_.compact(keep);
-    if (wallNormals_.size() == n)
-    {
-        std::size_t m = 0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (keep[i]) wallNormals_[m++] = wallNormals_[i];
-        wallNormals_.resize(m);
-    }
-    else wallNormals_.clear();
-    s_ = BubbleSamples();
-    exposed_.clear();
-}
-
-void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
-{
-    PhaseTimer timer(st.seconds.lone);
-    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
-    st.lone = std::max(st.lone, rep.bubbles);
-    st.loneSteps += rep.steps;
-    // Bursting over the whole advance (the hazard law does not depend on
-    // how the interval is cut); nothing to coalesce with.  The draws have
-    // a seed of their own, apart from the foam's per-step draws.
-    std::vector<std::uint8_t> keep(lone.size(), 1);
-    std::size_t burst = 0;
-    // A lone air bubble touches nothing: it hangs (froth/Bursting.h).
-    if (p_.hangingTime > 0)
-        for (std::size_t i = 0; i < lone.size(); ++i)
-            if (lone.cls[i] == BubbleClass::air &&
-                uniform01(p_.seed ^ 0x48616E67ull, lone.id[i], step_) < hangingProbability(p_, dt))
-            { keep[i] = 0; ++burst; }
-    if (p_.burstRate > 0)
-        for (std::size_t i = 0; i < lone.size(); ++i)
-        {
-            if (lone.cls[i] == BubbleClass::liquid || !keep[i]) continue;
-            const Scalar P = burstProbability(p_, lone.r[i], lone.age[i] - dt, dt);
-            if (uniform01(p_.seed ^ 0x4C6F6E65ull, lone.id[i], step_) < P) { keep[i] = 0; ++burst; }
-        }
-    counters_.burst += burst;
-    // Merge back in the foam's order: both parts kept theirs, and the foam
-    // proper's bubbles that burst or merged took their places with them.
-    const Bubbles foam = std::move(b_);
-    const std::vector<WallNormals> normals = std::move(wallNormals_);
-    const bool withNormals = normals.size() == foam.size();
-    b_ = Bubbles();
-    b_.reserve(foam.size() + lone.size());
-    wallNormals_.clear();
-    std::vector<std::int32_t> foamTo(foam.size());
-    auto put = [&](const Bubbles& from, std::size_t i) {
-        b_.push(from.id[i], from.x[i], from.v[i], from.r[i], from.V0[i], from.hint[i]);
-        b_.age.back() = from.age[i];
-        b_.cls.back() = from.cls[i];
-        b_.touchedSolid.back() = from.touchedSolid[i];
-        b_.dv.back() = from.dv[i];
-    };
-    // (Places known for both parts, as they are unless a split went wrong;
-    // else the lone bubbles go after the foam proper.)
-    const bool ordered = foamPlace_.size() == foam.size() && lonePlace_.size() == lone.size();
-    std::size_t f = 0, l = 0;
-    while (f < foam.size() || l < lone.size())
-    {
-        const bool takeLone = f == foam.size() || (ordered && l < lone.size() && lonePlace_[l] < foamPlace_[f]);
-        if (takeLone)
-        {
-            if (keep[l]) { put(lone, l); if (withNormals) wallNormals_.emplace_back(); }
-            ++l;
-        }
-        else
-        {
-            foamTo[f] = std::int32_t(b_.size());
-            put(foam, f);
-            if (withNormals) wallNormals_.push_back(normals[f]);
-            ++f;
-        }
-    }
-    // The last geometry's pairs follow their bubbles (its volumes do not);
-    // an empty foam proper computed none: the older one goes.
-    const std::int32_t nf = std::int32_t(foam.size());
-    bool current = true;
-    for (const auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
-        for (const auto& [i, j] : *pairs) current &= i < nf && j < nf;
-    for (const auto h : topo_.hidden) current &= h < nf;
-    if (!current) topo_.clear();
-    for (auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
-        for (auto& [i, j] : *pairs) { i = foamTo[i]; j = foamTo[j]; }
-    for (auto& h : topo_.hidden) h = foamTo[h];
-    topo_.volumes.clear();
-    topo_.filmAreas.clear();
-    topo_.hasVolumes = topo_.hasFilms = false;
-    topoValid_ = false;
-    s_ = BubbleSamples();
-    exposed_.clear();
 }
 
 void BubbleFoam::reorder()

@@ -77,6 +77,7 @@ std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p,
         candidate[i] = !attracts && R[i] - b.r[i] <= rmax && (wall.empty() || wall[i] > R[i] + e[i].norm() * dt);
         if (deep) { frame += e[i]; ++deepCount; }
     }
+    if (std::none_of(candidate.begin(), candidate.end(), [](std::uint8_t c) { return c; })) return lone;
     // Capsules in the frame of the deep bubbles' mean motion (mostly short:
     // a swarm rises together): bubble i sweeps the segment x_i ..
     // x_i + (e_i - frame) dt, thickened by R_i; two bubbles can meet only if

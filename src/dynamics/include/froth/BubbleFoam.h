@@ -13,6 +13,7 @@
 
 #include <array>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "froth/Bubbles.h"
@@ -149,8 +150,26 @@ private:
     Scalar moveBubbles(Scalar h, Vector& dv, int retries);
     /// Advances the clock by h; next: the next step's suggestion.
     void finishSubstep(Scalar h, Scalar next, StepStats& st);
-    /// Moves the lone bubbles of a sub-step of dt out of b_ into lone.
-    void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st);
+    /// Moves the lone bubbles of dt out of b_ into lone; foamPlace and
+    /// lonePlace: the places in the foam's order of those left and taken.
+    void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
+                   std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st);
+    /// Which lone bubbles survive an advance of dt (burst and hanging, on
+    /// draws of their own; counted).
+    std::vector<std::uint8_t> burstLone(const Bubbles& lone, Scalar dt);
+    /// The bubbles lone over a whole advance, apart from its sub-steps.
+    struct IntervalLone
+    {
+        Bubbles bubbles;
+        std::vector<std::int32_t> place;                    ///< of each, in the foam's order
+        std::unordered_map<BubbleId, std::int32_t> foamPlace; ///< of the others, by id
+        std::size_t size = 0;                               ///< the foam's before the split
+    };
+    void splitLoneInterval(const LiquidField* liquid, const SolidField* solid, Scalar dt, IntervalLone& apart,
+                           StepStats& st);
+    /// Advances them by dt on their own and puts them back at their places.
+    void mergeLoneInterval(const LiquidField* liquid, const SolidField* solid, Scalar dt, IntervalLone& apart,
+                           StepStats& st);
     /// Advances them by dt on their own, bursts them, and appends them to b_.
     void advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st);
     void sampleCentres(const LiquidField* liquid, const SolidField* solid, StepStats& st);

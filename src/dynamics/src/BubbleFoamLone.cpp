@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
+// The lone bubbles of an advance and of each of its sub-steps, split off the
+// foam proper, advanced on their own and merged back in the foam's order
+// (froth/LoneBubbles.h, method.md §5 multirate).
+#include "froth/BubbleFoam.h"
+
+#include <algorithm>
+
+#include "froth/Bursting.h"
+#include "froth/Random.h"
+#include "froth/SpatialOrder.h"
+#include "PhaseTimer.h"
+
+namespace froth {
+
+void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
+                           std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st)
+{
+    PhaseTimer timer(st.seconds.lone);
+    const std::size_t n = b_.size();
+    std::vector<Scalar> phi(n), wall;
+    std::vector<Vec3> gradPhi(n), u;
+    if (liquid)
+    {
+        if (p_.dragCoefficient > 0) u.resize(n);
+        liquid->sample(n, b_.x.data(), b_.hint.data(), phi.data(), gradPhi.data(), u.empty() ? nullptr : u.data());
+    }
+    if (solid && needs().solid)
+    {
+        std::vector<Vec3> g(n);
+        wall.resize(n);
+        solid->sampleContainer(n, b_.x.data(), b_.hint.data(), wall.data(), g.data());
+    }
+    if (!liquid) phi.clear();
+    std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, phi, wall, u, dt);
+    // The foam proper keeps its order (a subsequence of the foam's), so that
+    // an unchanged split keeps the kept triangulation; the merge puts every
+    // bubble back at its place, so that the foam's order (which the cloud
+    // writes and a restart reads) does not depend on the split.
+    if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t c) { return c; })) return;
+    topoValid_ = false;
+    std::vector<std::uint8_t> keep(n);
+    foamPlace.clear();
+    lonePlace.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        keep[i] = !isLone[i];
+        (keep[i] ? foamPlace : lonePlace).push_back(std::int32_t(i));
+    }
+    lone = b_;
+    lone.compact(isLone);
+    b_.compact(keep);
+    if (wallNormals_.size() == n)
+    {
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (keep[i]) wallNormals_[m++] = wallNormals_[i];
+        wallNormals_.resize(m);
+    }
+    else wallNormals_.clear();
+    s_ = BubbleSamples();
+    exposed_.clear();
+}
+
+void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
+{
+    PhaseTimer timer(st.seconds.lone);
+    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
+    st.lone = std::max(st.lone, rep.bubbles);
+    st.loneSteps += rep.steps;
+    const std::vector<std::uint8_t> keep = burstLone(lone, dt);
+    // Merge back in the foam's order: both parts kept theirs, and the foam
+    // proper's bubbles that burst or merged took their places with them.
+    const Bubbles foam = std::move(b_);
+    const std::vector<WallNormals> normals = std::move(wallNormals_);
+    const bool withNormals = normals.size() == foam.size();
+    b_ = Bubbles();
+    b_.reserve(foam.size() + lone.size());
+    wallNormals_.clear();
+    std::vector<std::int32_t> foamTo(foam.size());
+    auto put = [&](const Bubbles& from, std::size_t i) {
+        b_.push(from.id[i], from.x[i], from.v[i], from.r[i], from.V0[i], from.hint[i]);
+        b_.age.back() = from.age[i];
+        b_.cls.back() = from.cls[i];
+        b_.touchedSolid.back() = from.touchedSolid[i];
+        b_.dv.back() = from.dv[i];
+    };
+    // (Places known for both parts, as they are unless a split went wrong;
+    // else the lone bubbles go after the foam proper.)
+    const bool ordered = foamPlace_.size() == foam.size() && lonePlace_.size() == lone.size();
+    std::size_t f = 0, l = 0;
+    while (f < foam.size() || l < lone.size())
+    {
+        const bool takeLone = f == foam.size() || (ordered && l < lone.size() && lonePlace_[l] < foamPlace_[f]);
+        if (takeLone)
+        {
+            if (keep[l]) { put(lone, l); if (withNormals) wallNormals_.emplace_back(); }
+            ++l;
+        }
+        else
+        {
+            foamTo[f] = std::int32_t(b_.size());
+            put(foam, f);
+            if (withNormals) wallNormals_.push_back(normals[f]);
+            ++f;
+        }
+    }
+    // The last geometry's pairs follow their bubbles (its volumes do not);
+    // an empty foam proper computed none: the older one goes.
+    const std::int32_t nf = std::int32_t(foam.size());
+    bool current = true;
+    for (const auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
+        for (const auto& [i, j] : *pairs) current &= i < nf && j < nf;
+    for (const auto h : topo_.hidden) current &= h < nf;
+    if (!current) topo_.clear();
+    for (auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
+        for (auto& [i, j] : *pairs) { i = foamTo[i]; j = foamTo[j]; }
+    for (auto& h : topo_.hidden) h = foamTo[h];
+    topo_.volumes.clear();
+    topo_.filmAreas.clear();
+    topo_.hasVolumes = topo_.hasFilms = false;
+    topoValid_ = false;
+    s_ = BubbleSamples();
+    exposed_.clear();
+}
+
+std::vector<std::uint8_t> BubbleFoam::burstLone(const Bubbles& lone, Scalar dt)
+{
+    // Bursting over the whole advance (the hazard law does not depend on
+    // how the interval is cut); nothing to coalesce with.  The draws have
+    // a seed of their own, apart from the foam's per-step draws.
+    std::vector<std::uint8_t> keep(lone.size(), 1);
+    std::size_t burst = 0;
+    // A lone air bubble touches nothing: it hangs (froth/Bursting.h).
+    if (p_.hangingTime > 0)
+        for (std::size_t i = 0; i < lone.size(); ++i)
+            if (lone.cls[i] == BubbleClass::air &&
+                uniform01(p_.seed ^ 0x48616E67ull, lone.id[i], step_) < hangingProbability(p_, dt))
+            { keep[i] = 0; ++burst; }
+    if (p_.burstRate > 0)
+        for (std::size_t i = 0; i < lone.size(); ++i)
+        {
+            if (lone.cls[i] == BubbleClass::liquid || !keep[i]) continue;
+            const Scalar P = burstProbability(p_, lone.r[i], lone.age[i] - dt, dt);
+            if (uniform01(p_.seed ^ 0x4C6F6E65ull, lone.id[i], step_) < P) { keep[i] = 0; ++burst; }
+        }
+    counters_.burst += burst;
+    return keep;
+}
+
+void BubbleFoam::splitLoneInterval(const LiquidField* liquid, const SolidField* solid, Scalar dt, IntervalLone& apart,
+                                   StepStats& st)
+{
+    std::vector<std::int32_t> foamPlace;
+    splitLone(liquid, solid, dt, apart.bubbles, foamPlace, apart.place, st);
+    if (apart.bubbles.empty()) return;
+    apart.size = foamPlace.size() + apart.place.size();
+    apart.foamPlace.clear();
+    apart.foamPlace.reserve(foamPlace.size());
+    for (std::size_t i = 0; i < foamPlace.size(); ++i) apart.foamPlace.emplace(b_.id[i], foamPlace[i]);
+}
+
+void BubbleFoam::mergeLoneInterval(const LiquidField* liquid, const SolidField* solid, Scalar dt, IntervalLone& apart,
+                                   StepStats& st)
+{
+    PhaseTimer timer(st.seconds.lone);
+    Bubbles& lone = apart.bubbles;
+    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
+    st.lone = std::max(st.lone, rep.bubbles);
+    st.loneSteps += rep.steps;
+    const std::vector<std::uint8_t> keep = burstLone(lone, dt);
+    if (std::find(keep.begin(), keep.end(), 0) != keep.end())
+    {
+        std::size_t m = 0;
+        for (std::size_t k = 0; k < keep.size(); ++k)
+            if (keep[k]) apart.place[m++] = apart.place[k];
+        apart.place.resize(m);
+        lone.compact(keep);
+    }
+    // Back at the places they had, the foam proper's by id (its sub-steps
+    // removed some, merged others and may have re-sorted it).
+    const std::size_t nf = b_.size(), nl = lone.size();
+    std::vector<std::int32_t> slot(apart.size, -1);
+    for (std::size_t i = 0; i < nf; ++i) slot[apart.foamPlace.at(b_.id[i])] = std::int32_t(i);
+    for (std::size_t k = 0; k < nl; ++k) slot[apart.place[k]] = std::int32_t(nf + k);
+    std::vector<std::int32_t> order;
+    order.reserve(nf + nl);
+    for (const auto i : slot)
+        if (i >= 0) order.push_back(i);
+    const bool withNormals = wallNormals_.size() == nf;
+    b_.reserve(nf + nl);
+    for (std::size_t k = 0; k < nl; ++k)
+    {
+        b_.push(lone.id[k], lone.x[k], lone.v[k], lone.r[k], lone.V0[k], lone.hint[k]);
+        b_.age.back() = lone.age[k];
+        b_.cls.back() = lone.cls[k];
+        b_.touchedSolid.back() = lone.touchedSolid[k];
+        b_.dv.back() = lone.dv[k];
+        if (withNormals) wallNormals_.emplace_back();
+    }
+    b_.permute(order);
+    if (withNormals) applyOrder(wallNormals_, order);
+    else wallNormals_.clear();
+    // The last geometry's pairs follow their bubbles (its volumes do not);
+    // one of another set of bubbles goes.
+    bool current = true;
+    for (const auto* pairs : {&topo_.contacts, &topo_.weakNeighbours, &topo_.approaching})
+        for (const auto& [i, j] : *pairs) current &= std::size_t(std::max(i, j)) < nf;
+    for (const auto h : topo_.hidden) current &= std::size_t(h) < nf;
+    topo_.volumes.clear();
+    topo_.filmAreas.clear();
+    topo_.hasVolumes = topo_.hasFilms = false;
+    if (!current) topo_.clear();
+    else
+    {
+        std::vector<std::int32_t> to(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) to[order[k]] = std::int32_t(k);
+        topo_.renumber(to);
+    }
+    topoValid_ = false;
+    s_ = BubbleSamples();
+    exposed_.clear();
+    apart = IntervalLone();
+}
+
+} // namespace froth
