@@ -19,26 +19,43 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
 {
     PhaseTimer timer(st.seconds.lone);
     const std::size_t n = b_.size();
-    std::vector<Scalar> phi(n), wall;
-    std::vector<Vec3> gradPhi(n), u;
-    if (liquid)
+    // The samples at the centres, kept for the foam proper's sub-step
+    // (sampleCentres), which would take them again at the same places.
+    CentreSamples& c = centres_;
+    const bool same = c.x.size() == n && c.x == b_.x && c.liquid == (liquid != nullptr) &&
+                      c.solid == (solid && needs().solid);
+    if (!same)
     {
-        if (p_.dragCoefficient > 0) u.resize(n);
-        liquid->sample(n, b_.x.data(), b_.hint.data(), phi.data(), gradPhi.data(), u.empty() ? nullptr : u.data());
+        c.liquid = liquid != nullptr;
+        c.solid = solid && needs().solid;
+        c.phi.assign(c.liquid ? n : 0, 0);
+        c.gradPhi.assign(c.liquid ? n : 0, Vec3::Zero());
+        c.u.assign(c.liquid && p_.dragCoefficient > 0 ? n : 0, Vec3::Zero());
+        if (liquid && n)
+            liquid->sample(n, b_.x.data(), b_.hint.data(), c.phi.data(), c.gradPhi.data(), c.u.empty() ? nullptr : c.u.data());
+        c.wall.assign(c.solid ? n : 0, 0);
+        c.gradWall.assign(c.solid ? n : 0, Vec3::Zero());
+        if (c.solid && n) solid->sampleContainer(n, b_.x.data(), b_.hint.data(), c.wall.data(), c.gradWall.data());
+        c.x = b_.x;
     }
-    if (solid && needs().solid)
-    {
-        std::vector<Vec3> g(n);
-        wall.resize(n);
-        solid->sampleContainer(n, b_.x.data(), b_.hint.data(), wall.data(), g.data());
-    }
-    if (!liquid) phi.clear();
-    std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, phi, wall, u, dt);
+    std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, c.phi, c.wall, c.u, dt);
     // The foam proper keeps its order (a subsequence of the foam's), so that
     // an unchanged split keeps the kept triangulation; the merge puts every
     // bubble back at its place, so that the foam's order (which the cloud
     // writes and a restart reads) does not depend on the split.
-    if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t c) { return c; })) return;
+    if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t k) { return k; })) return;
+    {
+        std::vector<std::uint8_t> keepSamples(n);
+        for (std::size_t i = 0; i < n; ++i) keepSamples[i] = !isLone[i];
+        auto squeeze = [&](auto& a) {
+            if (a.size() != n) return;
+            std::size_t m = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                if (keepSamples[i]) a[m++] = a[i];
+            a.resize(m);
+        };
+        squeeze(c.x); squeeze(c.phi); squeeze(c.gradPhi); squeeze(c.u); squeeze(c.wall); squeeze(c.gradWall);
+    }
     topoValid_ = false;
     std::vector<std::uint8_t> keep(n);
     foamPlace.clear();

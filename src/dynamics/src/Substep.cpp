@@ -77,7 +77,17 @@ void BubbleFoam::sampleCentres(const LiquidField* liquid, const SolidField* soli
     s_.phi.assign(n, inf);
     s_.gradPhi.assign(n, Vec3::Zero());
     s_.u.assign(s_.hasVelocity ? n : 0, Vec3::Zero());
-    if (liquid && n)
+    // The lone bubbles' split may have sampled these centres already.
+    const CentreSamples& c = centres_;
+    const bool split = c.x.size() == n && c.x == b_.x;
+    const bool splitLiquid = split && c.liquid == (liquid != nullptr) && (!s_.hasVelocity || c.u.size() == n);
+    if (liquid && n && splitLiquid)
+    {
+        s_.phi = c.phi;
+        s_.gradPhi = c.gradPhi;
+        if (s_.hasVelocity) s_.u = c.u;
+    }
+    else if (liquid && n)
         liquid->sample(n, b_.x.data(), b_.hint.data(), s_.phi.data(), s_.gradPhi.data(),
                        s_.hasVelocity ? s_.u.data() : nullptr);
     s_.psi.assign(n, inf);
@@ -87,7 +97,12 @@ void BubbleFoam::sampleCentres(const LiquidField* liquid, const SolidField* soli
     if (s_.hasSolid && n)
     {
         const bool same = solid->containerIsSolid();
-        solid->sampleContainer(n, b_.x.data(), b_.hint.data(), s_.wall.data(), s_.gradWall.data());
+        if (split && c.solid && c.wall.size() == n)
+        {
+            s_.wall = c.wall;
+            s_.gradWall = c.gradWall;
+        }
+        else solid->sampleContainer(n, b_.x.data(), b_.hint.data(), s_.wall.data(), s_.gradWall.data());
         // A centre outside the container (injected there, or moved by the
         // caller): project it in along the gradient, a few rounds for corners.
         if (p_.walls)

@@ -205,6 +205,16 @@ private:
     std::vector<Scalar> mass_; // a sub-step's inertial masses
     std::vector<Vec3> xMoved_; // the centres before the move (for the walls)
     StepLimits limits_;
+    // The fields at the centres x, as the last split sampled them (phi,
+    // grad phi and u with a liquid, the container's distance with a solid);
+    // a sub-step at the same centres takes them from here.
+    struct CentreSamples
+    {
+        std::vector<Vec3> x, gradPhi, u, gradWall;
+        std::vector<Scalar> phi, wall;
+        bool liquid = false, solid = false;
+    };
+    CentreSamples centres_;
     // While a sub-step is split: the places in the foam's order of the foam
     // proper's bubbles and of the lone ones (LoneBubbles.h).
     std::vector<std::int32_t> foamPlace_, lonePlace_;
