@@ -745,7 +745,7 @@ def scene_summary(path):
 
 
 def scenes(data):
-    out = ["| scene | bubbles (alive at the end) | s/frame median (max) | paper s/frame | target | "
+    out = ["| scene | bubbles (alive at the end) | CPU s/frame median (max) | paper s/frame | target | "
            "sub-steps/frame median, after 1 s, max, first | speed / v_t own size, cluster | restless at the end | "
            "volume error p50, p99, max at the end (max in the run) | below half, hidden | layers | kept (rest) |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -760,7 +760,7 @@ def scenes(data):
                 continue
             # A run stopped early: its frames so far (the entry phase only).
             metas[name] = read_meta(data, "scenes/" + name)
-            secs = sorted(f["seconds"] for f in frames)
+            secs = sorted(f.get("cpu_s", f["seconds"]) for f in frames)
             subs = [f["substeps"] for f in frames]
             out.append(f"| {what}, first {len(frames)} frames only | {frames[-1]['alive']} | {g(secs[len(secs) // 2])} "
                        f"({g(secs[-1])}) | {paper} | <= {target}: **missed** | –, –, {max(subs)}, {subs[0]} | "
@@ -768,8 +768,11 @@ def scenes(data):
                        f"{g(100 * frames[-1]['restless'])} % | – | – | {g(frames[-1]['layers'])} | – |")
             continue
         metas[name] = read_meta(data, "scenes/" + name)
-        ok = "met" if r["seconds_median"] <= target else "**missed**"
-        out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(r['seconds_median'])} ({g(r['seconds_max'])}) | "
+        # One core's time: the process's CPU seconds where the run has them
+        # (wall time on this shared machine counts the other jobs too).
+        med, top = r.get("cpu_median", r["seconds_median"]), r.get("cpu_max", r["seconds_max"])
+        ok = "met" if med <= target else "**missed**"
+        out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(med)} ({g(top)}) | "
                    f"{paper} | <= {target}: {ok} | {g(r['substeps_median'])}, {g(r['substeps_median_after_1s'])}, "
                    f"{g(r['substeps_max'])}, {g(r['substeps_first'])} | {g(r['speed_ratio_max'])}, "
                    f"{g(r.get('speed_ratio_cluster_max'))} | {g(100 * r['restless_end'])} % | "
@@ -785,11 +788,11 @@ def scene_changes(data):
     p = os.path.join(data, "scenes", "soap2k_changes.jsonl")
     if not os.path.exists(p):
         return "*No data.*"
-    out = ["| change (cumulative) | commit | s/frame median | sub-steps/frame median, after 1 s, max | speed / v_t max | "
+    out = ["| change (cumulative) | commit | s/frame median (CPU where measured) | sub-steps/frame median, after 1 s, max | speed / v_t max | "
            "restless at the end | volume error p99, max at the end (max in the run) | below half at the end |",
            "|---|---|---|---|---|---|---|---|"]
     for r in read_jsonl(p):
-        out.append(f"| {r['change']} | {r['commit']} | {g(r['seconds_median'])} | {g(r['substeps_median'])}, "
+        out.append(f"| {r['change']} | {r['commit']} | {g(r.get('cpu_median', r['seconds_median']))} | {g(r['substeps_median'])}, "
                    f"{g(r['substeps_median_after_1s'])}, {g(r['substeps_max'])} | {g(r['speed_ratio_max'])} | "
                    f"{g(100 * r['restless_end'])} % | {g(r['vol_p99_end'])}, {g(r['vol_max_end'])} ({g(r['vol_max_run'])}) | "
                    f"{r['below_half_end']} |")

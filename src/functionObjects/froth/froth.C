@@ -109,10 +109,17 @@ void Foam::functionObjects::frothFunctionObject::inject
     const label n = min(born.size(), room);
     if (n < born.size())
     {
-        WarningInFunction
-            << "froth '" << name() << "': maxBubbles " << maxBubbles_
-            << " reached; " << born.size() - n << " bubbles not injected"
-            << endl;
+        // Once as a warning, then counted and reported at each write time
+        // (a warning per step would flood the log of a long run).
+        if (!notInjected_)
+        {
+            WarningInFunction
+                << "froth '" << name() << "': maxBubbles " << maxBubbles_
+                << " reached at t = " << t << "; " << born.size() - n
+                << " bubbles not injected (counted from now on, reported at"
+                << " each write time)" << endl;
+        }
+        notInjected_ += born.size() - n;
     }
     if (!n)
     {
@@ -196,6 +203,7 @@ Foam::functionObjects::frothFunctionObject::frothFunctionObject
     UName_(),
     cloudName_(),
     maxBubbles_(0),
+    notInjected_(0),
     minInterval_(0),
     timeInterpolation_(false),
     surfaceBand_(0),
@@ -423,6 +431,13 @@ bool Foam::functionObjects::frothFunctionObject::write()
     if (!mesh_.time().writeTime() && !functionObject::postProcess)
     {
         return true;
+    }
+
+    if (notInjected_)
+    {
+        Log << "froth '" << name() << "': " << notInjected_
+            << " bubbles not injected so far (maxBubbles " << maxBubbles_
+            << ")" << endl;
     }
 
     // A diagram of the bubbles as written, built when the first writer asks.

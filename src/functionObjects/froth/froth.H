@@ -272,6 +272,8 @@ private:
         autoPtr<frothCloud> cloud_;
 
         label maxBubbles_;
+        //- Bubbles the injectors gave that maxBubbles refused
+        label notInjected_;
         List<boundBox> killZones_;
         scalar minInterval_;
         bool timeInterpolation_;
