@@ -26,6 +26,8 @@
 //                       large one rises at the pair's speed, and with a drag
 //                       on every bubble no cluster outruns its fastest member
 //   lone, lone_steps    lone bubbles (froth/LoneBubbles.h) and their steps
+//   clusters, cluster_bubbles, cluster_steps  clusters apart that took their
+//                       own steps over the frame, their bubbles and sub-steps
 //   restless            share of bubbles faster than 1 radius per second
 //   vol_p50/p99/max     relative volume error |V - V0| / V0 of a fresh exact
 //                       geometry of the frame's state (not timed)
@@ -133,12 +135,12 @@ int runSceneBenchmark(int argc, char** argv)
         (resting ? geomRest : geomEntry) += st.geometries;
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
                     "\"cpu_s\": %.4f, \"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
-                    "\"lone\": %zu, \"lone_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
+                    "\"lone\": %zu, \"lone_steps\": %zu, \"clusters\": %zu, \"cluster_bubbles\": %zu, \"cluster_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
                     "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
                     "\"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, \"below_half\": %zu, "
                     "\"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, cpu, st.seconds.geometry,
-                    st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps,
+                    st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps, st.clusters, st.clusterBubbles, st.clusterSteps,
                     st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster,
                     toString(c.fastestClass), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax,
                     c.belowHalf, c.hidden, c.layers, st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,

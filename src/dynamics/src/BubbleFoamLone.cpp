@@ -6,6 +6,7 @@
 #include "froth/BubbleFoam.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "froth/Bursting.h"
 #include "froth/Random.h"
@@ -14,8 +15,37 @@
 
 namespace froth {
 
+namespace {
+// Clusters apart take their own steps as foams of their own; beyond this
+// many bubbles a cluster stays in the foam proper (its own triangulation and
+// solve would save nothing).
+constexpr std::size_t maxCluster = 64;
+
+// The bubbles of b at the indices idx, and back.
+Bubbles gather(const Bubbles& b, const std::vector<std::int32_t>& idx)
+{
+    Bubbles a;
+    a.reserve(idx.size());
+    for (const auto i : idx)
+    {
+        a.push(b.id[i], b.x[i], b.v[i], b.r[i], b.V0[i], b.hint[i]);
+        a.age.back() = b.age[i];
+        a.cls.back() = b.cls[i];
+        a.touchedSolid.back() = b.touchedSolid[i];
+        a.dv.back() = b.dv[i];
+    }
+    return a;
+}
+void scatter(const Bubbles& a, std::size_t k, Bubbles& b, std::size_t i)
+{
+    b.x[i] = a.x[k]; b.v[i] = a.v[k]; b.r[i] = a.r[k]; b.V0[i] = a.V0[k]; b.hint[i] = a.hint[k];
+    b.age[i] = a.age[k]; b.cls[i] = a.cls[k]; b.touchedSolid[i] = a.touchedSolid[k]; b.dv[i] = a.dv[k];
+}
+} // namespace
+
 void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
-                           std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st)
+                           std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st,
+                           std::size_t maxGroup, std::vector<std::int32_t>* groups)
 {
     PhaseTimer timer(st.seconds.lone);
     const std::size_t n = b_.size();
@@ -38,7 +68,15 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
         if (c.solid && n) solid->sampleContainer(n, b_.x.data(), b_.hint.data(), c.wall.data(), c.gradWall.data());
         c.x = b_.x;
     }
-    std::vector<std::uint8_t> isLone = findLoneBubbles(b_, p_, c.phi, c.wall, c.u, dt);
+    const std::vector<std::int32_t> group = findApartGroups(b_, p_, c.phi, c.wall, c.u, dt, maxGroup);
+    std::vector<std::uint8_t> isLone(n);
+    for (std::size_t i = 0; i < n; ++i) isLone[i] = group[i] >= 0;
+    if (groups)
+    {
+        groups->clear();
+        for (std::size_t i = 0; i < n; ++i)
+            if (isLone[i]) groups->push_back(group[i]);
+    }
     // The foam proper keeps its order (a subsequence of the foam's), so that
     // an unchanged split keeps the kept triangulation; the merge puts every
     // bubble back at its place, so that the foam's order (which the cloud
@@ -170,8 +208,10 @@ void BubbleFoam::splitLoneInterval(const LiquidField* liquid, const SolidField* 
                                    StepStats& st)
 {
     std::vector<std::int32_t> foamPlace;
-    splitLone(liquid, solid, dt, apart.bubbles, foamPlace, apart.place, st);
+    splitLone(liquid, solid, dt, apart.bubbles, foamPlace, apart.place, st, splitClusters_ ? maxCluster : 1,
+              &apart.group);
     if (apart.bubbles.empty()) return;
+    apart.lastStep = lastStep_;
     apart.size = foamPlace.size() + apart.place.size();
     apart.foamPlace.clear();
     apart.foamPlace.reserve(foamPlace.size());
@@ -183,10 +223,49 @@ void BubbleFoam::mergeLoneInterval(const LiquidField* liquid, const SolidField* 
 {
     PhaseTimer timer(st.seconds.lone);
     Bubbles& lone = apart.bubbles;
-    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
-    st.lone = std::max(st.lone, rep.bubbles);
-    st.loneSteps += rep.steps;
-    const std::vector<std::uint8_t> keep = burstLone(lone, dt);
+    // The lone bubbles together, each cluster as a foam of its own.
+    std::vector<std::int32_t> singles;
+    std::vector<std::vector<std::int32_t>> clusters;
+    {
+        std::unordered_map<std::int32_t, std::size_t> at;
+        std::vector<std::vector<std::int32_t>> members;
+        for (std::size_t k = 0; k < lone.size(); ++k)
+        {
+            const auto [it, fresh] = at.emplace(apart.group[k], members.size());
+            if (fresh) members.emplace_back();
+            members[it->second].push_back(std::int32_t(k));
+        }
+        for (auto& m : members)
+            if (m.size() == 1) singles.push_back(m[0]);
+            else clusters.push_back(std::move(m));
+    }
+    std::vector<std::uint8_t> keep(lone.size(), 1);
+    {
+        Bubbles one = gather(lone, singles);
+        const LoneReport rep = advanceLoneBubbles(one, p_, liquid, solid, dt);
+        st.lone = std::max(st.lone, rep.bubbles);
+        st.loneSteps += rep.steps;
+        const std::vector<std::uint8_t> survive = burstLone(one, dt);
+        for (std::size_t k = 0; k < singles.size(); ++k)
+        {
+            scatter(one, k, lone, singles[k]);
+            keep[singles[k]] = survive[k];
+        }
+    }
+    const Scalar last = lastStep_;
+    lastStep_ = apart.lastStep;
+    for (const auto& m : clusters)
+    {
+        Bubbles cluster = gather(lone, m);
+        std::vector<std::uint8_t> survive;
+        advanceCluster(liquid, solid, dt, cluster, survive, st);
+        for (std::size_t k = 0; k < m.size(); ++k)
+        {
+            scatter(cluster, k, lone, m[k]);
+            keep[m[k]] = survive[k];
+        }
+    }
+    lastStep_ = last;
     if (std::find(keep.begin(), keep.end(), 0) != keep.end())
     {
         std::size_t m = 0;
@@ -239,6 +318,44 @@ void BubbleFoam::mergeLoneInterval(const LiquidField* liquid, const SolidField* 
     s_ = BubbleSamples();
     exposed_.clear();
     apart = IntervalLone();
+}
+
+void BubbleFoam::advanceCluster(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& cluster,
+                                std::vector<std::uint8_t>& keep, StepStats& st)
+{
+    // A foam of its own, from this foam's clock and step count (the draws),
+    // that splits no clusters of its own; the bubbles keep their places.
+    BubbleFoam own(p_, makePowerDiagramGeometry(false));
+    own.splitClusters_ = false;
+    State s;
+    s.bubbles = cluster;
+    s.counters.injected = cluster.size();
+    s.step = step_;
+    s.nextId = *std::max_element(cluster.id.begin(), cluster.id.end()) + 1;
+    s.time = time_ - dt;
+    s.nextStep = p_.maxStep;
+    s.lastStep = lastStep_;
+    own.restore(s);
+    const StepStats o = own.advance(liquid, solid, dt);
+    ++st.clusters;
+    st.clusterBubbles += cluster.size();
+    st.clusterSteps += o.substeps;
+    st.pcgIterations += o.pcgIterations;
+    st.pcgConverged &= o.pcgConverged;
+    // What burst or merged in it counts here; the others come back.
+    counters_.burst += o.total.burst;
+    counters_.merged += o.total.merged;
+    const Bubbles& after = own.bubbles();
+    std::unordered_map<BubbleId, std::size_t> at;
+    for (std::size_t k = 0; k < after.size(); ++k) at.emplace(after.id[k], k);
+    keep.assign(cluster.size(), 0);
+    for (std::size_t k = 0; k < cluster.size(); ++k)
+    {
+        const auto it = at.find(cluster.id[k]);
+        if (it == at.end()) continue;
+        scatter(after, it->second, cluster, k);
+        keep[k] = 1;
+    }
 }
 
 } // namespace froth

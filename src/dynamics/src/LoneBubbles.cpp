@@ -41,9 +41,20 @@ Scalar segmentDistance2(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Ve
 std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p, const std::vector<Scalar>& phi,
                                           const std::vector<Scalar>& wall, const std::vector<Vec3>& u, Scalar dt)
 {
+    const std::vector<std::int32_t> group = findApartGroups(b, p, phi, wall, u, dt, 1);
+    std::vector<std::uint8_t> lone(group.size());
+    for (std::size_t i = 0; i < group.size(); ++i) lone[i] = group[i] >= 0;
+    return lone;
+}
+
+std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p, const std::vector<Scalar>& phi,
+                                          const std::vector<Scalar>& wall, const std::vector<Vec3>& u, Scalar dt,
+                                          std::size_t maxGroup)
+{
     const std::size_t n = b.size();
+    std::vector<std::int32_t> group(n, -1);
     std::vector<std::uint8_t> lone(n, 0);
-    if (n == 0) return lone;
+    if (n == 0) return group;
     const Scalar gn = p.g.norm();
     const Vec3 up = gn > 0 ? Vec3(-p.g / gn) : Vec3::UnitZ().eval();
     // Each bubble's motion over dt: from its velocity towards its steady one
@@ -77,7 +88,7 @@ std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p,
         candidate[i] = !attracts && R[i] - b.r[i] <= rmax && (wall.empty() || wall[i] > R[i] + e[i].norm() * dt);
         if (deep) { frame += e[i]; ++deepCount; }
     }
-    if (std::none_of(candidate.begin(), candidate.end(), [](std::uint8_t c) { return c; })) return lone;
+    if (std::none_of(candidate.begin(), candidate.end(), [](std::uint8_t c) { return c; })) return group;
     // Capsules in the frame of the deep bubbles' mean motion (mostly short:
     // a swarm rises together): bubble i sweeps the segment x_i ..
     // x_i + (e_i - frame) dt, thickened by R_i; two bubbles can meet only if
@@ -102,17 +113,56 @@ std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p,
             for (long c = j0; c <= j1; ++c)
                 for (long k = k0; k <= k1; ++k) grid[key(a, c, k)].push_back(std::int32_t(i));
     }
-    for (std::size_t i = 0; i < n; ++i) lone[i] = candidate[i];
+    if (maxGroup <= 1)
+    {
+        for (std::size_t i = 0; i < n; ++i) lone[i] = candidate[i];
+        for (const auto& [k, members] : grid)
+            for (std::size_t m = 0; m < members.size(); ++m)
+                for (std::size_t q = m + 1; q < members.size(); ++q)
+                {
+                    const auto i = members[m], j = members[q];
+                    if (!lone[i] && !lone[j]) continue;
+                    const Scalar reach = R[i] + R[j];
+                    if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) lone[i] = lone[j] = 0;
+                }
+        for (std::size_t i = 0; i < n; ++i)
+            if (lone[i]) group[i] = std::int32_t(i);
+        return group;
+    }
+    // Groups: the connected components of the capsules that meet (a pair
+    // with a candidate in it; two others are in the foam proper anyway).
+    std::vector<std::int32_t> parent(n);
+    for (std::size_t i = 0; i < n; ++i) parent[i] = std::int32_t(i);
+    auto root = [&](std::int32_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    };
     for (const auto& [k, members] : grid)
         for (std::size_t m = 0; m < members.size(); ++m)
             for (std::size_t q = m + 1; q < members.size(); ++q)
             {
                 const auto i = members[m], j = members[q];
-                if (!lone[i] && !lone[j]) continue;
+                if (!candidate[i] && !candidate[j]) continue;
+                const auto a = root(i), c = root(j);
+                if (a == c) continue;
                 const Scalar reach = R[i] + R[j];
-                if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) lone[i] = lone[j] = 0;
+                if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) parent[std::max(a, c)] = std::min(a, c);
             }
-    return lone;
+    // Apart: every member a candidate, and not too many of them.
+    std::vector<std::int32_t> size(n, 0);
+    std::vector<std::uint8_t> all(n, 1);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto a = root(std::int32_t(i));
+        ++size[a];
+        all[a] &= candidate[i];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto a = root(std::int32_t(i));
+        if (all[a] && std::size_t(size[a]) <= maxGroup) group[i] = a;
+    }
+    return group;
 }
 
 LoneReport advanceLoneBubbles(Bubbles& lone, const Parameters& p, const LiquidField* liquid, const SolidField* solid,

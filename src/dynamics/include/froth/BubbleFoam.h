@@ -50,6 +50,9 @@ struct StepStats
     /// Lone bubbles (froth/LoneBubbles.h): the most in a sub-step, and their
     /// own steps summed.
     std::size_t lone = 0, loneSteps = 0;
+    /// Clusters that took their own steps over the advance (apart from
+    /// everything else, as the lone bubbles), their bubbles and sub-steps.
+    std::size_t clusters = 0, clusterBubbles = 0, clusterSteps = 0;
     std::size_t alive = 0, liquid = 0, surface = 0, air = 0;
     std::size_t contacts = 0, weakNeighbours = 0, hidden = 0;
     Counters total;           ///< cumulative
@@ -152,8 +155,14 @@ private:
     void finishSubstep(Scalar h, Scalar next, StepStats& st);
     /// Moves the lone bubbles of dt out of b_ into lone; foamPlace and
     /// lonePlace: the places in the foam's order of those left and taken.
+    /// maxGroup > 1: also clusters of up to that many that nothing else can
+    /// reach (froth/LoneBubbles.h, findApartGroups), their group in groups.
     void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
-                   std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st);
+                   std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st,
+                   std::size_t maxGroup = 1, std::vector<std::int32_t>* groups = nullptr);
+    /// Advances the members of one cluster by dt as a foam of their own.
+    void advanceCluster(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& cluster,
+                        std::vector<std::uint8_t>& keep, StepStats& st);
     /// Which lone bubbles survive an advance of dt (burst and hanging, on
     /// draws of their own; counted).
     std::vector<std::uint8_t> burstLone(const Bubbles& lone, Scalar dt);
@@ -162,6 +171,8 @@ private:
     {
         Bubbles bubbles;
         std::vector<std::int32_t> place;                    ///< of each, in the foam's order
+        std::vector<std::int32_t> group;                    ///< of each (findApartGroups)
+        Scalar lastStep = 0;                                ///< the foam's, which their dv belongs to
         std::unordered_map<BubbleId, std::int32_t> foamPlace; ///< of the others, by id
         std::size_t size = 0;                               ///< the foam's before the split
     };
@@ -215,6 +226,8 @@ private:
         bool liquid = false, solid = false;
     };
     CentreSamples centres_;
+    // Whether an advance splits off clusters apart (not in a cluster's own foam).
+    bool splitClusters_ = true;
     // While a sub-step is split: the places in the foam's order of the foam
     // proper's bubbles and of the lone ones (LoneBubbles.h).
     std::vector<std::int32_t> foamPlace_, lonePlace_;

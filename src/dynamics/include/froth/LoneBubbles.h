@@ -34,6 +34,17 @@ namespace froth {
 std::vector<std::uint8_t> findLoneBubbles(const Bubbles& b, const Parameters& p, const std::vector<Scalar>& phi,
                                           const std::vector<Scalar>& wall, const std::vector<Vec3>& u, Scalar dt);
 
+/// The bubbles of b that nothing else can reach over an advance of dt, in
+/// groups: group[i] is the same for the members of one connected component
+/// of meeting capsules (its smallest index), when every member is a
+/// candidate for being lone (findLoneBubbles' test without the others) and
+/// there are at most maxGroup of them; -1 for every other bubble.  A group
+/// of one is a lone bubble; a larger one, a cluster that can take its own
+/// steps as a foam of its own.  maxGroup 1: findLoneBubbles.
+std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p, const std::vector<Scalar>& phi,
+                                          const std::vector<Scalar>& wall, const std::vector<Vec3>& u, Scalar dt,
+                                          std::size_t maxGroup);
+
 struct LoneReport
 {
     std::size_t bubbles = 0; ///< lone bubbles advanced
