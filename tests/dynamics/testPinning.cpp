@@ -106,9 +106,9 @@ TEST(Pinning, SmallBubbleStaysOnAVerticalWallLargeOneSlides)
 {
     const Parameters p = glass();
     const Scalar rc = pinningRadius(p);
-    // coke on glass: about 0.36 mm (doc/parameters.md)
-    EXPECT_GT(rc, 0.3e-3);
-    EXPECT_LT(rc, 0.4e-3);
+    // coke on a drinking glass: about 0.50 mm (doc/parameters.md)
+    EXPECT_GT(rc, 0.45e-3);
+    EXPECT_LT(rc, 0.55e-3);
     // Below the pinning radius: it stays, creeping at most at v_s.
     const Scalar small = 0.7 * rc;
     const WallRun a = onTheWall(p, small, 2.0);

@@ -143,9 +143,10 @@ Parameters Parameters::preset(const std::string& name)
         // liquid adhesion, 2 pi sigma.
         p.solidAdhesion = 2 * pi * q.sigma;
         // Born on the glass, with a contact line there: contact-angle
-        // hysteresis of water on glass, theta_r ~ 22 deg, theta_a ~ 30 deg,
-        // holds bubbles up to r ~ 0.36 mm on the side walls (doc/parameters.md).
-        p.pinningHysteresis = 0.05;
+        // hysteresis of water on a drinking glass, theta_r ~ 15 deg,
+        // theta_a ~ 30 deg, holds bubbles up to r ~ 0.50 mm on the side
+        // walls, nine in ten of those that nucleate (doc/parameters.md).
+        p.pinningHysteresis = 0.1;
         p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
         p.hangingTime = 0.1;    // a weak film with nothing to feed it
         // A step may move a pair of contacts by a radius of the smaller
