@@ -50,20 +50,24 @@ def read_ply(path):
 
 
 def read_png(path):
-    """(width, height, rows of grey levels) of an 8-bit RGB(A) or grey PNG."""
+    """(width, height, rows of grey levels) of an 8-bit RGB(A), grey or palette PNG."""
     data = Path(path).read_bytes()
     if data[:8] != b"\x89PNG\r\n\x1a\n":
         raise SystemExit(f"{path}: not a PNG")
-    pos, idat = 8, b""
+    pos, idat, palette = 8, b"", None
     while pos < len(data):
         n, kind = struct.unpack(">I4s", data[pos:pos + 8])
         chunk = data[pos + 8:pos + 8 + n]
         if kind == b"IHDR":
             w, h, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", chunk)
+        elif kind == b"PLTE":
+            palette = [sum(chunk[3 * k:3 * k + 3]) // 3 for k in range(n // 3)]
         elif kind == b"IDAT":
             idat += chunk
         pos += 12 + n
-    channels = {0: 1, 2: 3, 4: 2, 6: 4}.get(colour)
+    channels = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}.get(colour)
+    if colour == 3 and palette is None:
+        raise SystemExit(f"{path}: a palette PNG without its palette")
     if depth != 8 or channels is None or interlace:
         raise SystemExit(f"{path}: unsupported PNG (depth {depth}, colour type {colour}, interlace {interlace})")
     raw = zlib.decompress(idat)
@@ -86,7 +90,10 @@ def read_png(path):
                 p = a + b - c
                 pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
                 line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append([sum(line[x * channels:x * channels + min(3, channels)]) // min(3, channels) for x in range(w)])
+        if colour == 3:
+            rows.append([palette[line[x]] for x in range(w)])
+        else:
+            rows.append([sum(line[x * channels:x * channels + min(3, channels)]) // min(3, channels) for x in range(w)])
         prev = line
     return w, h, rows
 

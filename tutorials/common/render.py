@@ -119,7 +119,7 @@ if surfacesMode:
     with open(os.path.join(sdir, "surfaces.vtp.series")) as f:
         entry = min(json.load(f)["files"], key=lambda e: abs(e["time"] - last_time))
     foam = XMLPolyDataReader(FileName=[os.path.join(sdir, entry["name"])])
-    for lo, hi, colour, opacity in ((0.0, 0.5, [0.75, 0.85, 1.0], 0.22), (0.5, 1.5, [1.0, 0.95, 0.85], 0.45)):
+    for lo, hi, colour, opacity in ((0.0, 0.5, [0.75, 0.85, 1.0], 0.18), (0.5, 1.5, [1.0, 0.95, 0.85], 0.35)):
         fd = Show(threshold(foam, lo, hi), view)
         fd.ColorArrayName = ["POINTS", ""]
         fd.DiffuseColor = colour
@@ -206,4 +206,9 @@ try:    # smallest file (pictures are committed)
     SaveScreenshot(out, view, ImageResolution=size, CompressionLevel="9")
 except (TypeError, AttributeError, ValueError):
     SaveScreenshot(out, view, ImageResolution=size)
+try:    # 256 colours, a third of the size of the translucent foams' pictures
+    from PIL import Image
+    Image.open(out).convert("RGB").quantize(256).save(out, optimize=True)
+except ImportError:
+    pass
 print("rendered", out)
