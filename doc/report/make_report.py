@@ -773,6 +773,10 @@ def scenes(data):
         # (wall time on this shared machine counts the other jobs too).
         med, top = r.get("cpu_median", r["seconds_median"]), r.get("cpu_max", r["seconds_max"])
         ok = "met" if med <= target else "**missed**"
+        # A shortened run (under the scene's 4 s): its first frames only.
+        if r["frames"] < 120:
+            what = f"{what}, first {r['frames']} frames only"
+            r = dict(r, substeps_median_after_1s=None)
         out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(med)} ({g(top)}) | "
                    f"{paper} | <= {target}: {ok} | {g(r['substeps_median'])}, {g(r['substeps_median_after_1s'])}, "
                    f"{g(r['substeps_max'])}, {g(r['substeps_first'])} | {g(r['speed_ratio_max'])}, "
