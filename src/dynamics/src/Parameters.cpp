@@ -149,11 +149,6 @@ Parameters Parameters::preset(const std::string& name)
         p.pinningHysteresis = 0.1;
         p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
         p.hangingTime = 0.1;    // a weak film with nothing to feed it
-        // A step may move a pair of contacts by a radius of the smaller
-        // against each other: half that doubles the sub-steps of the coke
-        // scenes and buys nothing they measure (speeds, volumes, rest;
-        // doc/speed-vs-error.md, the paper's scenes).
-        p.maxDisplacement = 1.0;
     }
     else if (name == "beer")
     {
