@@ -72,7 +72,8 @@ int usage(const std::string& why)
     std::fprintf(stderr,
                  "frothBench --scene: %s\n"
                  "usage: frothBench --scene soap4k|coke16k|coke100k [--entry SECONDS] [--rest SECONDS]\n"
-                 "       [--bubbles N] [--seed S] [--volumes every|end] [--max-displacement RADII]\n",
+                 "       [--bubbles N] [--seed S] [--volumes every|end] [--max-displacement RADII]\n"
+                 "       [--volume-passes N]\n",
                  why.c_str());
     return 2;
 }
@@ -84,6 +85,7 @@ int runSceneBenchmark(int argc, char** argv)
     std::string name, volumes = "every";
     long seed = 1, bubbles = -1;
     double entry = -1, rest = -1, maxDisp = -1;
+    long passes = -1;
     for (int k = 1; k < argc; ++k)
     {
         const std::string a = argv[k];
@@ -97,6 +99,7 @@ int runSceneBenchmark(int argc, char** argv)
         else if (a == "--seed") seed = std::strtol(v, &end, 10);
         else if (a == "--bubbles") bubbles = std::strtol(v, &end, 10);
         else if (a == "--max-displacement") maxDisp = std::strtod(v, &end);
+        else if (a == "--volume-passes") passes = std::strtol(v, &end, 10);
         else return usage("unknown option " + a);
         if (!end || *end) return usage("bad value '" + std::string(v) + "' for " + a);
     }
@@ -108,6 +111,7 @@ int runSceneBenchmark(int argc, char** argv)
     if (bubbles > 0) sc.bubbles = std::size_t(bubbles);
     Parameters p = Parameters::preset(sc.preset);
     if (maxDisp > 0) p.maxDisplacement = maxDisp;
+    if (passes >= 0) p.volumePasses = int(passes);
     PaperSceneRun run(sc, p, std::uint64_t(seed));
 
     const long frames = run.entryFrames() + long(std::lround(sc.rest * 30));

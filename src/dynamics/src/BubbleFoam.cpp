@@ -294,9 +294,10 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         st.maxSpeed = std::max(st.maxSpeed, b_.v[i].norm());
         st.kineticEnergy += 0.5 * inertialMass(p_, b_.V0[i], s) * b_.v[i].squaredNorm();
     }
-    st.contacts = topo_.contacts.size();
-    st.weakNeighbours = topo_.weakNeighbours.size();
-    st.hidden = topo_.hidden.size();
+    // The foam proper's, and the clusters' apart (added as they merged).
+    st.contacts += topo_.contacts.size();
+    st.weakNeighbours += topo_.weakNeighbours.size();
+    st.hidden += topo_.hidden.size();
     st.seconds.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
 }

@@ -342,6 +342,18 @@ void BubbleFoam::advanceCluster(const LiquidField* liquid, const SolidField* sol
     st.clusterSteps += o.substeps;
     st.pcgIterations += o.pcgIterations;
     st.pcgConverged &= o.pcgConverged;
+    st.contacts += o.contacts;
+    st.weakNeighbours += o.weakNeighbours;
+    st.hidden += o.hidden;
+    st.geometries += o.geometries;
+    st.maxVolumeError = std::max(st.maxVolumeError, o.maxVolumeError);
+    st.meanVolumeError = std::max(st.meanVolumeError, o.meanVolumeError);
+    // Its phases count as the foam's (not as the lone bubbles', whose timer
+    // runs around this).
+    PhaseTimes t = o.seconds;
+    st.seconds.lone -= t.total;
+    t.total = 0;
+    st.seconds.add(t);
     // What burst or merged in it counts here; the others come back.
     counters_.burst += o.total.burst;
     counters_.merged += o.total.merged;
