@@ -74,7 +74,7 @@ inline FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, doubl
     for (int k = 0; k < 3; ++k)
     {
         for (int c = 0; c < 3; ++c) d[k][c] = g.P[k + 1][c] - g.P[0][c];
-        q[k] = dot(d[k], d[k]) - g.w[k + 1] + g.w[0];
+        q[k] = dot(d[k], d[k]) + (g.w[0] - g.w[k + 1]);
     }
     cross(d[1], d[2], cr[0]);
     cross(d[2], d[0], cr[1]);
@@ -222,7 +222,9 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
     {
         const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
         const double Lsq = L2[i][j], L = std::sqrt(Lsq), invL = 1.0 / L;
-        const double p = 0.5 * (Lsq + g.w[i] - g.w[j]);
+        // Weights first: w_i - w_j is exact for nearly equal radii, while
+        // Lsq + w_i would lose all of Lsq for centres 1e-8 radii apart.
+        const double p = 0.5 * (Lsq + (g.w[i] - g.w[j]));
         g.a[e][0] = p * invL;
         g.a[e][1] = L - g.a[e][0];
         // Also for an empty lens (no piece of either ball reaches the face):
@@ -231,7 +233,7 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
         // tangency).
         // Frame 0 lies in the facet opposite l (third vertex k), frame 1 in
         // the facet opposite k (third vertex l).
-        const double qk = 0.5 * (L2[i][k] + g.w[i] - g.w[k]), ql = 0.5 * (L2[i][l] + g.w[i] - g.w[l]);
+        const double qk = 0.5 * (L2[i][k] + (g.w[i] - g.w[k])), ql = 0.5 * (L2[i][l] + (g.w[i] - g.w[l]));
         g.b[e][0] = (qk * Lsq - p * dotDiff(i, j, k)) * invL * invN[l];
         g.b[e][1] = (ql * Lsq - p * dotDiff(i, j, l)) * invL * invN[k];
     }
@@ -309,7 +311,9 @@ struct AngleProduct
 inline FROTH_CPU_CLONES void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc, std::vector<AngleProduct>& halfOmega)
 {
     double R3[4];
-    for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
+    // |c_c - x_v| from the vector itself: pc + w_v cancels where c_c is near
+    // x_v (a cell of nearly coincident centres).
+    for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(dot(g.yv[v], g.yv[v]));
     double R2c[4][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}};
     double sum[4] = {0.0, 0.0, 0.0, 0.0};
     AngleProduct* omega[4]; // per vertex: Σ sign * Ω/2, over the whole sweep
@@ -332,7 +336,15 @@ inline FROTH_CPU_CLONES void cellVolumesFast(const CellGeometry& g, bool K, std:
                     const double bb = std::abs(g.b[e][f]), h = std::abs(hh[f]);
                     // |c_t - x_v|, shared by the two edges of t at v.
                     const int t = kEdge[e][f == 0 ? 3 : 2];
-                    if (R2c[v][t] < 0.0) R2c[v][t] = std::sqrt(std::max(R3[v] * R3[v] - h * h, 0.0));
+                    if (R2c[v][t] < 0.0)
+                    {
+                        // R2^2 = R3^2 - h^2 cancels where c_t is much nearer x_v
+                        // than c_c (a triangle of nearly coincident centres):
+                        // there a^2 + b^2, the sum of the flag's own legs.
+                        double R2sq = R3[v] * R3[v] - h * h;
+                        if (R2sq < 1e-3 * R3[v] * R3[v]) R2sq = a * a + bb * bb;
+                        R2c[v][t] = std::sqrt(R2sq);
+                    }
                     const double R2 = R2c[v][t], R2sq = R2 * R2;
                     const double sgnf = sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]);
                     omega[v]->add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);

@@ -35,7 +35,7 @@ FilmPolygons PowerDiagram::filmPolygons(double chordTolerance) const
         double u[3] = {pj.x() - P[0], pj.y() - P[1], pj.z() - P[2]};
         const double L2 = dot(u, u), L = std::sqrt(L2);
         for (double& x : u) x /= L;
-        const double a = (L2 + pi_.weight() - pj.weight()) / (2.0 * L);
+        const double a = (L2 + (pi_.weight() - pj.weight())) / (2.0 * L);
         const double rho = std::sqrt(std::max(pi_.weight() - a * a, 0.0));
         const double ce[3] = {P[0] + a * u[0], P[1] + a * u[1], P[2] + a * u[2]};
         // Plane basis (e1, e2, u) right-handed.
@@ -187,7 +187,7 @@ FilmPolygons PowerDiagram::filmPolygons(double chordTolerance) const
                             d2[k] = Pf[2][k] - Pf[0][k];
                         }
                         const double g11 = dot(d1, d1), g12 = dot(d1, d2), g22 = dot(d2, d2);
-                        const double q1 = 0.5 * (g11 - wf[1] + wf[0]), q2 = 0.5 * (g22 - wf[2] + wf[0]);
+                        const double q1 = 0.5 * (g11 + (wf[0] - wf[1])), q2 = 0.5 * (g22 + (wf[0] - wf[2]));
                         const double G = g11 * g22 - g12 * g12;
                         const double al = (q1 * g22 - q2 * g12) / G, be = (q2 * g11 - q1 * g12) / G;
                         double X[3];

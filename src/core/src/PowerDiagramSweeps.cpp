@@ -319,7 +319,7 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
             const Weighted_point &pi_ = vi->point(), &pj = vj->point();
             const double d[3] = {pj.x() - pi_.x(), pj.y() - pi_.y(), pj.z() - pi_.z()};
             const double L2 = dot(d, d), L = std::sqrt(L2);
-            const double ai = (L2 + pi_.weight() - pj.weight()) / (2.0 * L);
+            const double ai = (L2 + (pi_.weight() - pj.weight())) / (2.0 * L);
             const double rho2 = pi_.weight() - ai * ai;
             if (rho2 <= 0.0) continue; // the ball does not reach the face plane
             if (acc)
@@ -376,7 +376,7 @@ void PowerDiagram::Impl::emitContacts()
             const Weighted_point& q = vertexOfSeq[t]->point();
             const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
             const double L2 = dx * dx + dy * dy + dz * dz;
-            const double a = (L2 + p.weight() - q.weight()) / (2.0 * std::sqrt(L2));
+            const double a = (L2 + (p.weight() - q.weight())) / (2.0 * std::sqrt(L2));
             inK = a * a < p.weight();
         }
         const std::int32_t i = idOfSeq[s], j = idOfSeq[t];
@@ -431,7 +431,7 @@ void PowerDiagram::Impl::sweepLow()
         double d[3] = {Pj[0] - Pi[0], Pj[1] - Pi[1], Pj[2] - Pi[2]};
         const double L2 = dot(d, d);
         L = std::sqrt(L2);
-        return (L2 + wi - wj) / (2.0 * L);
+        return (L2 + (wi - wj)) / (2.0 * L);
     };
 
     if (dim == 1)
@@ -486,7 +486,7 @@ void PowerDiagram::Impl::sweepLow()
                 d2[k] = P[2][k] - P[0][k];
             }
             const double g11 = dot(d1, d1), g12 = dot(d1, d2), g22 = dot(d2, d2);
-            const double q1 = 0.5 * (g11 - w[1] + w[0]), q2 = 0.5 * (g22 - w[2] + w[0]);
+            const double q1 = 0.5 * (g11 + (w[0] - w[1])), q2 = 0.5 * (g22 + (w[0] - w[2]));
             const double G = g11 * g22 - g12 * g12;
             double y[3];
             // A nearly collinear face (rounding makes "collinear" input
