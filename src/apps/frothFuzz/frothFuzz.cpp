@@ -7,7 +7,8 @@
 //   (--cases: stop after C cases, so that a test covers the same cases on a
 //   fast and a slow machine)
 //   frothFuzz --replay CATEGORY SEED [--dump]  (one case, its failures in full;
-//                                               --dump: its balls, x y z r a line)
+//                                               --dump: its balls, x y z r a line, and
+//                                               after "update" those update() gets)
 //
 // Categories (round robin until --seconds are spent or --cases run):
 //   random          dense overlapping balls, radii over a 5x range
@@ -654,6 +655,11 @@ void checkValid(const Balls& b, Rng& g, Outcome& o)
                 m.z[i] += step * b.r[i] * normal(g);
                 m.r[i] *= 1 + 0.1 * step * normal(g);
                 if (!(m.r[i] >= 0)) m.r[i] = 0;
+            }
+            if (dump)
+            {
+                std::printf("update\n");
+                for (std::size_t i = 0; i < n; ++i) std::printf("%.17g %.17g %.17g %.17g\n", m.x[i], m.y[i], m.z[i], m.r[i]);
             }
             froth::PowerDiagram fresh;
             try

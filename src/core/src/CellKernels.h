@@ -207,9 +207,11 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
     // facet (u = D/|D|, m towards x_k), equal power to i and k gives
     // a (u.E) + b |D x E| / |D| = (|E|^2 + w_i - w_k) / 2, and |D x E| is the
     // facet's normal length: no frame vectors needed.
+    // From the points, not from d: x_j - x_i is exact for nearly coincident
+    // centres, (x_j - x_0) - (x_i - x_0) may be 0 (then 1/L is inf and a NaN).
     auto dotDiff = [&](int i, int j, int k) { // (x_j - x_i) . (x_k - x_i)
         double s = 0.0;
-        for (int c3 = 0; c3 < 3; ++c3) s += (d[j][c3] - d[i][c3]) * (d[k][c3] - d[i][c3]);
+        for (int c3 = 0; c3 < 3; ++c3) s += (g.P[j][c3] - g.P[i][c3]) * (g.P[k][c3] - g.P[i][c3]);
         return s;
     };
     double L2[4][4];
@@ -233,9 +235,17 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
         // tangency).
         // Frame 0 lies in the facet opposite l (third vertex k), frame 1 in
         // the facet opposite k (third vertex l).
-        const double qk = 0.5 * (L2[i][k] + (g.w[i] - g.w[k])), ql = 0.5 * (L2[i][l] + (g.w[i] - g.w[l]));
-        g.b[e][0] = (qk * Lsq - p * dotDiff(i, j, k)) * invL * invN[l];
-        g.b[e][1] = (ql * Lsq - p * dotDiff(i, j, l)) * invL * invN[k];
+        // From x_i the two terms cancel where the third vertex is next to x_j
+        // (nearly coincident centres): then from x_j, where they are small.
+        // b is the same from either end (the distance of c_t from the line).
+        auto bOf = [&](int t, double invNt) {
+            if (!(L2[j][t] < 1e-4 * L2[i][t]))
+                return (0.5 * (L2[i][t] + (g.w[i] - g.w[t])) * Lsq - p * dotDiff(i, j, t)) * invL * invNt;
+            const double pj = 0.5 * (Lsq + (g.w[j] - g.w[i]));
+            return (0.5 * (L2[j][t] + (g.w[j] - g.w[t])) * Lsq - pj * dotDiff(j, i, t)) * invL * invNt;
+        };
+        g.b[e][0] = bOf(k, invN[l]);
+        g.b[e][1] = bOf(l, invN[k]);
     }
     if (!wellShaped) exactFrames(g);
 }
