@@ -64,6 +64,13 @@ struct CellGeometry
     double b[6][2];  // edge e, frame f
 };
 
+typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
+
+// A lazy exact number's to_double is only as precise as its interval
+// (CGAL refines it below 1e-5 relative only): ask for the exact value, so
+// that the legs of a nearly flat cell come out right to the last bit.
+inline double exactDouble(const Exact::FT& x) { return CGAL::to_double(CGAL::exact(x)); }
+
 // Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
 // exact kernel only when the tetrahedron is nearly flat.
 // Returns false when the tetrahedron is nearly flat: then y comes from the
@@ -89,14 +96,14 @@ inline FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, doubl
         for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * cr[0][c] + q[1] * cr[1][c] + q[2] * cr[2][c]);
         return true;
     }
-    typedef CGAL::Exact_predicates_exact_constructions_kernel E;
+    typedef Exact E;
     E::Weighted_point_3 p[4];
     for (int k = 0; k < 4; ++k)
         p[k] = E::Weighted_point_3(E::Point_3(g.P[k][0], g.P[k][1], g.P[k][2]), g.w[k]);
     const E::Point_3 c = E().construct_weighted_circumcenter_3_object()(p[0], p[1], p[2], p[3]);
-    y[0] = CGAL::to_double(c.x() - p[0].x());
-    y[1] = CGAL::to_double(c.y() - p[0].y());
-    y[2] = CGAL::to_double(c.z() - p[0].z());
+    y[0] = exactDouble(c.x() - p[0].x());
+    y[1] = exactDouble(c.y() - p[0].y());
+    y[2] = exactDouble(c.z() - p[0].z());
     return false;
 }
 
@@ -106,8 +113,6 @@ inline bool orthocentre(const CellGeometry& g, double* y)
     return orthocentre(g, y, cr, det);
 }
 
-typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
-
 // Signed distance (dot(v, n) / |n|) with the sign decided exactly: in a
 // nearly flat cell the frame vectors are differences of nearly equal
 // quantities, and only the signs tell the pieces how to cancel.
@@ -116,7 +121,7 @@ inline double exactSignedDistance(const Exact::Vector_3& v, const Exact::Vector_
     const Exact::FT d = (v * n) * orient;
     const int s = CGAL::sign(d);
     if (s == 0) return 0.0;
-    const double mag = std::abs(CGAL::to_double(v * n)) / std::sqrt(CGAL::to_double(n * n));
+    const double mag = std::abs(exactDouble(v * n)) / std::sqrt(exactDouble(n * n));
     return s > 0 ? mag : -mag;
 }
 
@@ -136,9 +141,9 @@ inline void exactFrames(CellGeometry& g)
     for (int v = 0; v < 4; ++v)
     {
         Y[v] = C - P[v];
-        for (int k = 0; k < 3; ++k) g.yv[v][k] = CGAL::to_double(Y[v][k]);
+        for (int k = 0; k < 3; ++k) g.yv[v][k] = exactDouble(Y[v][k]);
     }
-    g.pc = CGAL::to_double(Y[0] * Y[0] - Exact::FT(g.w[0]));
+    g.pc = exactDouble(Y[0] * Y[0] - Exact::FT(g.w[0]));
     Exact::Vector_3 N[4];
     Exact::FT orientN[4];
     for (int l = 0; l < 4; ++l)
@@ -149,7 +154,7 @@ inline void exactFrames(CellGeometry& g)
         g.h[l] = exactSignedDistance(Y[p], N[l], orientN[l]);
         // pc - h^2 would cancel: c_c is far from a flat cell, c_t is not.
         const Exact::Point_3 Ct = Exact().construct_weighted_circumcenter_3_object()(W[p], W[q], W[t]);
-        g.pt[l] = CGAL::to_double((Ct - P[p]) * (Ct - P[p]) - Exact::FT(g.w[p]));
+        g.pt[l] = exactDouble((Ct - P[p]) * (Ct - P[p]) - Exact::FT(g.w[p]));
     }
     for (int e = 0; e < 6; ++e)
     {

@@ -287,7 +287,7 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
             const Exact::Vector_3 E = CGAL::cross_product(
                 Exact::Point_3(p1.x(), p1.y(), p1.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()),
                 Exact::Point_3(p2.x(), p2.y(), p2.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()));
-            for (int k = 0; k < 3; ++k) n[k] = CGAL::to_double(E[k]);
+            for (int k = 0; k < 3; ++k) n[k] = exactDouble(E[k]);
             len = std::sqrt(dot(n, n));
         }
         // Exact side test: in a flat hull the fourth vertex is nearly in the
@@ -509,7 +509,7 @@ void PowerDiagram::Impl::sweepLow()
                 }
                 EC = Exact().construct_weighted_circumcenter_3_object()(EW[0], EW[1], EW[2]);
                 const Exact::Vector_3 Y = EC - EP[0];
-                for (int k = 0; k < 3; ++k) y[k] = CGAL::to_double(Y[k]);
+                for (int k = 0; k < 3; ++k) y[k] = exactDouble(Y[k]);
             }
             const bool K = dot(y, y) - w[0] <= 0.0;
 

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright froth authors
+// PowerDiagram on nearly coincident centres (1 ulp to 1e-7 radii apart),
+// where the sweep's closed forms take differences of nearly equal numbers.
+// One test per way that went wrong (NaN or volumes off by up to the whole
+// ball, found by frothFuzz's nearCoincident sets), each against a closed
+// form or an invariant: a copy of a ball moved by a hair splits its cell and
+// leaves every other cell as it was.
+#include <froth/BallGeometry.h>
+#include <froth/Constants.h>
+#include <froth/PowerDiagram.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace froth;
+using Eigen::Vector3d;
+
+namespace {
+
+double ballVolume(double r) { return 4.0 / 3.0 * pi * r * r * r; }
+
+std::vector<double> volumesOf(const std::vector<Vector3d>& x, const std::vector<double>& r)
+{
+    PowerDiagram pd;
+    pd.build(x, r);
+    pd.computeContactsAndVolumes();
+    pd.computeFilmAreas();
+    for (double v : pd.volumes()) EXPECT_TRUE(std::isfinite(v));
+    for (double a : pd.filmAreas()) EXPECT_TRUE(std::isfinite(a));
+    return pd.volumes();
+}
+
+// A ball and its copy `off` away, alone or with far balls that make the set
+// three-dimensional: each keeps the ball minus the cap beyond the bisector.
+void pairAlone(const Vector3d& off, bool threeD)
+{
+    std::vector<Vector3d> x = {Vector3d(0.3, 0.2, 0.1), Vector3d(0.3, 0.2, 0.1) + off};
+    std::vector<double> r = {1.0, 1.0};
+    if (threeD)
+        for (const Vector3d& f : {Vector3d(9, 0, 0), Vector3d(0, 9, 0), Vector3d(0, 0, 9)})
+        {
+            x.push_back(f);
+            r.push_back(1.0);
+        }
+    const std::vector<double> v = volumesOf(x, r);
+    const double expected = ballVolume(1.0) - capVolume(1.0, 0.5 * off.norm());
+    EXPECT_NEAR(v[0], expected, 1e-12) << "offset " << off.norm() << (threeD ? " (3D)" : " (1D)");
+    EXPECT_NEAR(v[1], expected, 1e-12) << "offset " << off.norm() << (threeD ? " (3D)" : " (1D)");
+}
+
+} // namespace
+
+// The power plane's position (d^2 + w_i - w_j) / 2d summed as (d^2 + w_i) - w_j
+// lost d^2 entirely below 1e-8 radii: a = 0, x_i counted outside its own cell.
+TEST(PowerDiagramNearCoincident, CopyOfABallSplitsItAtTheBisector)
+{
+    for (double d : {1e-7, 1e-10, 1e-13, 1e-15})
+        for (bool threeD : {false, true}) pairAlone(d * Vector3d(0.48, -0.6, 0.64), threeD);
+}
+
+// Three copies of a ball within 1e-10 of each other, and a bigger ball whose
+// power plane passes 1e-7 from them: the cell of the four has its
+// orthocentre 1e-7 from the copies, where |c_c - x_v|^2 = pow(c_c) + w_v
+// cancelled (solid angles off by up to pi/4).  The copies share the half
+// ball by the angles of their triangle: a copy gets pi minus its angle.
+TEST(PowerDiagramNearCoincident, ThreeCopiesShareTheHalfBallByTheirAngles)
+{
+    const double s = 1e-10, d = 1.2, a = 1e-7;
+    const Vector3d t[3] = {Vector3d(0, 0, 0), Vector3d(s, 0, 0), Vector3d(0.3 * s, 0.8 * s, 0)};
+    std::vector<Vector3d> x = {t[0], t[1], t[2], Vector3d(0, 0, d)};
+    // (d^2 + 1 - rB^2) / 2d = a: the plane of the copies and B is at height a.
+    std::vector<double> r = {1.0, 1.0, 1.0, std::sqrt(1.0 + d * d - 2.0 * a * d)};
+    const std::vector<double> v = volumesOf(x, r);
+    const double merged = ballVolume(1.0) - capVolume(1.0, a);
+    for (int k = 0; k < 3; ++k)
+    {
+        const Vector3d p = t[(k + 1) % 3] - t[k], q = t[(k + 2) % 3] - t[k];
+        const double angle = std::acos(p.dot(q) / (p.norm() * q.norm()));
+        EXPECT_NEAR(v[k], (pi - angle) / (2.0 * pi) * merged, 1e-6 * merged) << "copy " << k;
+    }
+}
+
+// A copy one ulp away among other balls: the cells that hold both and a far
+// vertex 0 took the tiny edge as (x_j - x_0) - (x_i - x_0), which rounds to
+// 0 (then a = 0 * inf: NaN volumes); and its b was a difference of two
+// terms that agree to the last bits (volumes off by a tenth of the ball).
+// The two copies share the cell of the ball alone; the others' cells stay.
+TEST(PowerDiagramNearCoincident, CopyOneUlpAwayKeepsTheOtherCells)
+{
+    const std::vector<Vector3d> base = {Vector3d(0.21, 0.17, 0.43),  Vector3d(1.7, 0.4, 0.3),   Vector3d(-0.9, 1.3, 0.2),
+                                        Vector3d(0.1, -1.2, 1.1),    Vector3d(0.5, 0.6, -1.4),  Vector3d(-1.1, -0.7, -0.6),
+                                        Vector3d(1.2, 1.5, 1.6),     Vector3d(-0.3, 0.2, 1.9)};
+    const std::vector<double> rBase = {1.1, 0.9, 1.3, 1.0, 1.2, 0.8, 1.4, 0.7};
+    const std::vector<double> alone = volumesOf(base, rBase);
+    for (int c = 0; c < 3; ++c)
+        for (int ulps : {1, 3, 1000})
+        {
+            std::vector<Vector3d> x = base;
+            std::vector<double> r = rBase;
+            Vector3d copy = base[0];
+            for (int u = 0; u < ulps; ++u) copy[c] = std::nextafter(copy[c], 10.0);
+            x.push_back(copy);
+            r.push_back(rBase[0]);
+            const std::vector<double> v = volumesOf(x, r);
+            const double tol = 1e-9 * ballVolume(1.4);
+            EXPECT_NEAR(v[0] + v.back(), alone[0], tol) << "axis " << c << ", " << ulps << " ulps";
+            EXPECT_GE(v[0], 0.0);
+            EXPECT_GE(v.back(), 0.0);
+            for (std::size_t i = 1; i < base.size(); ++i)
+                EXPECT_NEAR(v[i], alone[i], tol) << "bubble " << i << ", axis " << c << ", " << ulps << " ulps";
+        }
+}
