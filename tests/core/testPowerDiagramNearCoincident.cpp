@@ -113,3 +113,43 @@ TEST(PowerDiagramNearCoincident, CopyOneUlpAwayKeepsTheOtherCells)
                 EXPECT_NEAR(v[i], alone[i], tol) << "bubble " << i << ", axis " << c << ", " << ulps << " ulps";
         }
 }
+
+// Balls on a tilted line, which rounding makes a needle of slivers (dimension
+// 3, every power face unbounded, the cells' orthocentres 1e14 radii away):
+// two far legs were both taken as infinite, every piece a quarter disk, and
+// films came out 1.5 lens disks.  Each film is its whole lens disk here (only
+// neighbours overlap), each volume the ball less its caps.
+TEST(PowerDiagramNearCoincident, BallsOnATiltedLineHaveWholeLensFilms)
+{
+    const double r = 1.0, step = 1.5, a = 0.5 * step;
+    const double disk = pi * (r * r - a * a), cap = capVolume(r, a);
+    int threeD = 0;
+    for (const Vector3d& dir : {Vector3d(1, 2, 3), Vector3d(-0.3, 0.7, 0.2), Vector3d(0.9, -0.1, 0.4)})
+    {
+        const Vector3d u = dir.normalized(), o(0.7, -2.1, 3.3);
+        std::vector<Vector3d> x;
+        std::vector<double> rr;
+        for (int k = 0; k < 24; ++k)
+        {
+            x.push_back(o + (k * step) * u);
+            rr.push_back(r);
+        }
+        PowerDiagram pd;
+        pd.build(x, rr);
+        pd.computeContactsAndVolumes();
+        pd.computeFilmAreas();
+        threeD += pd.dimension() == 3;
+        ASSERT_EQ(pd.contacts().size(), x.size() - 1);
+        for (std::size_t k = 0; k < pd.contacts().size(); ++k)
+        {
+            EXPECT_EQ(pd.contacts()[k].j, pd.contacts()[k].i + 1);
+            EXPECT_NEAR(pd.filmAreas()[k], disk, 1e-9 * disk) << "film " << pd.contacts()[k].i << " dimension " << pd.dimension();
+        }
+        for (std::size_t k = 0; k < x.size(); ++k)
+        {
+            const double expected = ballVolume(r) - ((k == 0 || k + 1 == x.size()) ? 1.0 : 2.0) * cap;
+            EXPECT_NEAR(pd.volumes()[k], expected, 1e-9 * ballVolume(r)) << "bubble " << k << " dimension " << pd.dimension();
+        }
+    }
+    EXPECT_GT(threeD, 0); // the case this is about
+}

@@ -49,6 +49,31 @@ constexpr double kFar = 1e13;
 
 inline double legOrInf(double x, double r) { return std::abs(x) > kFar * r ? inf : std::abs(x); }
 
+// The legs b, h (magnitudes) of a flag as the closed forms take them.  Only a
+// leg far beyond the ball and the other leg is infinite: two far legs of a
+// nearly flat cell keep their ratio, the angle atan2(h, b) of the piece's
+// sector (both made infinite, every such piece was a quarter disk: films of
+// 1.5 disks in nearly collinear sets).  A b far beyond h leaves a sliver of
+// no size.  Comparable far legs are scaled down to kFar radii (no overflow).
+inline void flagLegs(double& b, double& h, double r)
+{
+    const double lim = kFar * r;
+    if (!(b > lim || h > lim)) return;
+    if (h > kFar * std::max(r, b))
+    {
+        h = inf;
+        if (b > lim) b = inf;
+    }
+    else if (b > kFar * std::max(r, h))
+        h = 0.0;
+    else if (b > lim && h > lim)
+    {
+        const double s = lim / std::min(b, h);
+        b *= s;
+        h *= s;
+    }
+}
+
 // Everything one tetrahedron contributes, computed once.
 struct CellGeometry
 {

@@ -150,9 +150,10 @@ FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, c
                         double sum = 0.0;
                         for (int f = 0; f < 2; ++f)
                         {
+                            double bl = std::abs(g.b[e][f]), hl = std::abs(hh[f]);
+                            flagLegs(bl, hl, r);
                             sum += sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]) *
-                                   orthoscheme<Part::Plane>(std::abs(a), legOrInf(g.b[e][f], r),
-                                                            legOrInf(hh[f], r), r);
+                                   orthoscheme<Part::Plane>(std::abs(a), bl, hl, r);
                             // The ray of a hull facet: the piece out to infinity.
                             const int facet = kEdge[e][f == 0 ? 3 : 2];
                             if (hullFacet[facet])
@@ -177,8 +178,9 @@ FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, c
                 double sum = 0.0;
                 for (int f = 0; f < 2; ++f)
                 {
-                    sum += sgn(g.b[e][f]) * sgn(hh[f]) *
-                           orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), legOrInf(hh[f], r), r);
+                    double bl = std::abs(g.b[e][f]), hl = std::abs(hh[f]);
+                    flagLegs(bl, hl, r);
+                    sum += sgn(g.b[e][f]) * sgn(hh[f]) * orthoscheme<Part::Film>(a, bl, hl, r);
                     const int facet = kEdge[e][f == 0 ? 3 : 2];
                     if (hullFacet[facet])
                         sum += sgn(g.b[e][f]) * orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), inf, r);
