@@ -587,9 +587,11 @@ void checkValid(const Balls& b, Rng& g, Outcome& o)
         }
         o.samples += MF;
         const double f = double(in) / MF;
+        // Plus tolA: the disk's rho^2 = w_i - a^2 is known to round-off of
+        // r^2 only, all of a tangency's disk (nested balls touching inside).
         auto off = [&](double area) {
             const double pr = std::min(1.0, std::max(0.0, area / disk));
-            return std::fabs(f - pr) > 6.0 * std::sqrt(pr * (1 - pr) / MF) + 3.0 / MF;
+            return std::fabs(f - pr) > 6.0 * std::sqrt(pr * (1 - pr) / MF) + 3.0 / MF + tolA / disk;
         };
         const std::string where = " (dimension " + std::to_string(pd.dimension()) + ")";
         if (off(A))
