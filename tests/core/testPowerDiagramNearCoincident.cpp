@@ -10,6 +10,7 @@
 #include <froth/Constants.h>
 #include <froth/PowerDiagram.h>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,10 +141,12 @@ TEST(PowerDiagramNearCoincident, BallsOnATiltedLineHaveWholeLensFilms)
         pd.computeFilmAreas();
         threeD += pd.dimension() == 3;
         ASSERT_EQ(pd.contacts().size(), x.size() - 1);
+        const FilmPolygons fp = pd.filmPolygons(1e-3);
         for (std::size_t k = 0; k < pd.contacts().size(); ++k)
         {
             EXPECT_EQ(pd.contacts()[k].j, pd.contacts()[k].i + 1);
             EXPECT_NEAR(pd.filmAreas()[k], disk, 1e-9 * disk) << "film " << pd.contacts()[k].i << " dimension " << pd.dimension();
+            EXPECT_NEAR(fp.area[k], disk, 1e-9 * disk) << "polygon " << pd.contacts()[k].i << " dimension " << pd.dimension();
         }
         for (std::size_t k = 0; k < x.size(); ++k)
         {
@@ -152,4 +155,35 @@ TEST(PowerDiagramNearCoincident, BallsOnATiltedLineHaveWholeLensFilms)
         }
     }
     EXPECT_GT(threeD, 0); // the case this is about
+}
+
+// A square grid on a tilted plane (rounding makes it three-dimensional, its
+// cells slivers): the film polygons were built from the cells' orthocentres,
+// 1e14 radii away, and came out a quarter, half or none of the film.  Here
+// every film is its whole lens disk (the face is 1.5 wide, the disk 1.32),
+// polygon and area alike.
+TEST(PowerDiagramNearCoincident, FilmPolygonsOfATiltedGridAreWholeDisks)
+{
+    const double r = 1.0, step = 1.5, a = 0.5 * step, disk = pi * (r * r - a * a);
+    const Vector3d u = Vector3d(1, 2, 3).normalized(), v = u.cross(Vector3d(0.3, -0.5, 0.8)).normalized();
+    std::vector<Vector3d> x;
+    std::vector<double> rr;
+    for (int p = 0; p < 6; ++p)
+        for (int q = 0; q < 6; ++q)
+        {
+            x.push_back(Vector3d(0.7, -2.1, 3.3) + (p * step) * u + (q * step) * v);
+            rr.push_back(r);
+        }
+    PowerDiagram pd;
+    pd.build(x, rr);
+    pd.computeContactsAndVolumes();
+    pd.computeFilmAreas();
+    const FilmPolygons fp = pd.filmPolygons(1e-3);
+    ASSERT_EQ(pd.contacts().size(), 2u * 6u * 5u); // neighbours along the rows and columns only
+    ASSERT_EQ(fp.area.size(), pd.contacts().size());
+    for (std::size_t k = 0; k < pd.contacts().size(); ++k)
+    {
+        EXPECT_NEAR(pd.filmAreas()[k], disk, 1e-9 * disk) << "film " << k << " dimension " << pd.dimension();
+        EXPECT_NEAR(fp.area[k], disk, 1e-9 * disk) << "polygon " << k << " dimension " << pd.dimension();
+    }
 }
