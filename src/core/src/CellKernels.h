@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace froth {
@@ -32,6 +33,9 @@ using cgal::Weighted_point;
 // k (third vertex l).
 constexpr int kEdge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
                              {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+
+// The edge of each pair of a cell's vertices (kEdgeOf[i][j] = kEdgeOf[j][i]).
+constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
 
 inline double sgn(double x) { return x > 0.0 ? 1.0 : -1.0; }
 
@@ -94,7 +98,14 @@ typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
 // A lazy exact number's to_double is only as precise as its interval
 // (CGAL refines it below 1e-5 relative only): ask for the exact value, so
 // that the legs of a nearly flat cell come out right to the last bit.
-inline double exactDouble(const Exact::FT& x) { return CGAL::to_double(CGAL::exact(x)); }
+inline double exactDouble(const Exact::FT& x)
+{
+    const std::pair<double, double> iv = CGAL::to_interval(x);
+    if (iv.first == iv.second) return iv.first;
+    const double mid = 0.5 * (iv.first + iv.second);
+    if (iv.second - iv.first <= 4e-16 * std::abs(mid)) return mid; // within an ulp already
+    return CGAL::to_double(CGAL::exact(x));
+}
 
 // Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
 // exact kernel only when the tetrahedron is nearly flat.
@@ -237,19 +248,28 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
     // facet (u = D/|D|, m towards x_k), equal power to i and k gives
     // a (u.E) + b |D x E| / |D| = (|E|^2 + w_i - w_k) / 2, and |D x E| is the
     // facet's normal length: no frame vectors needed.
-    // From the points, not from d: x_j - x_i is exact for nearly coincident
-    // centres, (x_j - x_0) - (x_i - x_0) may be 0 (then 1/L is inf and a NaN).
-    auto dotDiff = [&](int i, int j, int k) { // (x_j - x_i) . (x_k - x_i)
-        double s = 0.0;
-        for (int c3 = 0; c3 < 3; ++c3) s += (g.P[j][c3] - g.P[i][c3]) * (g.P[k][c3] - g.P[i][c3]);
-        return s;
+    // Edge vectors from the points: x_j - x_i is exact for nearly coincident
+    // centres, (x_j - x_0) - (x_i - x_0) may round to 0 (then 1/L is inf and
+    // a NaN).  Edge e's vector runs from kEdge[e][0] to kEdge[e][1]; the
+    // edges at x_0 are d.
+    double ev[6][3];
+    for (int c3 = 0; c3 < 3; ++c3)
+    {
+        ev[0][c3] = d[1][c3];
+        ev[1][c3] = d[2][c3];
+        ev[2][c3] = d[3][c3];
+        ev[3][c3] = g.P[2][c3] - g.P[1][c3];
+        ev[4][c3] = g.P[3][c3] - g.P[1][c3];
+        ev[5][c3] = g.P[3][c3] - g.P[2][c3];
+    }
+    // (x_j - x_i) . (x_k - x_i)
+    auto dotDiff = [&](int i, int j, int k) {
+        const int eij = kEdgeOf[i][j], eik = kEdgeOf[i][k];
+        const double s = (i < j) == (i < k) ? 1.0 : -1.0;
+        return s * dot(ev[eij], ev[eik]);
     };
     double L2[4][4];
-    for (int e = 0; e < 6; ++e)
-    {
-        const int i = kEdge[e][0], j = kEdge[e][1];
-        L2[i][j] = L2[j][i] = dotDiff(i, j, j);
-    }
+    for (int e = 0; e < 6; ++e) L2[kEdge[e][0]][kEdge[e][1]] = L2[kEdge[e][1]][kEdge[e][0]] = dot(ev[e], ev[e]);
     for (int e = 0; e < 6; ++e)
     {
         const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
@@ -265,18 +285,31 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
         // tangency).
         // Frame 0 lies in the facet opposite l (third vertex k), frame 1 in
         // the facet opposite k (third vertex l).
-        // From x_i the two terms cancel where the third vertex is next to x_j
-        // (nearly coincident centres): then from x_j, where they are small.
-        // b is the same from either end (the distance of c_t from the line).
-        auto bOf = [&](int t, double invNt) {
-            if (!(L2[j][t] < 1e-4 * L2[i][t]))
-                return (0.5 * (L2[i][t] + (g.w[i] - g.w[t])) * Lsq - p * dotDiff(i, j, t)) * invL * invNt;
-            const double pj = 0.5 * (Lsq + (g.w[j] - g.w[i]));
-            return (0.5 * (L2[j][t] + (g.w[j] - g.w[t])) * Lsq - pj * dotDiff(j, i, t)) * invL * invNt;
-        };
-        g.b[e][0] = bOf(k, invN[l]);
-        g.b[e][1] = bOf(l, invN[k]);
+        const double qk = 0.5 * (L2[i][k] + (g.w[i] - g.w[k])), ql = 0.5 * (L2[i][l] + (g.w[i] - g.w[l]));
+        g.b[e][0] = (qk * Lsq - p * dotDiff(i, j, k)) * invL * invN[l];
+        g.b[e][1] = (ql * Lsq - p * dotDiff(i, j, l)) * invL * invN[k];
     }
+    // From x_i the two terms of b cancel where the third vertex is next to
+    // x_j (nearly coincident centres): there from x_j, where they are small
+    // (b is the same from either end: the distance of c_t from the line).
+    // One test per cell for the common case, a cell without such a pair.
+    double l2min = L2[0][1], l2max = L2[0][1];
+    for (int e = 1; e < 6; ++e)
+    {
+        l2min = std::min(l2min, L2[kEdge[e][0]][kEdge[e][1]]);
+        l2max = std::max(l2max, L2[kEdge[e][0]][kEdge[e][1]]);
+    }
+    if (l2min < 1e-4 * l2max)
+        for (int e = 0; e < 6; ++e)
+        {
+            const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
+            const double Lsq = L2[i][j], invL = 1.0 / std::sqrt(Lsq);
+            const double pj = 0.5 * (Lsq + (g.w[j] - g.w[i]));
+            if (L2[j][k] < 1e-4 * L2[i][k])
+                g.b[e][0] = (0.5 * (L2[j][k] + (g.w[j] - g.w[k])) * Lsq - pj * dotDiff(j, i, k)) * invL * invN[l];
+            if (L2[j][l] < 1e-4 * L2[i][l])
+                g.b[e][1] = (0.5 * (L2[j][l] + (g.w[j] - g.w[l])) * Lsq - pj * dotDiff(j, i, l)) * invL * invN[k];
+        }
     if (!wellShaped) exactFrames(g);
 }
 
