@@ -41,11 +41,14 @@
 //             pow_i below every other power (long double), against
 //             vol(B_i ∩ P_i) / vol(B_i) within 6 binomial sigma + 3/M;
 //   films     0 <= area <= lens disk, and the area and the polygon's exact
-//             area (filmPolygons) against Monte Carlo in the lens disk;
+//             area (filmPolygons) against Monte Carlo in the lens disk
+//             (plus 1e-9 of pi r^2: a tangency's disk is all round-off);
 //   hidden    volume 0, in no pair; sum of volumes <= sum of balls;
 //   update    update() of the same balls moved (1e-3 and 0.3 radii) gives
 //             a fresh build's contacts (ambiguous ones aside) and volumes
 //             (within 1e-7 of the ball: round-off of nearly cancelling pieces).
+// The references take the weights as froth does, r^2 rounded to double, and
+// sum power differences so that nearly coincident centres do not cancel.
 // One JSON object per category and a summary are printed (and written to
 // --json); the exit status is 1 if any case failed, unless every failure is
 // of a kind --allow names (known and open: they are still counted and
