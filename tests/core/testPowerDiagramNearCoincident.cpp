@@ -187,3 +187,32 @@ TEST(PowerDiagramNearCoincident, FilmPolygonsOfATiltedGridAreWholeDisks)
         EXPECT_NEAR(fp.area[k], disk, 1e-9 * disk) << "polygon " << k << " dimension " << pd.dimension();
     }
 }
+
+// The same in dimension 2 (three balls, two of them one ulp apart): the
+// in-plane normal of an edge towards its third vertex was dk - (dk.u) u
+// from the far end, noise where the third vertex is next to the near one
+// (films a fifteenth of the disk, volumes off by a fifth of the ball).
+TEST(PowerDiagramNearCoincident, CopyOneUlpAwayInAPlane)
+{
+    const std::vector<Vector3d> base = {Vector3d(1.3448701275085346, 2.5818044782911302, 0.99198269302035014),
+                                        Vector3d(0.051118118850607144, 0.2755632326895649, 1.1940240643905344)};
+    const std::vector<double> rBase = {2.4011960748499677, 0.78267120373257848};
+    const std::vector<double> alone = volumesOf(base, rBase);
+    for (int c = 0; c < 3; ++c)
+        for (int ulps : {1, 2, 50})
+        {
+            std::vector<Vector3d> x = base;
+            std::vector<double> r = rBase;
+            Vector3d copy = base[1];
+            for (int u = 0; u < ulps; ++u) copy[c] = std::nextafter(copy[c], -10.0);
+            x.push_back(copy);
+            r.push_back(rBase[1]);
+            PowerDiagram pd;
+            pd.build(x, r);
+            ASSERT_EQ(pd.dimension(), 2);
+            const std::vector<double> v = volumesOf(x, r);
+            const double tol = 1e-9 * ballVolume(rBase[0]);
+            EXPECT_NEAR(v[1] + v[2], alone[1], tol) << "axis " << c << ", " << ulps << " ulps";
+            EXPECT_NEAR(v[0], alone[0], tol) << "axis " << c << ", " << ulps << " ulps";
+        }
+}

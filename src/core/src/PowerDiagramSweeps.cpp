@@ -520,13 +520,19 @@ void PowerDiagram::Impl::sweepLow()
                 const int i = (k + 1) % 3, j = (k + 2) % 3;
                 double L;
                 const double ai = planePos(P[i], w[i], P[j], w[j], L);
-                double u[3], dk[3], yi[3];
+                // m: in the plane, normal to u, towards x_k; from the end
+                // nearer x_k (from the far end dk - (dk.u) u cancels to
+                // noise where x_k is next to the other end).
+                double u[3], dk[3], dkj[3], yi[3];
                 for (int c3 = 0; c3 < 3; ++c3)
                 {
                     u[c3] = (P[j][c3] - P[i][c3]) / L;
                     dk[c3] = P[k][c3] - P[i][c3];
+                    dkj[c3] = P[k][c3] - P[j][c3];
                     yi[c3] = y[c3] - (P[i][c3] - P[0][c3]);
                 }
+                if (dot(dkj, dkj) < dot(dk, dk))
+                    for (int c3 = 0; c3 < 3; ++c3) dk[c3] = dkj[c3];
                 const double t = dot(dk, u);
                 double m[3];
                 for (int c3 = 0; c3 < 3; ++c3) m[c3] = dk[c3] - t * u[c3];
