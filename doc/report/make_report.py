@@ -736,7 +736,8 @@ def tutorials(data, meta):
 # The paper's timing scenes (frothBench --scene), beside the paper's own
 # seconds per frame (2011, one core of an i5) and the targets.
 PAPER_SCENES = [("soap4k", "4K soap pile", "0.6–2.0", 0.1), ("coke16k", "16K coke bubbles", "0.5–2.8", 0.3),
-                ("coke16k_md1", "16K coke bubbles, maxDisplacement 1", "0.5–2.8", 0.3),
+                ("coke16k_md1", "16K coke bubbles, maxDisplacement 1, one volume pass", "0.5–2.8", 0.3),
+                ("coke16k_md05", "16K coke bubbles, maxDisplacement 0.5, one volume pass (the other presets')", "0.5–2.8", 0.3),
                 ("coke100k", "100K coke bubbles", "13–17", 2.0)]
 
 

@@ -149,6 +149,12 @@ Parameters Parameters::preset(const std::string& name)
         p.pinningHysteresis = 0.1;
         p.burstRate = 2.0;      // median lifetime ~4 s at 0.5 mm
         p.hangingTime = 0.1;    // a weak film with nothing to feed it
+        // Steps of a radius of relative motion, with a second volume pass on
+        // the moved foam: the coke 16K scene takes a third of the sub-steps
+        // of half a radius and one pass, less time, and a tenth of the
+        // volume error (doc/speed-vs-error.md, the paper's scenes).
+        p.maxDisplacement = 1.0;
+        p.volumePasses = 2;
     }
     else if (name == "beer")
     {

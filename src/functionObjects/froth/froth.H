@@ -95,7 +95,7 @@ Usage
         forces            | Force models to evaluate (frothForce.H) | no       | those of the preset
         maxDeltaT         | Largest foam step [s]                   | no       | preset (0.02)
         minDeltaT         | Smallest foam step after retries [s]    | no       | preset (1e-6)
-        maxDisplacement   | Largest relative move per step, in radii | no      | preset (0.5)
+        maxDisplacement   | Largest relative move per step, in radii | no      | preset (0.5, coke 1)
         minInterval       | Least fluid time between foam advances [s] | no    | 0 (every fluid step)
         timeInterpolation | Blend fields between old and new fluid time | no   | false
         walls             | No bubble centre crosses a wall         | no       | true
