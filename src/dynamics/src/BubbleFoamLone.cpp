@@ -26,14 +26,7 @@ Bubbles gather(const Bubbles& b, const std::vector<std::int32_t>& idx)
 {
     Bubbles a;
     a.reserve(idx.size());
-    for (const auto i : idx)
-    {
-        a.push(b.id[i], b.x[i], b.v[i], b.r[i], b.V0[i], b.hint[i]);
-        a.age.back() = b.age[i];
-        a.cls.back() = b.cls[i];
-        a.touchedSolid.back() = b.touchedSolid[i];
-        a.dv.back() = b.dv[i];
-    }
+    for (const auto i : idx) a.append(b, std::size_t(i));
     return a;
 }
 void scatter(const Bubbles& a, std::size_t k, Bubbles& b, std::size_t i)
@@ -134,13 +127,6 @@ void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid,
     b_.reserve(foam.size() + lone.size());
     wallNormals_.clear();
     std::vector<std::int32_t> foamTo(foam.size());
-    auto put = [&](const Bubbles& from, std::size_t i) {
-        b_.push(from.id[i], from.x[i], from.v[i], from.r[i], from.V0[i], from.hint[i]);
-        b_.age.back() = from.age[i];
-        b_.cls.back() = from.cls[i];
-        b_.touchedSolid.back() = from.touchedSolid[i];
-        b_.dv.back() = from.dv[i];
-    };
     // (Places known for both parts, as they are unless a split went wrong;
     // else the lone bubbles go after the foam proper.)
     const bool ordered = foamPlace_.size() == foam.size() && lonePlace_.size() == lone.size();
@@ -150,13 +136,13 @@ void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid,
         const bool takeLone = f == foam.size() || (ordered && l < lone.size() && lonePlace_[l] < foamPlace_[f]);
         if (takeLone)
         {
-            if (keep[l]) { put(lone, l); if (withNormals) wallNormals_.emplace_back(); }
+            if (keep[l]) { b_.append(lone, l); if (withNormals) wallNormals_.emplace_back(); }
             ++l;
         }
         else
         {
             foamTo[f] = std::int32_t(b_.size());
-            put(foam, f);
+            b_.append(foam, f);
             if (withNormals) wallNormals_.push_back(normals[f]);
             ++f;
         }
@@ -288,11 +274,7 @@ void BubbleFoam::mergeLoneInterval(const LiquidField* liquid, const SolidField* 
     b_.reserve(nf + nl);
     for (std::size_t k = 0; k < nl; ++k)
     {
-        b_.push(lone.id[k], lone.x[k], lone.v[k], lone.r[k], lone.V0[k], lone.hint[k]);
-        b_.age.back() = lone.age[k];
-        b_.cls.back() = lone.cls[k];
-        b_.touchedSolid.back() = lone.touchedSolid[k];
-        b_.dv.back() = lone.dv[k];
+        b_.append(lone, k);
         if (withNormals) wallNormals_.emplace_back();
     }
     b_.permute(order);

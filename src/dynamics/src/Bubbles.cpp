@@ -38,6 +38,15 @@ void Bubbles::push(BubbleId i, const Vec3& xi, const Vec3& vi, Scalar ri, Scalar
     hint.push_back(h); dv.push_back(Vec3::Zero());
 }
 
+void Bubbles::append(const Bubbles& from, std::size_t i)
+{
+    push(from.id[i], from.x[i], from.v[i], from.r[i], from.V0[i], from.hint[i]);
+    age.back() = from.age[i];
+    cls.back() = from.cls[i];
+    touchedSolid.back() = from.touchedSolid[i];
+    dv.back() = from.dv[i];
+}
+
 namespace {
 template <class T>
 void compactOne(std::vector<T>& a, const std::vector<std::uint8_t>& keep)

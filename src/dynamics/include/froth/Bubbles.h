@@ -30,6 +30,8 @@ struct Bubbles
     void clear();
     /// Appends one bubble (no validation: see BubbleFoam::inject).
     void push(BubbleId id, const Vec3& x, const Vec3& v, Scalar r, Scalar V0, Hint hint);
+    /// Appends bubble i of another set, every array (age, class, ... too).
+    void append(const Bubbles& from, std::size_t i);
     /// Keeps the bubbles with keep[i] != 0, in order (all arrays together).
     void compact(const std::vector<std::uint8_t>& keep);
     /// Stores bubble order[k] at k, for every k (all arrays together; order
