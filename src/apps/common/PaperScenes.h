@@ -63,6 +63,15 @@ public:
     }
     bool free(const Vec3& x, Scalar r) const
     {
+        bool any = false;
+        forNear(x, r, [&](std::size_t, Scalar d, Scalar rm) { any = any || d < rm + r; });
+        return !any;
+    }
+    /// Calls f(m, distance, radius) for every ball m whose cell neighbours
+    /// that of x (all balls within the grid's cell of x's surface).
+    template <class F>
+    void forNear(const Vec3& x, Scalar, F f) const
+    {
         const long i0 = idx(x[0]), j0 = idx(x[1]), k0 = idx(x[2]);
         for (long i = i0 - 1; i <= i0 + 1; ++i)
             for (long j = j0 - 1; j <= j0 + 1; ++j)
@@ -70,10 +79,8 @@ public:
                 {
                     auto it = grid_.find(pack(i, j, k));
                     if (it == grid_.end()) continue;
-                    for (auto m : it->second)
-                        if ((pts_[m].first - x).norm() < pts_[m].second + r) return false;
+                    for (auto m : it->second) f(m, (pts_[m].first - x).norm(), pts_[m].second);
                 }
-        return true;
     }
 
 private:

@@ -104,8 +104,19 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             Scalar cn, ct;
             Vec3 n;
             pairFrame(i, j, cn, ct, n);
-            const Scalar c = cn * s;
-            const Vec3 f = -c * (b.v[i] - b.v[j]).dot(n) * n;
+            // The impulse of the lubrication over the gap the step closes,
+            // from g0 to g1: the integral of cn hf / g over the path is
+            // cn hf ln(g0 / g1), which a constant coefficient over the step
+            // carries when it is the path's mean (a coefficient of the film
+            // at the path's end would tow the pair together from afar).
+            const Vec3 dv = b.v[i] - b.v[j];
+            const Scalar g0 = (b.x[i] - b.x[j]).norm() - b.r[i] - b.r[j];
+            const Scalar ahead = std::max(in.lookaheads ? (*in.lookaheads)[i] : in.lookahead,
+                                          in.lookaheads ? (*in.lookaheads)[j] : in.lookahead);
+            const Scalar g1 = std::max(hf, g0 + ahead * std::min<Scalar>(0, dv.dot(n)));
+            const Scalar mean = g0 > g1 * (1 + 1e-9) ? hf * std::log(g0 / g1) / (g0 - g1) : lubrication(g0, hf);
+            const Scalar c = cn * s * mean;
+            const Vec3 f = -c * dv.dot(n) * n;
             out.f[i] += f;
             out.f[j] -= f;
             out.dfdv[i] -= c * n * n.transpose();
