@@ -19,6 +19,7 @@ froth_dynamics_test(testTopology)
 froth_dynamics_test(testDragLaws)
 froth_dynamics_test(testForceTable)
 froth_dynamics_test(testPinning)
+froth_dynamics_test(testVolumeCorrection)
 
 # frothVerify --sweep: both integrators on the terminal-velocity case, every
 # configuration ran (no "failed"), and bad options are refused.

@@ -138,14 +138,15 @@ FrameCheck PaperSceneRun::check(bool volumes) const
         for (const auto& [i, j] : *pairs)
             if (std::size_t(std::max(i, j)) < n) root[find(i)] = find(j);
     // Clusters stepped apart have no place in the foam's topology: balls
-    // that touch, or whose gap is below the smaller radius, are joined here
-    // from the positions alone.  Within that gap the squeeze of the liquid
-    // between them, 6 pi mu R*^2 / gap, is of the order of a bubble's own
-    // drag or more: a bubble pushed ahead of a larger one moves with it.
+    // whose gap is below the smaller diameter are joined here from the
+    // positions alone.  Within it the squeeze of the liquid between them,
+    // 6 pi mu R*^2 / gap, is at least half the smaller bubble's Stokes drag:
+    // pushed ahead of a larger bubble, or swept aside by it, it moves at a
+    // good part of the larger one's speed.
     const FreePlaces balls(b, *std::max_element(b.r.begin(), b.r.end()));
     for (std::size_t i = 0; i < n; ++i)
         balls.forNear(b.x[i], b.r[i], [&](std::size_t j, Scalar d, Scalar rj) {
-            if (j != i && d < b.r[i] + rj + std::min(b.r[i], rj)) root[find(std::int32_t(i))] = find(std::int32_t(j));
+            if (j != i && d < b.r[i] + rj + 2 * std::min(b.r[i], rj)) root[find(std::int32_t(i))] = find(std::int32_t(j));
         });
     std::vector<Scalar> vtCluster(n, 0);
     for (std::size_t i = 0; i < n; ++i) vtCluster[find(i)] = std::max(vtCluster[find(i)], vt[i]);

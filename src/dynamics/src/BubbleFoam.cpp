@@ -252,6 +252,9 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     // Bubbles lone over the whole interval take their own steps over it,
     // outside every sub-step of the rest (froth/LoneBubbles.h); the others
     // are split again at each sub-step.
+    // A geometry carried across the last step's volume correction is not
+    // part of the state: the interval measures its own (a restart repeats it).
+    if (carried_) topoValid_ = carried_ = false;
     const bool splitting = p_.loneBubbles && p_.integrator == Integrator::implicitEuler;
     IntervalLone apart;
     if (splitting && b_.size() > 1) splitLoneInterval(liquid, solid, dt, apart, st);

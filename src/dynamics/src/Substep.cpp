@@ -312,8 +312,9 @@ void BubbleFoam::finishSubstep(Scalar h, Scalar next, StepStats& st)
 void BubbleFoam::measureGeometry(bool withVolumes, StepStats& st)
 {
     // One geometry per step, of the state the last step handed out (so that
-    // a restart or a replica repeats the step): contacts for the forces, and
-    // volumes and films for the volume correction after the move.
+    // a restart or a replica repeats the step), or the one its last volume
+    // pass measured, carried (correctVolumePasses): contacts for the forces,
+    // and volumes and films for the volume correction after the move.
     {
         PhaseTimer timer(st.seconds.geometry);
         if (!topoValid_ || (withVolumes && !topo_.hasVolumes)) computeGeometry(withVolumes, st);
@@ -525,6 +526,7 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
 {
     PhaseTimes& T = st.seconds;
     const std::vector<Scalar> factor = solidFactors();
+    std::vector<Scalar> rMeasured;
     for (int k = 0; k < passes; ++k)
     {
         // The first pass corrects the moved foam with the geometry measured
@@ -539,15 +541,26 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
         const std::vector<Vec3>& at = k == 0 ? xMeasured : b_.x;
         const std::vector<Scalar> V = k == 0 ? movedVolumes(b_, topo_, at) : topo_.volumes;
         if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, volumeError(b_, V, factor).max);
+        if (k == passes - 1 && k > 0) rMeasured = b_.r;
         if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, at, V, factor, p_.volumeCorrection * h);
         else correctVolumes(b_, V, factor, p_.volumeCorrection * h);
     }
-    topoValid_ = false; // radii changed
+    // Radii changed.  A last pass that measured the moved foam leaves its
+    // geometry to the next sub-step, its volumes carried across the pass's
+    // change of the radii (second order in a change of a fraction of the
+    // volume error): one geometry a sub-step instead of two.  Within the
+    // interval only (advance), so that a restart from the state between two
+    // intervals repeats the run; not with hidden bubbles, whose cells may
+    // open.
+    carried_ = !rMeasured.empty() && topo_.hidden.empty() && topo_.hasFilms && !p_.measureVolumes;
+    if (carried_) carryVolumes(b_, rMeasured, topo_);
+    topoValid_ = carried_;
 }
 void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)
 {
     const bool films = withVolumes && p_.volumeCorrection > 0; // the Jacobian and the move's prediction
     geometry_->compute(b_, withVolumes, films, topo_);
+    carried_ = false;
     ++st.geometries;
     st.triangulationsKept += topo_.keptTriangulation;
     st.triangulationRepairs += topo_.repairs;

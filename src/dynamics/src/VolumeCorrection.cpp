@@ -51,15 +51,13 @@ std::vector<Scalar> movedVolumes(const Bubbles& b, const Topology& t, const std:
     return V;
 }
 
-int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& V,
-                         const std::vector<Scalar>& factor, Scalar gammaH)
+VolumeJacobian volumeJacobian(const std::vector<Scalar>& r, const Topology& t, const std::vector<Vec3>& x)
 {
-    const std::size_t n = b.size();
-    const Scalar gh = std::min<Scalar>(1, std::max<Scalar>(0, gammaH));
-    if (!n || gh == 0) return 0;
-    std::vector<Scalar> diag(n, 0.0), planeSum(n, 0.0);
-    std::vector<Eigen::Triplet<Scalar>> entries;
-    entries.reserve(2 * t.contacts.size() + n);
+    const std::size_t n = r.size();
+    VolumeJacobian J;
+    J.edge.assign(t.contacts.size(), 0.0);
+    J.diag.assign(n, 0.0);
+    std::vector<Scalar> planeSum(n, 0.0);
     for (std::size_t e = 0; e < t.contacts.size(); ++e)
     {
         const Scalar A = t.filmAreas[e];
@@ -67,27 +65,64 @@ int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>&
         const auto [i, j] = t.contacts[e];
         const Scalar d = (x[i] - x[j]).norm();
         if (!(d > 0)) continue;
-        const Scalar c = A / (2 * d), wi = b.r[i] * b.r[i], wj = b.r[j] * b.r[j];
-        diag[i] += c;
-        diag[j] += c;
-        entries.emplace_back(i, j, -c);
-        entries.emplace_back(j, i, -c);
+        const Scalar c = A / (2 * d), wi = r[i] * r[i], wj = r[j] * r[j];
+        J.edge[e] = c;
+        J.diag[i] += c;
+        J.diag[j] += c;
         planeSum[i] += (d * d + wi - wj) / (2 * d) * A;
         planeSum[j] += (d * d + wj - wi) / (2 * d) * A;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Scalar sphere = 4 * pi * r[i] * r[i];
+        // Free sphere area, within round-off of [0, 4 pi r^2].
+        const Scalar S = std::clamp((3 * t.volumes[i] - planeSum[i]) / r[i], 0.0, sphere);
+        // A floor keeps J definite for a bubble whose films and free area
+        // vanish together (nearly hidden): 1e-6 of an isolated bubble's.
+        J.diag[i] += std::max(S / (2 * r[i]), 1e-6 * sphere / (2 * r[i]));
+    }
+    return J;
+}
+
+void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, Topology& t)
+{
+    const VolumeJacobian J = volumeJacobian(rBefore, t, b.x);
+    std::vector<Scalar> dw(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) dw[i] = b.r[i] * b.r[i] - rBefore[i] * rBefore[i];
+    std::vector<Scalar> dV(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) dV[i] = J.diag[i] * dw[i];
+    for (std::size_t e = 0; e < t.contacts.size(); ++e)
+    {
+        const auto [i, j] = t.contacts[e];
+        dV[i] -= J.edge[e] * dw[j];
+        dV[j] -= J.edge[e] * dw[i];
+    }
+    for (std::size_t i = 0; i < b.size(); ++i) t.volumes[i] = std::max<Scalar>(0, t.volumes[i] + dV[i]);
+}
+
+int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& V,
+                         const std::vector<Scalar>& factor, Scalar gammaH)
+{
+    const std::size_t n = b.size();
+    const Scalar gh = std::min<Scalar>(1, std::max<Scalar>(0, gammaH));
+    if (!n || gh == 0) return 0;
+    const VolumeJacobian jac = volumeJacobian(b.r, t, x);
+    std::vector<Eigen::Triplet<Scalar>> entries;
+    entries.reserve(2 * t.contacts.size() + n);
+    for (std::size_t e = 0; e < t.contacts.size(); ++e)
+    {
+        if (!(jac.edge[e] > 0)) continue;
+        const auto [i, j] = t.contacts[e];
+        entries.emplace_back(i, j, -jac.edge[e]);
+        entries.emplace_back(j, i, -jac.edge[e]);
     }
     Eigen::VectorXd rhs(n);
     std::vector<std::uint8_t> hidden(n, 0);
     for (auto h : t.hidden) hidden[h] = 1;
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Scalar r = b.r[i], sphere = 4 * pi * r * r;
-        // Free sphere area, within round-off of [0, 4 pi r^2].
-        const Scalar S = std::clamp((3 * t.volumes[i] - planeSum[i]) / r, 0.0, sphere);
-        // A floor keeps J definite for a bubble whose films and free area
-        // vanish together (nearly hidden): 1e-6 of an isolated bubble's.
-        diag[i] += std::max(S / (2 * r), 1e-6 * sphere / (2 * r));
         rhs[i] = hidden[i] ? 0.0 : gh * (b.V0[i] / factor[i] - V[i]);
-        entries.emplace_back(i, i, diag[i]);
+        entries.emplace_back(i, i, jac.diag[i]);
     }
     Eigen::SparseMatrix<Scalar> J(n, n);
     J.setFromTriplets(entries.begin(), entries.end());

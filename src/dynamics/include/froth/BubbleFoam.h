@@ -199,6 +199,7 @@ private:
     Bubbles b_;
     Topology topo_;
     bool topoValid_ = false;
+    bool carried_ = false; ///< topo_ measured before the last volume pass, its volumes carried (correctVolumePasses)
     Adjacency adj_;
     BubbleSamples s_;
     std::vector<std::uint8_t> exposed_;

@@ -48,6 +48,22 @@ void correctVolumes(Bubbles& b, const std::vector<Scalar>& volumes, const std::v
 int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& volumes,
                          const std::vector<Scalar>& factor, Scalar gammaH);
 
+/// The Jacobian of the cell volumes in the power weights w_i = r_i^2 above,
+/// of the geometry t measured with the centres at x and the radii r: the
+/// off-diagonal -c_e per contact e (c_e = A_e / (2 d_e), 0 without a film)
+/// and the diagonal.
+struct VolumeJacobian
+{
+    std::vector<Scalar> edge, diag;
+};
+VolumeJacobian volumeJacobian(const std::vector<Scalar>& r, const Topology& t, const std::vector<Vec3>& x);
+
+/// The volumes of t carried, to first order, across a change of the radii
+/// from rBefore (those t was measured with, at the current centres) to b's:
+/// V += J (w - wBefore).  The last correction pass's geometry then serves
+/// the next step, which would measure the same foam with the corrected radii.
+void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, Topology& t);
+
 /// Bound on the per-pass cube-root ratio (a radius changes by at most 25 %
 /// per pass).
 constexpr Scalar maxVolumeRatioRoot = 1.25;
