@@ -3,6 +3,7 @@
 # CGAL stays private: the public headers need Eigen only.
 add_library(frothCore STATIC
   src/FoamSurface.cpp
+  src/FlipRepair.cpp
   src/PowerDiagram.cpp
   src/PowerDiagramFilms.cpp
   src/PowerDiagramSweeps.cpp

@@ -4,7 +4,8 @@
 // still the regular one.  Whatever it decides, every result must equal that of
 // a fresh build of the same bubbles: contacts and weak neighbours pair for
 // pair, hidden bubbles and volumes to round-off.  The foams move by small
-// random steps (kept), large ones (rebuilt), and in ways that must force a
+// random steps (kept), creeping ones (mended by flips), large ones
+// (rebuilt), and in ways that must force a
 // rebuild: a hidden bubble that grows out, a bubble that swallows another.
 #include <froth/PowerDiagram.h>
 #include <froth/RandomFoam.h>
@@ -91,6 +92,32 @@ TEST(PowerDiagramUpdate, SmallStepsKeepTheTriangulation)
         expectSameAsFreshBuild(pd, b);
     }
     EXPECT_EQ(kept, 10);
+}
+
+// A foam creeping a thousandth of a radius a step flips a few cells in a
+// thousand: the flips mend them in place (no rebuild), and the result is
+// the fresh build's.
+TEST(PowerDiagramUpdate, CreepingStepsAreMendedByFlips)
+{
+    Balls b = fromFoam(makeRandomFoam(3000, 11, 10.0));
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    std::mt19937_64 rng(12);
+    int kept = 0;
+    std::size_t flips = 0, repairs = 0;
+    for (int step = 0; step < 10; ++step)
+    {
+        jitter(b, 1e-3, 1e-4, rng);
+        kept += pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+        flips += pd.lastFlips();
+        repairs += pd.lastRepairs();
+        expectSameAsFreshBuild(pd, b);
+    }
+    EXPECT_EQ(kept, 10);
+    EXPECT_GT(flips, 10u);
+    // Reinsertions only for what flips cannot mend (inverted slivers, the
+    // hull, a larger share of a small foam): fewer than the flips.
+    EXPECT_LT(repairs, flips);
 }
 
 TEST(PowerDiagramUpdate, LargeStepsRebuild)

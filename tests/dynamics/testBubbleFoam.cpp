@@ -537,7 +537,10 @@ TEST(BubbleFoam, SpatialOrderKeepsTheFoam)
         const Scalar r = b.bubbles().r[ib];
         moved = std::max(moved, (b.bubbles().x[ib] - xs[k]).norm() / r);
         worst = std::max(worst, (a.bubbles().x[ia] - b.bubbles().x[ib]).norm() / r);
-        EXPECT_NEAR(a.bubbles().r[ia], r, 1e-9 * r);
+        // Radii follow the volumes, and so the centres, to the same order
+        // (a triangulation repaired by flips visits its cells in another
+        // order than a fresh one: round-off).
+        EXPECT_NEAR(a.bubbles().r[ia], r, 1e-6 * r);
         EXPECT_NEAR(a.bubbles().V0[ia], b.bubbles().V0[ib], 1e-9 * b.bubbles().V0[ib]);
     }
     EXPECT_GT(moved, 1e-2); // the foam did move

@@ -7,6 +7,7 @@
 // PowerDiagramSweeps.cpp.
 #include <froth/PowerDiagram.h>
 
+#include "FlipRepair.h"
 #include "PowerDiagramImpl.h"
 #include "Triangulation.h"
 
@@ -265,7 +266,7 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles, bool fresh)
 bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
     Impl& m = *impl_;
-    m.repairs = 0;
+    m.repairs = m.flips = 0;
     // After an update that had to rebuild, the next ones rebuild straight
     // away for a while (doubling): a foam in fast motion pays no
     // certificates it will fail.
@@ -316,32 +317,42 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
             sendBack(d->vertex(d->index(c)));
         }
     };
-    // A reinsertion (CGAL's remove, then insert) costs about 20 vertices'
-    // share of a rebuild (measured: ~0.12 ms against 5.5 us at 100K), so
-    // beyond 2.5 % of the vertices a rebuild is cheaper.
+    // Cells that are inverted or break the hull's convexity send their
+    // vertices back; cells that are only not locally regular are flipped
+    // (FlipRepair.h: a creeping foam flips cells in proportion to how far it
+    // creeps, and a flip costs a few predicates where a reinsertion costs
+    // about 20 vertices' share of a rebuild, measured ~0.12 ms against
+    // 5.5 us at 100K).  Beyond 2.5 % of the vertices sent back, or when the
+    // flips get stuck, a rebuild is cheaper.
     const std::size_t limit = std::max<std::size_t>(nv / 40, 16);
+    std::vector<Cell_handle>& suspects = m.suspects;
+    suspects.clear();
+    auto triage = [&](Cell_handle c, int f) {
+        if (f == Impl::regular) return;
+        if (f == Impl::inverted || m.rt.is_infinite(c) || m.rt.is_infinite(c->neighbor(f))) fail(c, f);
+        else suspects.push_back(c);
+    };
     for (const auto* list : {&m.cells, &m.infiniteCells})
-        for (auto c = list->begin(); c != list->end() && moved.size() <= limit; ++c)
-        {
-            const int f = m.failingFacet(*c, true);
-            if (f != Impl::regular) fail(*c, f);
-        }
+        for (auto c = list->begin(); c != list->end() && moved.size() <= limit; ++c) triage(*c, m.failingFacet(*c, true));
     while (!work.empty() && moved.size() <= limit)
     {
         const Cell_handle c = work.back();
         work.pop_back();
-        const int f = m.failingFacet(c, false);
-        if (f != Impl::regular) fail(c, f);
+        triage(c, m.failingFacet(c, false));
     }
-    if (moved.size() > limit)
+    cgal::FlipReport flipped;
+    flipped.regular = true;
+    if (moved.size() <= limit && !suspects.empty()) flipped = cgal::flipToRegular(m.rt, suspects, nv);
+    if (moved.size() > limit || !flipped.regular)
     {
         m.backoff = std::min(std::max(1, 2 * m.backoff), 16);
         m.wait = m.backoff;
         rebuild(n, x, y, z, r, true);
         return false;
     }
-    const bool kept = moved.empty();
-    if (!kept)
+    const std::size_t flips = flipped.flips;
+    const bool kept = moved.empty() && flips == 0;
+    if (!moved.empty())
     {
         // The triangulation is regular again; move the vertices sent back by
         // removing them and inserting their new points (CGAL keeps it
@@ -393,6 +404,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     m.findDuplicates(x, y, z, r);
     m.backoff = 0;
     m.repairs = moved.size() + unhidden;
+    m.flips = flips;
     return true;
 }
 
@@ -437,6 +449,7 @@ void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::m
 void PowerDiagram::setInputOrder(bool inputOrder) { impl_->inputOrder = inputOrder; }
 
 std::size_t PowerDiagram::lastRepairs() const { return impl_->repairs; }
+std::size_t PowerDiagram::lastFlips() const { return impl_->flips; }
 std::size_t PowerDiagram::numBubbles() const { return impl_->n; }
 int PowerDiagram::dimension() const { return impl_->rt.dimension(); }
 const std::vector<std::int32_t>& PowerDiagram::hidden() const { return impl_->hidden; }

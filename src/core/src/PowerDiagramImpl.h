@@ -48,12 +48,14 @@ struct PowerDiagram::Impl
     std::vector<std::int32_t> seqOfBubble;  // bubble -> seq, -1 if hidden
     bool built = false;
     std::size_t repairs = 0; // vertices the last update() reinserted
+    std::size_t flips = 0;   // flips the last update() made
     int backoff = 0, wait = 0; // updates to rebuild straight away after a failed one
     // update()'s scratch, kept to avoid allocations per step
     std::vector<Weighted_point> oldPoints;
     std::vector<std::uint8_t> sentBack;
     std::vector<std::int32_t> moved;
     std::vector<Cell_handle> work;
+    std::vector<Cell_handle> suspects; // cells to flip
     std::vector<std::int32_t> insertion; // the last sorted build's insertion order (bubble indices)
     int reuses = 0;                      // builds in that order since
     std::vector<BubblePair> contacts, weak;

@@ -96,11 +96,12 @@ public:
     /// later.  Keeps the triangulation: every vertex moves in place and the
     /// result is certified with CGAL's exact predicates (oriented cells,
     /// locally regular facets, convex hull, hidden bubbles still hidden).
-    /// Where a cell fails, its vertices go back to their old points until the
-    /// triangulation is regular again, and are then removed and reinserted
-    /// at the new ones (hidden bubbles that come out are inserted).  Rebuilds
-    /// instead when more than 2.5 % of the vertices would have to move that
-    /// way (then the next 1, 2, 4 .. 16 updates rebuild straight away), or
+    /// Facets that are not locally regular are flipped; where a cell is
+    /// inverted or the hull is not convex, its vertices go back to their old
+    /// points, and after the flips are removed and reinserted at the new ones
+    /// (hidden bubbles that come out are inserted).  Rebuilds instead when the
+    /// flips get stuck or more than 2.5 % of the vertices would have to move
+    /// back (then the next 1, 2, 4 .. 16 updates rebuild straight away), or
     /// for another n or a dimension below 3.  Returns true if the
     /// triangulation was kept (lastRepairs() says how many vertices were
     /// reinserted), false if it was rebuilt (then in the last build's
@@ -140,6 +141,8 @@ public:
 
     /// Vertices that the last update() removed and reinserted.
     std::size_t lastRepairs() const;
+    /// Flips the last update() made to keep the triangulation regular.
+    std::size_t lastFlips() const;
 
     std::size_t numBubbles() const;
     /// Dimension of the triangulation: -1 (no bubble) .. 3.
