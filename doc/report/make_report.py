@@ -790,8 +790,8 @@ def scenes(data):
     return s
 
 
-def scene_changes(data):
-    p = os.path.join(data, "scenes", "soap2k_changes.jsonl")
+def scene_changes(data, name="soap2k_changes.jsonl"):
+    p = os.path.join(data, "scenes", name)
     if not os.path.exists(p):
         return "*No data.*"
     out = ["| change (cumulative) | commit | s/frame median (CPU where measured) | sub-steps/frame median, after 1 s, max | speed / v_t max | "
@@ -1090,6 +1090,7 @@ def main():
     v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
     v["scenes_table"] = scenes(a.data)
     v["scene_changes_table"] = scene_changes(a.data)
+    v["coke_changes_table"] = scene_changes(a.data, "coke4k_changes.jsonl")
     v["fuzz_table"] = fuzz(a.data)
     v["soak_table"] = soak(a.data)
     v["targets_table"] = targets_table(b.pop("_targets", []) + TUTORIAL_TARGETS)
