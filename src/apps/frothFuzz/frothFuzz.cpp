@@ -3,10 +3,12 @@
 // frothFuzz — the geometry core on random and adversarial sets of balls.
 //
 //   frothFuzz [--seconds S] [--cases C] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]
-//             [--allow KIND,KIND...]
+//             [--allow KIND,KIND...] [--only CATEGORY,CATEGORY...]
 //   (--cases: stop after C cases, so that a test covers the same cases on a
 //   fast and a slow machine)
-//   frothFuzz --replay CATEGORY SEED      (one case, its failures in full)
+//   frothFuzz --replay CATEGORY SEED [--dump]  (one case, its failures in full;
+//                                               --dump: its balls, x y z r a line, and
+//                                               after "update" those update() gets)
 //
 // Categories (round robin until --seconds are spent or --cases run):
 //   random          dense overlapping balls, radii over a 5x range
@@ -39,11 +41,14 @@
 //             pow_i below every other power (long double), against
 //             vol(B_i ∩ P_i) / vol(B_i) within 6 binomial sigma + 3/M;
 //   films     0 <= area <= lens disk, and the area and the polygon's exact
-//             area (filmPolygons) against Monte Carlo in the lens disk;
+//             area (filmPolygons) against Monte Carlo in the lens disk
+//             (plus 1e-9 of pi r^2: a tangency's disk is all round-off);
 //   hidden    volume 0, in no pair; sum of volumes <= sum of balls;
 //   update    update() of the same balls moved (1e-3 and 0.3 radii) gives
 //             a fresh build's contacts (ambiguous ones aside) and volumes
 //             (within 1e-7 of the ball: round-off of nearly cancelling pieces).
+// The references take the weights as froth does, r^2 rounded to double, and
+// sum power differences so that nearly coincident centres do not cancel.
 // One JSON object per category and a summary are printed (and written to
 // --json); the exit status is 1 if any case failed, unless every failure is
 // of a kind --allow names (known and open: they are still counted and
@@ -88,7 +93,7 @@ const char* const categories[] = {"random",    "coincident", "nearCoincident", "
 const int nCategories = int(sizeof(categories) / sizeof(categories[0]));
 
 int maxBubbles = 60;
-bool verbose = false;
+bool verbose = false, dump = false;
 
 struct Balls
 {
@@ -313,6 +318,19 @@ PairSet alphaShapeContacts(const Balls& b, const std::vector<int>& rep)
     return s;
 }
 
+// The weight of ball k as froth and CGAL take it: r_k^2 rounded to double.
+// The references use it too: centres 1e-16 radii apart have a bisector that
+// half an ulp of r^2 moves by a radius, so only the same weights can agree.
+Real weight(const Balls& b, int k) { return Real(b.r[k] * b.r[k]); }
+
+// pow_k(p) - pow_i(p) for p relative to x_i: |e|^2 - 2 p.e + (w_i - w_k),
+// e = x_k - x_i, summed so that nearly coincident centres do not cancel.
+Real powerGap(const Balls& b, int i, int k, const Real* p)
+{
+    const Real e[3] = {Real(b.x[k]) - b.x[i], Real(b.y[k]) - b.y[i], Real(b.z[k]) - b.z[i]};
+    return e[0] * (e[0] - 2 * p[0]) + e[1] * (e[1] - 2 * p[1]) + e[2] * (e[2] - 2 * p[2]) + (weight(b, i) - weight(b, k));
+}
+
 // Brute-force film test of the pair (i, j): the power face in the plane of
 // the pair, clipped by every other ball's constraint pow_i <= pow_k, against
 // the lens disk.  slack > 0 loosens every constraint by slack times the size
@@ -320,14 +338,14 @@ PairSet alphaShapeContacts(const Balls& b, const std::vector<int>& rep)
 // double.
 bool bruteContact(const Balls& b, int i, int j, Real slack)
 {
-    const Real ri = b.r[i], rj = b.r[j];
+    const Real wi = weight(b, i), wj = weight(b, j);
     const Real d[3] = {Real(b.x[j]) - b.x[i], Real(b.y[j]) - b.y[i], Real(b.z[j]) - b.z[i]};
     const Real D2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (!(D2 > 0)) return false; // coincident centres: one is hidden, or a duplicate
     const Real D = std::sqrt(D2);
     const Real u[3] = {d[0] / D, d[1] / D, d[2] / D};
-    const Real a = (D2 + ri * ri - rj * rj) / (2 * D);
-    const Real rho2 = ri * ri - a * a + slack * (D2 + ri * ri + rj * rj);
+    const Real a = (D2 + (wi - wj)) / (2 * D);
+    const Real rho2 = wi - a * a + slack * (D2 + wi + wj);
     if (rho2 < 0) return false;
     // e1, e2: an orthonormal basis of the plane.
     Real t[3] = {1, 0, 0};
@@ -342,13 +360,13 @@ bool bruteContact(const Balls& b, int i, int j, Real slack)
     {
         if (int(k) == i || int(k) == j) continue;
         const Real e[3] = {Real(b.x[k]) - b.x[i], Real(b.y[k]) - b.y[i], Real(b.z[k]) - b.z[i]};
-        const Real rk = b.r[k];
+        const Real wk = weight(b, int(k));
         const Real ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-        // 2 (c + s e1 + t e2).e <= |e|^2 - rk^2 + ri^2, c = a u.
+        // 2 (c + s e1 + t e2).e <= |e|^2 - w_k + w_i, c = a u.
         const Real A = 2 * (e1[0] * e[0] + e1[1] * e[1] + e1[2] * e[2]);
         const Real B = 2 * (e2[0] * e[0] + e2[1] * e[1] + e2[2] * e[2]);
         const Real ce = 2 * a * (u[0] * e[0] + u[1] * e[1] + u[2] * e[2]);
-        const Real C = ee - rk * rk + ri * ri - ce + slack * (ee + rk * rk + ri * ri + std::fabs(ce));
+        const Real C = ee + (wi - wk) - ce + slack * (ee + wk + wi + std::fabs(ce));
         next.clear();
         for (std::size_t m = 0; m < poly.size(); ++m)
         {
@@ -535,8 +553,8 @@ void checkValid(const Balls& b, Rng& g, Outcome& o)
         const int i = pd.contacts()[k].i, j = pd.contacts()[k].j;
         const Real d[3] = {Real(b.x[j]) - b.x[i], Real(b.y[j]) - b.y[i], Real(b.z[j]) - b.z[i]};
         const Real D2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], D = std::sqrt(D2), ri = b.r[i], rj = b.r[j];
-        const Real a = (D2 + ri * ri - rj * rj) / (2 * D);
-        const Real rho2 = std::max(Real(0), ri * ri - a * a);
+        const Real a = (D2 + (weight(b, i) - weight(b, j))) / (2 * D);
+        const Real rho2 = std::max(Real(0), weight(b, i) - a * a);
         const double disk = double(froth::pi * rho2);
         const double A = pd.filmAreas()[k];
         const double tolA = 1e-9 * froth::pi * double(std::max(ri, rj) * std::max(ri, rj)) + 1e-300;
@@ -562,22 +580,21 @@ void checkValid(const Balls& b, Rng& g, Outcome& o)
             const Real q = rho * std::sqrt(Real(uniform(g, 0, 1))), th = uniform(g, 0, 2 * froth::pi);
             Real p[3];
             for (int c = 0; c < 3; ++c) p[c] = a * u[c] + q * (std::cos(th) * e1[c] + std::sin(th) * e2[c]);
-            const Real powI = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - ri * ri;
             bool least = true;
             for (std::size_t m = 0; m < n && least; ++m)
             {
                 if (rep[m] == rep[i] || rep[m] == rep[j]) continue;
-                const Real ex = p[0] - (Real(b.x[m]) - b.x[i]), ey = p[1] - (Real(b.y[m]) - b.y[i]),
-                           ez = p[2] - (Real(b.z[m]) - b.z[i]);
-                if (ex * ex + ey * ey + ez * ez - Real(b.r[m]) * b.r[m] < powI) least = false;
+                if (powerGap(b, i, int(m), p) < 0) least = false;
             }
             in += least;
         }
         o.samples += MF;
         const double f = double(in) / MF;
+        // Plus tolA: the disk's rho^2 = w_i - a^2 is known to round-off of
+        // r^2 only, all of a tangency's disk (nested balls touching inside).
         auto off = [&](double area) {
             const double pr = std::min(1.0, std::max(0.0, area / disk));
-            return std::fabs(f - pr) > 6.0 * std::sqrt(pr * (1 - pr) / MF) + 3.0 / MF;
+            return std::fabs(f - pr) > 6.0 * std::sqrt(pr * (1 - pr) / MF) + 3.0 / MF + tolA / disk;
         };
         const std::string where = " (dimension " + std::to_string(pd.dimension()) + ")";
         if (off(A))
@@ -611,14 +628,11 @@ void checkValid(const Balls& b, Rng& g, Outcome& o)
             unitVector(g, u);
             const Real rad = b.r[i] * std::cbrt(uniform(g, 0, 1));
             const Real p[3] = {rad * u[0], rad * u[1], rad * u[2]}; // relative to x_i
-            const Real powI = rad * rad - Real(b.r[i]) * b.r[i];
             bool least = true;
             for (std::size_t k = 0; k < n && least; ++k)
             {
                 if (rep[k] == int(i)) continue;
-                const Real ex = p[0] - (Real(b.x[k]) - b.x[i]), ey = p[1] - (Real(b.y[k]) - b.y[i]),
-                           ez = p[2] - (Real(b.z[k]) - b.z[i]);
-                if (ex * ex + ey * ey + ez * ez - Real(b.r[k]) * b.r[k] <= powI) least = false;
+                if (powerGap(b, int(i), int(k), p) <= 0) least = false;
             }
             in += least;
         }
@@ -646,6 +660,11 @@ void checkValid(const Balls& b, Rng& g, Outcome& o)
                 m.z[i] += step * b.r[i] * normal(g);
                 m.r[i] *= 1 + 0.1 * step * normal(g);
                 if (!(m.r[i] >= 0)) m.r[i] = 0;
+            }
+            if (dump)
+            {
+                std::printf("update\n");
+                for (std::size_t i = 0; i < n; ++i) std::printf("%.17g %.17g %.17g %.17g\n", m.x[i], m.y[i], m.z[i], m.r[i]);
             }
             froth::PowerDiagram fresh;
             try
@@ -762,6 +781,9 @@ void runCase(const std::string& cat, std::uint64_t seed, Outcome& o)
     else
     {
         const Balls b = generate(cat, g);
+        if (dump)
+            for (std::size_t i = 0; i < b.size(); ++i)
+                std::printf("%.17g %.17g %.17g %.17g\n", b.x[i], b.y[i], b.z[i], b.r[i]);
         checkValid(b, g, o);
     }
 }
@@ -856,8 +878,8 @@ std::string jsonEscape(const std::string& s)
     std::fprintf(stderr,
                  "frothFuzz: %s\n"
                  "usage: frothFuzz [--seconds S] [--cases C] [--seed N] [--case-seconds T] [--max-bubbles N] [--json FILE]\n"
-                 "                 [--allow KIND,KIND...]\n"
-                 "       frothFuzz --replay CATEGORY SEED\n",
+                 "                 [--allow KIND,KIND...] [--only CATEGORY,CATEGORY...]\n"
+                 "       frothFuzz --replay CATEGORY SEED [--dump]\n",
                  error.c_str());
     std::exit(2);
 }
@@ -870,7 +892,7 @@ int main(int argc, char** argv)
     long maxCases = -1;
     std::uint64_t seed = 1;
     int caseSeconds = 20;
-    std::string json, replayCat, allow;
+    std::string json, replayCat, allow, only;
     std::uint64_t replaySeed = 0;
     for (int a = 1; a < argc; ++a)
     {
@@ -886,6 +908,8 @@ int main(int argc, char** argv)
         else if (o == "--max-bubbles") maxBubbles = std::max(1, std::atoi(value().c_str()));
         else if (o == "--json") json = value();
         else if (o == "--allow") allow = "," + value() + ",";
+        else if (o == "--only") only = "," + value() + ",";
+        else if (o == "--dump") dump = true;
         else if (o == "--replay")
         {
             replayCat = value();
@@ -908,11 +932,15 @@ int main(int argc, char** argv)
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     Rng seeds(seed);
-    long total = 0, unallowed = 0;
+    long total = 0, turn = 0, unallowed = 0;
     while (elapsed() < seconds && (maxCases < 0 || total < maxCases))
     {
-        const int c = int(total++ % nCategories);
+        // --only skips the other categories' turns, not their seeds: a case
+        // gets the same seed as in a run of every category.
+        const int c = int(turn++ % nCategories);
         const std::uint64_t s = seeds();
+        if (!only.empty() && only.find("," + std::string(categories[c]) + ",") == std::string::npos) continue;
+        ++total;
         Outcome o;
         runForked(categories[c], s, caseSeconds, o);
         Tally& t = tally[c];

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace froth {
@@ -32,6 +33,9 @@ using cgal::Weighted_point;
 // k (third vertex l).
 constexpr int kEdge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
                              {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+
+// The edge of each pair of a cell's vertices (kEdgeOf[i][j] = kEdgeOf[j][i]).
+constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
 
 inline double sgn(double x) { return x > 0.0 ? 1.0 : -1.0; }
 
@@ -49,6 +53,31 @@ constexpr double kFar = 1e13;
 
 inline double legOrInf(double x, double r) { return std::abs(x) > kFar * r ? inf : std::abs(x); }
 
+// The legs b, h (magnitudes) of a flag as the closed forms take them.  Only a
+// leg far beyond the ball and the other leg is infinite: two far legs of a
+// nearly flat cell keep their ratio, the angle atan2(h, b) of the piece's
+// sector (both made infinite, every such piece was a quarter disk: films of
+// 1.5 disks in nearly collinear sets).  A b far beyond h leaves a sliver of
+// no size.  Comparable far legs are scaled down to kFar radii (no overflow).
+inline void flagLegs(double& b, double& h, double r)
+{
+    const double lim = kFar * r;
+    if (!(b > lim || h > lim)) return;
+    if (h > kFar * std::max(r, b))
+    {
+        h = inf;
+        if (b > lim) b = inf;
+    }
+    else if (b > kFar * std::max(r, h))
+        h = 0.0;
+    else if (b > lim && h > lim)
+    {
+        const double s = lim / std::min(b, h);
+        b *= s;
+        h *= s;
+    }
+}
+
 // Everything one tetrahedron contributes, computed once.
 struct CellGeometry
 {
@@ -64,6 +93,20 @@ struct CellGeometry
     double b[6][2];  // edge e, frame f
 };
 
+typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
+
+// A lazy exact number's to_double is only as precise as its interval
+// (CGAL refines it below 1e-5 relative only): ask for the exact value, so
+// that the legs of a nearly flat cell come out right to the last bit.
+inline double exactDouble(const Exact::FT& x)
+{
+    const std::pair<double, double> iv = CGAL::to_interval(x);
+    if (iv.first == iv.second) return iv.first;
+    const double mid = 0.5 * (iv.first + iv.second);
+    if (iv.second - iv.first <= 4e-16 * std::abs(mid)) return mid; // within an ulp already
+    return CGAL::to_double(CGAL::exact(x));
+}
+
 // Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
 // exact kernel only when the tetrahedron is nearly flat.
 // Returns false when the tetrahedron is nearly flat: then y comes from the
@@ -74,7 +117,7 @@ inline FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, doubl
     for (int k = 0; k < 3; ++k)
     {
         for (int c = 0; c < 3; ++c) d[k][c] = g.P[k + 1][c] - g.P[0][c];
-        q[k] = dot(d[k], d[k]) - g.w[k + 1] + g.w[0];
+        q[k] = dot(d[k], d[k]) + (g.w[0] - g.w[k + 1]);
     }
     cross(d[1], d[2], cr[0]);
     cross(d[2], d[0], cr[1]);
@@ -89,14 +132,14 @@ inline FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, doubl
         for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * cr[0][c] + q[1] * cr[1][c] + q[2] * cr[2][c]);
         return true;
     }
-    typedef CGAL::Exact_predicates_exact_constructions_kernel E;
+    typedef Exact E;
     E::Weighted_point_3 p[4];
     for (int k = 0; k < 4; ++k)
         p[k] = E::Weighted_point_3(E::Point_3(g.P[k][0], g.P[k][1], g.P[k][2]), g.w[k]);
     const E::Point_3 c = E().construct_weighted_circumcenter_3_object()(p[0], p[1], p[2], p[3]);
-    y[0] = CGAL::to_double(c.x() - p[0].x());
-    y[1] = CGAL::to_double(c.y() - p[0].y());
-    y[2] = CGAL::to_double(c.z() - p[0].z());
+    y[0] = exactDouble(c.x() - p[0].x());
+    y[1] = exactDouble(c.y() - p[0].y());
+    y[2] = exactDouble(c.z() - p[0].z());
     return false;
 }
 
@@ -106,8 +149,6 @@ inline bool orthocentre(const CellGeometry& g, double* y)
     return orthocentre(g, y, cr, det);
 }
 
-typedef CGAL::Exact_predicates_exact_constructions_kernel Exact;
-
 // Signed distance (dot(v, n) / |n|) with the sign decided exactly: in a
 // nearly flat cell the frame vectors are differences of nearly equal
 // quantities, and only the signs tell the pieces how to cancel.
@@ -116,7 +157,7 @@ inline double exactSignedDistance(const Exact::Vector_3& v, const Exact::Vector_
     const Exact::FT d = (v * n) * orient;
     const int s = CGAL::sign(d);
     if (s == 0) return 0.0;
-    const double mag = std::abs(CGAL::to_double(v * n)) / std::sqrt(CGAL::to_double(n * n));
+    const double mag = std::abs(exactDouble(v * n)) / std::sqrt(exactDouble(n * n));
     return s > 0 ? mag : -mag;
 }
 
@@ -136,9 +177,9 @@ inline void exactFrames(CellGeometry& g)
     for (int v = 0; v < 4; ++v)
     {
         Y[v] = C - P[v];
-        for (int k = 0; k < 3; ++k) g.yv[v][k] = CGAL::to_double(Y[v][k]);
+        for (int k = 0; k < 3; ++k) g.yv[v][k] = exactDouble(Y[v][k]);
     }
-    g.pc = CGAL::to_double(Y[0] * Y[0] - Exact::FT(g.w[0]));
+    g.pc = exactDouble(Y[0] * Y[0] - Exact::FT(g.w[0]));
     Exact::Vector_3 N[4];
     Exact::FT orientN[4];
     for (int l = 0; l < 4; ++l)
@@ -149,7 +190,7 @@ inline void exactFrames(CellGeometry& g)
         g.h[l] = exactSignedDistance(Y[p], N[l], orientN[l]);
         // pc - h^2 would cancel: c_c is far from a flat cell, c_t is not.
         const Exact::Point_3 Ct = Exact().construct_weighted_circumcenter_3_object()(W[p], W[q], W[t]);
-        g.pt[l] = CGAL::to_double((Ct - P[p]) * (Ct - P[p]) - Exact::FT(g.w[p]));
+        g.pt[l] = exactDouble((Ct - P[p]) * (Ct - P[p]) - Exact::FT(g.w[p]));
     }
     for (int e = 0; e < 6; ++e)
     {
@@ -207,22 +248,35 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
     // facet (u = D/|D|, m towards x_k), equal power to i and k gives
     // a (u.E) + b |D x E| / |D| = (|E|^2 + w_i - w_k) / 2, and |D x E| is the
     // facet's normal length: no frame vectors needed.
-    auto dotDiff = [&](int i, int j, int k) { // (x_j - x_i) . (x_k - x_i)
-        double s = 0.0;
-        for (int c3 = 0; c3 < 3; ++c3) s += (d[j][c3] - d[i][c3]) * (d[k][c3] - d[i][c3]);
-        return s;
+    // Edge vectors from the points: x_j - x_i is exact for nearly coincident
+    // centres, (x_j - x_0) - (x_i - x_0) may round to 0 (then 1/L is inf and
+    // a NaN).  Edge e's vector runs from kEdge[e][0] to kEdge[e][1]; the
+    // edges at x_0 are d.
+    double ev[6][3];
+    for (int c3 = 0; c3 < 3; ++c3)
+    {
+        ev[0][c3] = d[1][c3];
+        ev[1][c3] = d[2][c3];
+        ev[2][c3] = d[3][c3];
+        ev[3][c3] = g.P[2][c3] - g.P[1][c3];
+        ev[4][c3] = g.P[3][c3] - g.P[1][c3];
+        ev[5][c3] = g.P[3][c3] - g.P[2][c3];
+    }
+    // (x_j - x_i) . (x_k - x_i)
+    auto dotDiff = [&](int i, int j, int k) {
+        const int eij = kEdgeOf[i][j], eik = kEdgeOf[i][k];
+        const double s = (i < j) == (i < k) ? 1.0 : -1.0;
+        return s * dot(ev[eij], ev[eik]);
     };
     double L2[4][4];
-    for (int e = 0; e < 6; ++e)
-    {
-        const int i = kEdge[e][0], j = kEdge[e][1];
-        L2[i][j] = L2[j][i] = dotDiff(i, j, j);
-    }
+    for (int e = 0; e < 6; ++e) L2[kEdge[e][0]][kEdge[e][1]] = L2[kEdge[e][1]][kEdge[e][0]] = dot(ev[e], ev[e]);
     for (int e = 0; e < 6; ++e)
     {
         const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
         const double Lsq = L2[i][j], L = std::sqrt(Lsq), invL = 1.0 / L;
-        const double p = 0.5 * (Lsq + g.w[i] - g.w[j]);
+        // Weights first: w_i - w_j is exact for nearly equal radii, while
+        // Lsq + w_i would lose all of Lsq for centres 1e-8 radii apart.
+        const double p = 0.5 * (Lsq + (g.w[i] - g.w[j]));
         g.a[e][0] = p * invL;
         g.a[e][1] = L - g.a[e][0];
         // Also for an empty lens (no piece of either ball reaches the face):
@@ -231,10 +285,31 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
         // tangency).
         // Frame 0 lies in the facet opposite l (third vertex k), frame 1 in
         // the facet opposite k (third vertex l).
-        const double qk = 0.5 * (L2[i][k] + g.w[i] - g.w[k]), ql = 0.5 * (L2[i][l] + g.w[i] - g.w[l]);
+        const double qk = 0.5 * (L2[i][k] + (g.w[i] - g.w[k])), ql = 0.5 * (L2[i][l] + (g.w[i] - g.w[l]));
         g.b[e][0] = (qk * Lsq - p * dotDiff(i, j, k)) * invL * invN[l];
         g.b[e][1] = (ql * Lsq - p * dotDiff(i, j, l)) * invL * invN[k];
     }
+    // From x_i the two terms of b cancel where the third vertex is next to
+    // x_j (nearly coincident centres): there from x_j, where they are small
+    // (b is the same from either end: the distance of c_t from the line).
+    // One test per cell for the common case, a cell without such a pair.
+    double l2min = L2[0][1], l2max = L2[0][1];
+    for (int e = 1; e < 6; ++e)
+    {
+        l2min = std::min(l2min, L2[kEdge[e][0]][kEdge[e][1]]);
+        l2max = std::max(l2max, L2[kEdge[e][0]][kEdge[e][1]]);
+    }
+    if (l2min < 1e-4 * l2max)
+        for (int e = 0; e < 6; ++e)
+        {
+            const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
+            const double Lsq = L2[i][j], invL = 1.0 / std::sqrt(Lsq);
+            const double pj = 0.5 * (Lsq + (g.w[j] - g.w[i]));
+            if (L2[j][k] < 1e-4 * L2[i][k])
+                g.b[e][0] = (0.5 * (L2[j][k] + (g.w[j] - g.w[k])) * Lsq - pj * dotDiff(j, i, k)) * invL * invN[l];
+            if (L2[j][l] < 1e-4 * L2[i][l])
+                g.b[e][1] = (0.5 * (L2[j][l] + (g.w[j] - g.w[l])) * Lsq - pj * dotDiff(j, i, l)) * invL * invN[k];
+        }
     if (!wellShaped) exactFrames(g);
 }
 
@@ -309,7 +384,9 @@ struct AngleProduct
 inline FROTH_CPU_CLONES void cellVolumesFast(const CellGeometry& g, bool K, std::vector<double>& acc, std::vector<AngleProduct>& halfOmega)
 {
     double R3[4];
-    for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(std::max(g.pc + g.w[v], 0.0)); // |c_c - x_v|
+    // |c_c - x_v| from the vector itself: pc + w_v cancels where c_c is near
+    // x_v (a cell of nearly coincident centres).
+    for (int v = 0; v < 4; ++v) R3[v] = std::sqrt(dot(g.yv[v], g.yv[v]));
     double R2c[4][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}};
     double sum[4] = {0.0, 0.0, 0.0, 0.0};
     AngleProduct* omega[4]; // per vertex: Σ sign * Ω/2, over the whole sweep
@@ -332,7 +409,15 @@ inline FROTH_CPU_CLONES void cellVolumesFast(const CellGeometry& g, bool K, std:
                     const double bb = std::abs(g.b[e][f]), h = std::abs(hh[f]);
                     // |c_t - x_v|, shared by the two edges of t at v.
                     const int t = kEdge[e][f == 0 ? 3 : 2];
-                    if (R2c[v][t] < 0.0) R2c[v][t] = std::sqrt(std::max(R3[v] * R3[v] - h * h, 0.0));
+                    if (R2c[v][t] < 0.0)
+                    {
+                        // R2^2 = R3^2 - h^2 cancels where c_t is much nearer x_v
+                        // than c_c (a triangle of nearly coincident centres):
+                        // there a^2 + b^2, the sum of the flag's own legs.
+                        double R2sq = R3[v] * R3[v] - h * h;
+                        if (R2sq < 1e-3 * R3[v] * R3[v]) R2sq = a * a + bb * bb;
+                        R2c[v][t] = std::sqrt(R2sq);
+                    }
                     const double R2 = R2c[v][t], R2sq = R2 * R2;
                     const double sgnf = sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]);
                     omega[v]->add(R2 * R3[v] + aa * R3[v] + aa * R2 + R2sq, sgnf * bb * h);

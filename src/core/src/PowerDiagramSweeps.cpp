@@ -150,9 +150,10 @@ FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, c
                         double sum = 0.0;
                         for (int f = 0; f < 2; ++f)
                         {
+                            double bl = std::abs(g.b[e][f]), hl = std::abs(hh[f]);
+                            flagLegs(bl, hl, r);
                             sum += sgn(a) * sgn(g.b[e][f]) * sgn(hh[f]) *
-                                   orthoscheme<Part::Plane>(std::abs(a), legOrInf(g.b[e][f], r),
-                                                            legOrInf(hh[f], r), r);
+                                   orthoscheme<Part::Plane>(std::abs(a), bl, hl, r);
                             // The ray of a hull facet: the piece out to infinity.
                             const int facet = kEdge[e][f == 0 ? 3 : 2];
                             if (hullFacet[facet])
@@ -177,8 +178,9 @@ FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, c
                 double sum = 0.0;
                 for (int f = 0; f < 2; ++f)
                 {
-                    sum += sgn(g.b[e][f]) * sgn(hh[f]) *
-                           orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), legOrInf(hh[f], r), r);
+                    double bl = std::abs(g.b[e][f]), hl = std::abs(hh[f]);
+                    flagLegs(bl, hl, r);
+                    sum += sgn(g.b[e][f]) * sgn(hh[f]) * orthoscheme<Part::Film>(a, bl, hl, r);
                     const int facet = kEdge[e][f == 0 ? 3 : 2];
                     if (hullFacet[facet])
                         sum += sgn(g.b[e][f]) * orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), inf, r);
@@ -287,7 +289,7 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
             const Exact::Vector_3 E = CGAL::cross_product(
                 Exact::Point_3(p1.x(), p1.y(), p1.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()),
                 Exact::Point_3(p2.x(), p2.y(), p2.z()) - Exact::Point_3(p0.x(), p0.y(), p0.z()));
-            for (int k = 0; k < 3; ++k) n[k] = CGAL::to_double(E[k]);
+            for (int k = 0; k < 3; ++k) n[k] = exactDouble(E[k]);
             len = std::sqrt(dot(n, n));
         }
         // Exact side test: in a flat hull the fourth vertex is nearly in the
@@ -319,7 +321,7 @@ void PowerDiagram::Impl::hullWedges(std::vector<double>* acc, bool withFilms)
             const Weighted_point &pi_ = vi->point(), &pj = vj->point();
             const double d[3] = {pj.x() - pi_.x(), pj.y() - pi_.y(), pj.z() - pi_.z()};
             const double L2 = dot(d, d), L = std::sqrt(L2);
-            const double ai = (L2 + pi_.weight() - pj.weight()) / (2.0 * L);
+            const double ai = (L2 + (pi_.weight() - pj.weight())) / (2.0 * L);
             const double rho2 = pi_.weight() - ai * ai;
             if (rho2 <= 0.0) continue; // the ball does not reach the face plane
             if (acc)
@@ -376,7 +378,7 @@ void PowerDiagram::Impl::emitContacts()
             const Weighted_point& q = vertexOfSeq[t]->point();
             const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
             const double L2 = dx * dx + dy * dy + dz * dz;
-            const double a = (L2 + p.weight() - q.weight()) / (2.0 * std::sqrt(L2));
+            const double a = (L2 + (p.weight() - q.weight())) / (2.0 * std::sqrt(L2));
             inK = a * a < p.weight();
         }
         const std::int32_t i = idOfSeq[s], j = idOfSeq[t];
@@ -431,7 +433,7 @@ void PowerDiagram::Impl::sweepLow()
         double d[3] = {Pj[0] - Pi[0], Pj[1] - Pi[1], Pj[2] - Pi[2]};
         const double L2 = dot(d, d);
         L = std::sqrt(L2);
-        return (L2 + wi - wj) / (2.0 * L);
+        return (L2 + (wi - wj)) / (2.0 * L);
     };
 
     if (dim == 1)
@@ -486,7 +488,7 @@ void PowerDiagram::Impl::sweepLow()
                 d2[k] = P[2][k] - P[0][k];
             }
             const double g11 = dot(d1, d1), g12 = dot(d1, d2), g22 = dot(d2, d2);
-            const double q1 = 0.5 * (g11 - w[1] + w[0]), q2 = 0.5 * (g22 - w[2] + w[0]);
+            const double q1 = 0.5 * (g11 + (w[0] - w[1])), q2 = 0.5 * (g22 + (w[0] - w[2]));
             const double G = g11 * g22 - g12 * g12;
             double y[3];
             // A nearly collinear face (rounding makes "collinear" input
@@ -509,7 +511,7 @@ void PowerDiagram::Impl::sweepLow()
                 }
                 EC = Exact().construct_weighted_circumcenter_3_object()(EW[0], EW[1], EW[2]);
                 const Exact::Vector_3 Y = EC - EP[0];
-                for (int k = 0; k < 3; ++k) y[k] = CGAL::to_double(Y[k]);
+                for (int k = 0; k < 3; ++k) y[k] = exactDouble(Y[k]);
             }
             const bool K = dot(y, y) - w[0] <= 0.0;
 
@@ -518,13 +520,19 @@ void PowerDiagram::Impl::sweepLow()
                 const int i = (k + 1) % 3, j = (k + 2) % 3;
                 double L;
                 const double ai = planePos(P[i], w[i], P[j], w[j], L);
-                double u[3], dk[3], yi[3];
+                // m: in the plane, normal to u, towards x_k; from the end
+                // nearer x_k (from the far end dk - (dk.u) u cancels to
+                // noise where x_k is next to the other end).
+                double u[3], dk[3], dkj[3], yi[3];
                 for (int c3 = 0; c3 < 3; ++c3)
                 {
                     u[c3] = (P[j][c3] - P[i][c3]) / L;
                     dk[c3] = P[k][c3] - P[i][c3];
+                    dkj[c3] = P[k][c3] - P[j][c3];
                     yi[c3] = y[c3] - (P[i][c3] - P[0][c3]);
                 }
+                if (dot(dkj, dkj) < dot(dk, dk))
+                    for (int c3 = 0; c3 < 3; ++c3) dk[c3] = dkj[c3];
                 const double t = dot(dk, u);
                 double m[3];
                 for (int c3 = 0; c3 < 3; ++c3) m[c3] = dk[c3] - t * u[c3];
