@@ -107,10 +107,9 @@ inline double exactDouble(const Exact::FT& x)
     return CGAL::to_double(CGAL::exact(x));
 }
 
-// Orthocentre of a tetrahedron relative to its vertex 0.  Plain doubles; the
-// exact kernel only when the tetrahedron is nearly flat.
-// Returns false when the tetrahedron is nearly flat: then y comes from the
-// exact kernel and the caller must also derive the frames exactly.
+// Orthocentre of a tetrahedron relative to its vertex 0, in plain doubles.
+// Returns false when the tetrahedron is nearly flat: then y is noise and the
+// caller must derive the frames another way (flatFrames).
 inline FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, double (&cr)[3][3], double& det)
 {
     double d[3][3], q[3];
@@ -124,23 +123,11 @@ inline FROTH_CPU_CLONES bool orthocentre(const CellGeometry& g, double* y, doubl
     cross(d[0], d[1], cr[2]);
     det = dot(d[0], cr[0]);
     const double scale = std::sqrt(dot(d[0], d[0]) * dot(d[1], d[1]) * dot(d[2], d[2]));
+    const double f = 0.5 / det;
+    for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * cr[0][c] + q[1] * cr[1][c] + q[2] * cr[2][c]);
     // Orthocentre error ~ 1e-16 / (det / scale) relative: 1e-11 at the
-    // threshold; below it the exact kernel (rare in random sets).
-    if (std::abs(det) > 1e-5 * scale)
-    {
-        const double f = 0.5 / det;
-        for (int c = 0; c < 3; ++c) y[c] = f * (q[0] * cr[0][c] + q[1] * cr[1][c] + q[2] * cr[2][c]);
-        return true;
-    }
-    typedef Exact E;
-    E::Weighted_point_3 p[4];
-    for (int k = 0; k < 4; ++k)
-        p[k] = E::Weighted_point_3(E::Point_3(g.P[k][0], g.P[k][1], g.P[k][2]), g.w[k]);
-    const E::Point_3 c = E().construct_weighted_circumcenter_3_object()(p[0], p[1], p[2], p[3]);
-    y[0] = exactDouble(c.x() - p[0].x());
-    y[1] = exactDouble(c.y() - p[0].y());
-    y[2] = exactDouble(c.z() - p[0].z());
-    return false;
+    // threshold; below it the frames come from flatFrames.
+    return std::abs(det) > 1e-5 * scale;
 }
 
 inline bool orthocentre(const CellGeometry& g, double* y)
@@ -161,8 +148,10 @@ inline double exactSignedDistance(const Exact::Vector_3& v, const Exact::Vector_
     return s > 0 ? mag : -mag;
 }
 
-// The frames of a nearly flat cell, with the exact kernel (rare: slivers;
-// every cell of a "coplanar" set that rounding made three-dimensional).
+// The frames of a nearly flat cell with the exact kernel, each to the last
+// bit.  Only where intervalFrames cannot certify them (a lazy number's exact
+// value costs tens of microseconds: every nearly flat cell this way made the
+// coke glass's wall-nucleated foams 25 times slower).
 inline void exactFrames(CellGeometry& g)
 {
     Exact::Point_3 P[4];
@@ -200,6 +189,128 @@ inline void exactFrames(CellGeometry& g)
         g.b[e][0] = exactSignedDistance(Y[i], M0, Exact::FT(CGAL::sign(M0 * (P[k] - P[i]))));
         g.b[e][1] = exactSignedDistance(Y[i], M1, Exact::FT(CGAL::sign(M1 * (P[l] - P[i]))));
     }
+}
+
+// Relative width up to which an interval certifies a frame quantity (of
+// max(|x|, r) for lengths, of max(|x|, r^2) for powers, r the cell's
+// smallest radius).  A leg off by 1e-10 of itself or of a radius moves a
+// piece by about as much of the ball; the exact kernel's to_double stopped at
+// 1e-5 (legs off by 2e-6 got 3e-8 of a ball wrong).  Intervals of a wall's
+// nearly coplanar cells are 1e-14 to 1e-11 wide: doc/speed-vs-error.md.
+constexpr double kFrameTolerance = 1e-10;
+
+// The frames of a nearly flat cell (det < 1e-5 of its scale: slivers, every
+// cell of a nearly coplanar set such as bubbles nucleated on a wall) in
+// interval arithmetic, each quantity straight from the points with one
+// division last: the orthocentre from the solve's numerator and determinant,
+// c_t from its facet, b from the facet's power equalities (from the end
+// nearer the third vertex, as in loadCell).  Returns false, leaving g partly
+// written, where an interval is wider than kFrameTolerance or leaves a sign
+// open; then exactFrames.
+inline bool intervalFrames(CellGeometry& g)
+{
+    typedef CGAL::Interval_nt<false> I;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const double r = std::min(std::min(g.r[0], g.r[1]), std::min(g.r[2], g.r[3])), r2 = r * r;
+    bool ok = true;
+    // Takes the midpoint of x where its width is within the tolerance of
+    // max(|x|, scale) and its sign is certain.
+    auto take = [&](const I& x, double scale) {
+        const double lo = x.inf(), hi = x.sup(), mid = 0.5 * lo + 0.5 * hi;
+        ok = ok && hi - lo <= kFrameTolerance * std::max(std::abs(mid), scale) && (lo > 0.0 || hi < 0.0);
+        return mid;
+    };
+    // The same without the sign (a component of c_c - x_v).
+    auto takeAny = [&](const I& x, double scale) {
+        const double lo = x.inf(), hi = x.sup(), mid = 0.5 * lo + 0.5 * hi;
+        ok = ok && hi - lo <= kFrameTolerance * std::max(std::abs(mid), scale);
+        return mid;
+    };
+    auto sub = [&](int a, int b, I* out) {
+        for (int c = 0; c < 3; ++c) out[c] = I(g.P[a][c]) - I(g.P[b][c]);
+    };
+    auto dotI = [](const I* a, const I* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    auto crossI = [](const I* a, const I* b, I* c) {
+        c[0] = a[1] * b[2] - a[2] * b[1];
+        c[1] = a[2] * b[0] - a[0] * b[2];
+        c[2] = a[0] * b[1] - a[1] * b[0];
+    };
+    I d[4][3], cr[3][3];
+    for (int c = 0; c < 3; ++c) d[0][c] = I(0.0);
+    for (int v = 1; v < 4; ++v) sub(v, 0, d[v]);
+    crossI(d[2], d[3], cr[0]);
+    crossI(d[3], d[1], cr[1]);
+    crossI(d[1], d[2], cr[2]);
+    const I twoDet = 2.0 * dotI(d[1], cr[0]);
+    I q[3];
+    for (int k = 0; k < 3; ++k) q[k] = dotI(d[k + 1], d[k + 1]) + (I(g.w[0]) - I(g.w[k + 1]));
+    I Y[4][3];
+    for (int c = 0; c < 3; ++c)
+    {
+        const I y = (q[0] * cr[0][c] + q[1] * cr[1][c] + q[2] * cr[2][c]) / twoDet;
+        for (int v = 0; v < 4; ++v)
+        {
+            Y[v][c] = y - d[v][c];
+            g.yv[v][c] = takeAny(Y[v][c], r);
+        }
+    }
+    if (!ok) return false;
+    g.pc = take(dotI(Y[0], Y[0]) - I(g.w[0]), r2);
+    I normN[4]; // |normal of facet l|
+    for (int l = 0; l < 4 && ok; ++l)
+    {
+        const int p = (l + 1) & 3, q2 = (l + 2) & 3, t = (l + 3) & 3;
+        I A[3], B[3], N[3], El[3];
+        sub(q2, p, A);
+        sub(t, p, B);
+        sub(l, p, El);
+        crossI(A, B, N);
+        const I nn = dotI(N, N), side = dotI(N, El);
+        if (!(side.inf() > 0.0 || side.sup() < 0.0)) return false;
+        normN[l] = CGAL::sqrt(nn);
+        const I h = dotI(Y[p], N) / normN[l];
+        g.h[l] = take(side.inf() > 0.0 ? h : -h, r);
+        // c_t - x_p = al A + be B from the facet's power equalities.
+        const I gAA = dotI(A, A), gBB = dotI(B, B), gAB = dotI(A, B);
+        const I qa = 0.5 * (gAA + (I(g.w[p]) - I(g.w[q2]))), qb = 0.5 * (gBB + (I(g.w[p]) - I(g.w[t])));
+        const I al = (qa * gBB - qb * gAB) / nn, be = (qb * gAA - qa * gAB) / nn;
+        I Ct[3];
+        for (int c = 0; c < 3; ++c) Ct[c] = al * A[c] + be * B[c];
+        g.pt[l] = take(dotI(Ct, Ct) - I(g.w[p]), r2);
+    }
+    for (int e = 0; e < 6 && ok; ++e)
+    {
+        const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
+        I D[3];
+        sub(j, i, D);
+        const I Lsq = dotI(D, D), L = CGAL::sqrt(Lsq);
+        for (int f = 0; f < 2; ++f)
+        {
+            const int m = f == 0 ? k : l; // the frame's third vertex
+            double dim[3], djm[3];
+            for (int c = 0; c < 3; ++c)
+            {
+                dim[c] = g.P[m][c] - g.P[i][c];
+                djm[c] = g.P[m][c] - g.P[j][c];
+            }
+            const bool fromI = dot(dim, dim) <= dot(djm, djm);
+            const int o = fromI ? i : j, other = fromI ? j : i;
+            I E[3], Do[3];
+            sub(m, o, E);
+            sub(other, o, Do);
+            const I po = 0.5 * (Lsq + (I(g.w[o]) - I(g.w[other])));
+            const I qm = 0.5 * (dotI(E, E) + (I(g.w[o]) - I(g.w[m])));
+            g.b[e][f] = take((qm * Lsq - po * dotI(Do, E)) / (L * normN[f == 0 ? l : k]), r);
+        }
+    }
+    return ok;
+}
+
+// The frames of a nearly flat cell: certified intervals, the exact kernel
+// where they are not enough.
+inline void flatFrames(CellGeometry& g)
+{
+    if (!intervalFrames(g)) exactFrames(g);
 }
 
 inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& radius, CellGeometry& g)
@@ -310,7 +421,7 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
             if (L2[j][l] < 1e-4 * L2[i][l])
                 g.b[e][1] = (0.5 * (L2[j][l] + (g.w[j] - g.w[l])) * Lsq - pj * dotDiff(j, i, l)) * invL * invN[k];
         }
-    if (!wellShaped) exactFrames(g);
+    if (!wellShaped) flatFrames(g);
 }
 
 inline bool cellInK(const CellGeometry& g) { return g.pc <= 0.0; }
