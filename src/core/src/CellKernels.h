@@ -149,9 +149,9 @@ inline double exactSignedDistance(const Exact::Vector_3& v, const Exact::Vector_
 }
 
 // The frames of a nearly flat cell with the exact kernel, each to the last
-// bit.  Only where intervalFrames cannot certify them (a lazy number's exact
-// value costs tens of microseconds: every nearly flat cell this way made the
-// coke glass's wall-nucleated foams 25 times slower).
+// bit.  Only where intervalFrames cannot certify them: a lazy number's
+// exact value costs tens of microseconds, and a wall's bubbles make many
+// cells nearly flat.
 inline void exactFrames(CellGeometry& g)
 {
     Exact::Point_3 P[4];
@@ -195,8 +195,8 @@ inline void exactFrames(CellGeometry& g)
 // max(|x|, r) for lengths, of max(|x|, r^2) for powers, r the cell's
 // smallest radius).  A leg off by 1e-10 of itself or of a radius moves a
 // piece by about as much of the ball; the exact kernel's to_double stopped at
-// 1e-5 (legs off by 2e-6 got 3e-8 of a ball wrong).  Intervals of a wall's
-// nearly coplanar cells are 1e-14 to 1e-11 wide: doc/speed-vs-error.md.
+// 1e-5 (legs off by 2e-6 got 3e-8 of a ball wrong).  A wall's nearly
+// coplanar cells have intervals far narrower than the tolerance.
 constexpr double kFrameTolerance = 1e-10;
 
 // The frames of a nearly flat cell (det < 1e-5 of its scale: slivers, every
