@@ -381,6 +381,9 @@ inline FROTH_CPU_CLONES void loadCell(Cell_handle c, const std::vector<double>& 
     };
     double L2[4][4];
     for (int e = 0; e < 6; ++e) L2[kEdge[e][0]][kEdge[e][1]] = L2[kEdge[e][1]][kEdge[e][0]] = dot(ev[e], ev[e]);
+    // Unrolled: the vertex indices, and dotDiff's edges and signs, become
+    // constants.
+#pragma GCC unroll 6
     for (int e = 0; e < 6; ++e)
     {
         const int i = kEdge[e][0], j = kEdge[e][1], k = kEdge[e][2], l = kEdge[e][3];
