@@ -391,10 +391,13 @@ TEST(BubbleFoam, FewerBurstsAtTheWalls)
     EXPECT_TRUE(foam.balanced());
 }
 
-TEST(BubbleFoam, RestartReproducesTheRun)
+void restartReproducesTheRun(int volumePasses)
 {
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 50;
+    // Two passes: the last pass's geometry serves the next sub-step within
+    // an advance, never across one (it is not part of the state).
+    p.volumePasses = volumePasses;
     const FlatLiquid liquid = FlatLiquid::still(0);
     auto make = [&] {
         auto f = std::make_unique<BubbleFoam>(p);
@@ -416,6 +419,9 @@ TEST(BubbleFoam, RestartReproducesTheRun)
     bad.counters.injected += 1;
     EXPECT_THROW(b.restore(bad), InvalidInput);
 }
+
+TEST(BubbleFoam, RestartReproducesTheRun) { restartReproducesTheRun(1); }
+TEST(BubbleFoam, RestartReproducesTheRunWithTwoVolumePasses) { restartReproducesTheRun(2); }
 
 // Bubbles risen into a corner of a closed box rest against three walls; the
 // normals of the walls they met are part of the state, so that a foam
