@@ -60,7 +60,7 @@ TEST(VolumeCorrection, CarriedVolumesAgreeToSecondOrder)
         Bubbles b = b0;
         for (std::size_t i = 0; i < b.size(); ++i) b.r[i] *= 1 + eps * dir[i];
         Topology t = t0;
-        carryVolumes(b, b0.r, t);
+        carryVolumes(b, b0.r, volumeJacobian(b0.r, t, b.x), t);
         const Topology fresh = measure(b);
         carriedErr = change = 0;
         for (std::size_t i = 0; i < b.size(); ++i)

@@ -527,6 +527,7 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
     PhaseTimes& T = st.seconds;
     const std::vector<Scalar> factor = solidFactors();
     std::vector<Scalar> rMeasured;
+    VolumeJacobian measured; // of the last pass's geometry, for its correction and the carry
     for (int k = 0; k < passes; ++k)
     {
         // The first pass corrects the moved foam with the geometry measured
@@ -541,8 +542,17 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
         const std::vector<Vec3>& at = k == 0 ? xMeasured : b_.x;
         const std::vector<Scalar> V = k == 0 ? movedVolumes(b_, topo_, at) : topo_.volumes;
         if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, volumeError(b_, V, factor).max);
-        if (k == passes - 1 && k > 0) rMeasured = b_.r;
-        if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, at, V, factor, p_.volumeCorrection * h);
+        const bool last = k == passes - 1 && k > 0 && topo_.hasFilms;
+        if (last)
+        {
+            rMeasured = b_.r;
+            measured = volumeJacobian(b_.r, topo_, at);
+        }
+        if (p_.volumeMethod == VolumeMethod::newton)
+        {
+            if (last) correctVolumesNewton(b_, topo_, measured, V, factor, p_.volumeCorrection * h);
+            else correctVolumesNewton(b_, topo_, at, V, factor, p_.volumeCorrection * h);
+        }
         else correctVolumes(b_, V, factor, p_.volumeCorrection * h);
     }
     // Radii changed.  A last pass that measured the moved foam leaves its
@@ -553,7 +563,7 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
     // intervals repeats the run; not with hidden bubbles, whose cells may
     // open.
     carried_ = !rMeasured.empty() && topo_.hidden.empty() && topo_.hasFilms && !p_.measureVolumes;
-    if (carried_) carryVolumes(b_, rMeasured, topo_);
+    if (carried_) carryVolumes(b_, rMeasured, measured, topo_);
     topoValid_ = carried_;
 }
 void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)

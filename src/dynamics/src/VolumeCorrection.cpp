@@ -84,9 +84,8 @@ VolumeJacobian volumeJacobian(const std::vector<Scalar>& r, const Topology& t, c
     return J;
 }
 
-void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, Topology& t)
+void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, const VolumeJacobian& J, Topology& t)
 {
-    const VolumeJacobian J = volumeJacobian(rBefore, t, b.x);
     std::vector<Scalar> dw(b.size());
     for (std::size_t i = 0; i < b.size(); ++i) dw[i] = b.r[i] * b.r[i] - rBefore[i] * rBefore[i];
     std::vector<Scalar> dV(b.size());
@@ -103,10 +102,16 @@ void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, Topology
 int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& V,
                          const std::vector<Scalar>& factor, Scalar gammaH)
 {
+    if (b.empty() || !(gammaH > 0)) return 0;
+    return correctVolumesNewton(b, t, volumeJacobian(b.r, t, x), V, factor, gammaH);
+}
+
+int correctVolumesNewton(Bubbles& b, const Topology& t, const VolumeJacobian& jac, const std::vector<Scalar>& V,
+                         const std::vector<Scalar>& factor, Scalar gammaH)
+{
     const std::size_t n = b.size();
     const Scalar gh = std::min<Scalar>(1, std::max<Scalar>(0, gammaH));
     if (!n || gh == 0) return 0;
-    const VolumeJacobian jac = volumeJacobian(b.r, t, x);
     std::vector<Eigen::Triplet<Scalar>> entries;
     entries.reserve(2 * t.contacts.size() + n);
     for (std::size_t e = 0; e < t.contacts.size(); ++e)

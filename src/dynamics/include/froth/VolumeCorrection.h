@@ -57,12 +57,16 @@ struct VolumeJacobian
     std::vector<Scalar> edge, diag;
 };
 VolumeJacobian volumeJacobian(const std::vector<Scalar>& r, const Topology& t, const std::vector<Vec3>& x);
+/// The Newton pass above with its Jacobian given (measured with b's radii).
+int correctVolumesNewton(Bubbles& b, const Topology& t, const VolumeJacobian& jacobian,
+                         const std::vector<Scalar>& volumes, const std::vector<Scalar>& factor, Scalar gammaH);
 
 /// The volumes of t carried, to first order, across a change of the radii
 /// from rBefore (those t was measured with, at the current centres) to b's:
-/// V += J (w - wBefore).  The last correction pass's geometry then serves
-/// the next step, which would measure the same foam with the corrected radii.
-void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, Topology& t);
+/// V += J (w - wBefore), J = volumeJacobian(rBefore, t, b.x).  The last
+/// correction pass's geometry then serves the next step, which would measure
+/// the same foam with the corrected radii.
+void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, const VolumeJacobian& J, Topology& t);
 
 /// Bound on the per-pass cube-root ratio (a radius changes by at most 25 %
 /// per pass).
