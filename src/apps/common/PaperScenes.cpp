@@ -143,9 +143,10 @@ FrameCheck PaperSceneRun::check(bool volumes) const
     // 6 pi mu R*^2 / gap, is at least half the smaller bubble's Stokes drag:
     // pushed ahead of a larger bubble, or swept aside by it, it moves at a
     // good part of the larger one's speed.
-    const FreePlaces balls(b, *std::max_element(b.r.begin(), b.r.end()));
+    // Cells of 4 rMax: two balls joined are closer than r_i + r_j + 2 min.
+    const FreePlaces balls(b, 2 * *std::max_element(b.r.begin(), b.r.end()));
     for (std::size_t i = 0; i < n; ++i)
-        balls.forNear(b.x[i], b.r[i], [&](std::size_t j, Scalar d, Scalar rj) {
+        balls.forNear(b.x[i], [&](std::size_t j, Scalar d, Scalar rj) {
             if (j != i && d < b.r[i] + rj + 2 * std::min(b.r[i], rj)) root[find(std::int32_t(i))] = find(std::int32_t(j));
         });
     std::vector<Scalar> vtCluster(n, 0);

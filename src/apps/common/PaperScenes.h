@@ -64,13 +64,13 @@ public:
     bool free(const Vec3& x, Scalar r) const
     {
         bool any = false;
-        forNear(x, r, [&](std::size_t, Scalar d, Scalar rm) { any = any || d < rm + r; });
+        forNear(x, [&](std::size_t, Scalar d, Scalar rm) { any = any || d < rm + r; });
         return !any;
     }
-    /// Calls f(m, distance, radius) for every ball m whose cell neighbours
-    /// that of x (all balls within the grid's cell of x's surface).
+    /// Calls f(m, distance, radius) for every ball m whose centre lies in the
+    /// grid cells next to x's: every one closer to x than a cell, 2 rMax.
     template <class F>
-    void forNear(const Vec3& x, Scalar, F f) const
+    void forNear(const Vec3& x, F f) const
     {
         const long i0 = idx(x[0]), j0 = idx(x[1]), k0 = idx(x[2]);
         for (long i = i0 - 1; i <= i0 + 1; ++i)
