@@ -16,6 +16,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -118,6 +119,42 @@ TEST(PowerDiagramUpdate, CreepingStepsAreMendedByFlips)
     // Reinsertions only for what flips cannot mend (inverted slivers, the
     // hull, a larger share of a small foam): fewer than the flips.
     EXPECT_LT(repairs, flips);
+}
+
+// Vertices that flips cannot mend are removed and inserted again.  Two
+// diagrams at other heap addresses, fed the same steps, must agree bit for bit
+// (CGAL orders the hole of a removal by its handles: see Triangulation.h).
+TEST(PowerDiagramUpdate, RepairsRepeatBitForBitWhateverTheHeap)
+{
+    const Balls start = fromFoam(makeRandomFoam(2000, 13, 10.0));
+    auto run = [&](std::size_t padding) {
+        std::vector<std::vector<char>> heap(padding, std::vector<char>(4096 + 64 * padding));
+        Balls b = start;
+        PowerDiagram pd;
+        pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+        std::mt19937_64 rng(14);
+        std::vector<double> volumes;
+        std::vector<std::pair<int, int>> contacts;
+        std::size_t repairs = 0;
+        for (int step = 0; step < 8; ++step)
+        {
+            jitter(b, 2e-3, 1e-4, rng);
+            pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+            repairs += pd.lastRepairs();
+            pd.computeContactsAndVolumes();
+            volumes.insert(volumes.end(), pd.volumes().begin(), pd.volumes().end());
+            for (const BubblePair& p : pd.contacts()) contacts.push_back({p.i, p.j});
+        }
+        return std::make_tuple(volumes, contacts, repairs);
+    };
+    const auto a = run(1), b = run(97);
+    EXPECT_GT(std::get<2>(a), 0u); // the removal path was taken
+    EXPECT_EQ(std::get<2>(a), std::get<2>(b));
+    EXPECT_TRUE(std::get<1>(a) == std::get<1>(b)) << "contacts differ in order or membership";
+    ASSERT_EQ(std::get<0>(a).size(), std::get<0>(b).size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < std::get<0>(a).size(); ++k) differ += std::get<0>(a)[k] != std::get<0>(b)[k];
+    EXPECT_EQ(differ, 0u) << "volumes not bit for bit the same";
 }
 
 TEST(PowerDiagramUpdate, LargeStepsRebuild)

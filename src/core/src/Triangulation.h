@@ -10,6 +10,7 @@
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace froth {
@@ -37,7 +38,41 @@ constexpr std::uint32_t hullMask = 0xFu << hullShift;
 constexpr int parityShift = 9;
 
 typedef CGAL::Regular_triangulation_vertex_base_3<K> Vb0;
-typedef CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, K, Vb0> Vb;
+typedef CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, K, Vb0> Vb1;
+
+// A vertex with CGAL's time stamp.  Without one CGAL hashes and orders vertex
+// handles by address: its vertex removal fills the hole in the order of a
+// hash map keyed by them, so the cells' storage order, and with it the
+// round-off of every sweep, would change with the heap's addresses from run
+// to run.  With the stamp (the order of creation) a run repeats bit for bit.
+template <class VbBase>
+class Vertex_base_with_time_stamp : public VbBase
+{
+public:
+    typedef typename VbBase::Cell_handle Cell_handle;
+    typedef typename VbBase::Point Point;
+    typedef CGAL::Tag_true Has_timestamp;
+
+    template <typename TDS2>
+    struct Rebind_TDS
+    {
+        typedef typename VbBase::template Rebind_TDS<TDS2>::Other Vb2;
+        typedef Vertex_base_with_time_stamp<Vb2> Other;
+    };
+
+    Vertex_base_with_time_stamp() : VbBase() {}
+    Vertex_base_with_time_stamp(const Point& p) : VbBase(p) {}
+    Vertex_base_with_time_stamp(const Point& p, Cell_handle c) : VbBase(p, c) {}
+    Vertex_base_with_time_stamp(Cell_handle c) : VbBase(c) {}
+
+    std::size_t time_stamp() const { return timeStamp_; }
+    void set_time_stamp(std::size_t ts) { timeStamp_ = ts; }
+
+private:
+    std::size_t timeStamp_ = std::size_t(-1);
+};
+
+typedef Vertex_base_with_time_stamp<Vb1> Vb;
 
 // CGAL's regular cell base keeps a std::list of hidden points in every cell
 // even when its policy discards them (24 bytes of 104).  Hidden bubbles are
