@@ -157,6 +157,70 @@ TEST(PowerDiagramUpdate, RepairsRepeatBitForBitWhateverTheHeap)
     EXPECT_EQ(differ, 0u) << "volumes not bit for bit the same";
 }
 
+// Bubbles that leave and arrive between two steps (the dynamics splits lone
+// bubbles off and merges them back) keep the rest's triangulation; the
+// others are renumbered, some hidden ones among them.
+TEST(PowerDiagramUpdate, ChangedSetsKeepTheTriangulation)
+{
+    Balls b = fromFoam(makeRandomFoam(3000, 13, 10.0));
+    PowerDiagram pd;
+    pd.build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    ASSERT_FALSE(pd.hidden().empty());
+    std::mt19937_64 rng(14);
+    const Balls pool = fromFoam(makeRandomFoam(3000, 15, 10.0));
+    int kept = 0;
+    for (int step = 0; step < 6; ++step)
+    {
+        // Every 100th bubble leaves, 20 others arrive, in a new order.
+        Balls next;
+        std::vector<std::int32_t> previous;
+        for (std::size_t i = 0; i < b.size(); ++i)
+            if ((i + step) % 100 != 0)
+            {
+                next.x.push_back(b.x[i]); next.y.push_back(b.y[i]); next.z.push_back(b.z[i]); next.r.push_back(b.r[i]);
+                previous.push_back(std::int32_t(i));
+            }
+        for (int k = 0; k < 20; ++k)
+        {
+            const std::size_t j = (97 * (20 * step + k)) % pool.size();
+            next.x.push_back(pool.x[j]); next.y.push_back(pool.y[j]); next.z.push_back(pool.z[j]); next.r.push_back(pool.r[j]);
+            previous.push_back(-1);
+        }
+        std::vector<std::size_t> order(next.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::shuffle(order.begin(), order.end(), rng);
+        Balls shuffled;
+        std::vector<std::int32_t> prev(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+        {
+            const std::size_t o = order[i];
+            shuffled.x.push_back(next.x[o]); shuffled.y.push_back(next.y[o]); shuffled.z.push_back(next.z[o]); shuffled.r.push_back(next.r[o]);
+            prev[i] = previous[o];
+        }
+        jitter(shuffled, 1e-4, 1e-5, rng);
+        kept += pd.update(shuffled.size(), shuffled.x.data(), shuffled.y.data(), shuffled.z.data(), shuffled.r.data(),
+                          prev.data());
+        expectSameAsFreshBuild(pd, shuffled);
+        b = shuffled;
+    }
+    EXPECT_EQ(kept, 6);
+    // A tenth leaving: a rebuild is cheaper, and the result the same.
+    Balls fewer;
+    std::vector<std::int32_t> prev;
+    for (std::size_t i = 0; i < b.size(); ++i)
+        if (i % 10 != 0)
+        {
+            fewer.x.push_back(b.x[i]); fewer.y.push_back(b.y[i]); fewer.z.push_back(b.z[i]); fewer.r.push_back(b.r[i]);
+            prev.push_back(std::int32_t(i));
+        }
+    EXPECT_FALSE(pd.update(fewer.size(), fewer.x.data(), fewer.y.data(), fewer.z.data(), fewer.r.data(), prev.data()));
+    expectSameAsFreshBuild(pd, fewer);
+    b = fewer;
+    // A map that names a bubble twice is refused.
+    std::vector<std::int32_t> twice(b.size(), 0);
+    EXPECT_THROW(pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data(), twice.data()), std::invalid_argument);
+}
+
 TEST(PowerDiagramUpdate, LargeStepsRebuild)
 {
     Balls b = fromFoam(makeRandomFoam(2000, 6, 10.0));

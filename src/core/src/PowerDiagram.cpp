@@ -265,15 +265,70 @@ void PowerDiagram::Impl::remap(std::size_t nBubbles, bool fresh)
 
 bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const double* z, const double* r)
 {
+    return update(n, x, y, z, r, nullptr);
+}
+
+bool PowerDiagram::Impl::changeBubbles(std::size_t nNew, const std::int32_t* previous)
+{
+    // Which old bubble each new one is, and the reverse; a bad map is the
+    // caller's error.
+    std::vector<std::int32_t> next(n, -1);
+    std::size_t stay = 0;
+    for (std::size_t i = 0; i < nNew; ++i)
+    {
+        const std::int32_t k = previous[i];
+        if (k < 0) continue;
+        if (std::size_t(k) >= n || next[k] >= 0)
+            throw std::invalid_argument("froth::PowerDiagram::update: previous indices must be distinct bubbles of the last call");
+        next[k] = std::int32_t(i);
+        ++stay;
+    }
+    // Leaving and arriving bubbles cost a removal or an insertion each
+    // (about twenty vertices' share of a rebuild for a removal).
+    if ((n - stay) + (nNew - stay) > std::max<std::size_t>(n / 40, 16)) return false;
+    // Those that left, removed at their old points (the triangulation is
+    // still the regular one of those); the others renumbered.  The new ones
+    // join the hidden bubbles, which update() inserts when they show.
+    std::vector<Vertex_handle> leaving;
+    for (const Vertex_handle v : vertexOfSeq)
+        if (next[v->info().id] < 0) leaving.push_back(v);
+    for (const Vertex_handle v : leaving) rt.remove(v);
+    if (rt.dimension() != 3) return false;
+    for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) v->info().id = next[v->info().id];
+    n = nNew;
+    insertion.clear(); // a rebuild sorts again
+    remap(nNew, false);
+    return true;
+}
+
+bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const double* z, const double* r,
+                          const std::int32_t* previous)
+{
     Impl& m = *impl_;
     m.repairs = m.flips = 0;
+    bool changed = false;
+    if (previous && m.built && m.rt.dimension() == 3 && m.wait == 0)
+    {
+        bool same = n == m.n;
+        for (std::size_t i = 0; same && i < n; ++i) same = previous[i] == std::int32_t(i);
+        if (!same)
+        {
+            checkBubbles(n, x, y, z, r);
+            if (!m.changeBubbles(n, previous))
+            {
+                rebuild(n, x, y, z, r, false);
+                return false;
+            }
+            changed = true;
+        }
+    }
     // After an update that had to rebuild, the next ones rebuild straight
     // away for a while (doubling): a foam in fast motion pays no
     // certificates it will fail.
     if (!m.built || n != m.n || m.rt.dimension() != 3 || m.wait > 0)
     {
         if (m.wait > 0) --m.wait;
-        rebuild(n, x, y, z, r, m.built && n == m.n);
+        rebuild(n, x, y, z, r, m.built && n == m.n && !previous);
         return false;
     }
     checkBubbles(n, x, y, z, r);
@@ -351,7 +406,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
         return false;
     }
     const std::size_t flips = flipped.flips;
-    const bool kept = moved.empty() && flips == 0;
+    const bool kept = moved.empty() && flips == 0 && !changed;
     if (!moved.empty())
     {
         // The triangulation is regular again; move the vertices sent back by
@@ -400,7 +455,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
             ++unhidden;
         }
     }
-    if (!kept || inserted) m.remap(n, false);
+    if (!kept || inserted || changed) m.remap(n, false);
     m.findDuplicates(x, y, z, r);
     m.backoff = 0;
     m.repairs = moved.size() + unhidden;
@@ -443,6 +498,15 @@ bool PowerDiagram::update(const std::vector<Eigen::Vector3d>& centres, const std
 {
     const CentreArrays c(centres, radii);
     return update(radii.size(), c.x.data(), c.y.data(), c.z.data(), radii.data());
+}
+
+bool PowerDiagram::update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii,
+                          const std::vector<std::int32_t>& previous)
+{
+    if (previous.size() != radii.size())
+        throw std::invalid_argument("froth::PowerDiagram::update: one previous index per bubble");
+    const CentreArrays c(centres, radii);
+    return update(radii.size(), c.x.data(), c.y.data(), c.z.data(), radii.data(), previous.data());
 }
 
 void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::min(threads, 2)); }

@@ -85,6 +85,8 @@ struct PowerDiagram::Impl
     // `regular`, `inverted`, or the facet (0-3) that is not locally regular.
     static constexpr int regular = -2, inverted = -1;
     int failingFacet(Cell_handle c, bool once) const;
+    // update() with another set of bubbles: false when a rebuild is cheaper.
+    bool changeBubbles(std::size_t nNew, const std::int32_t* previous);
     void remap(std::size_t nBubbles, bool fresh);
     void findDuplicates(const double* x, const double* y, const double* z, const double* r);
     void finishVolumes(const std::vector<double>& acc, const std::vector<std::int32_t>& negA);

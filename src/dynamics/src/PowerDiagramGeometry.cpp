@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <unordered_map>
 
 namespace froth {
 
@@ -27,6 +28,22 @@ public:
         {
             t.keptTriangulation = pd_.update(b.x, b.r);
             t.repairs = pd_.lastRepairs();
+        }
+        else if (keep_ && !ids_.empty() && b.size() > 0)
+        {
+            // Another set (lone bubbles split off or merged back, bursts,
+            // injections): the bubbles that stay keep their vertices.
+            std::unordered_map<BubbleId, std::int32_t> at(2 * ids_.size());
+            for (std::size_t k = 0; k < ids_.size(); ++k) at.emplace(ids_[k], std::int32_t(k));
+            previous_.resize(b.size());
+            for (std::size_t i = 0; i < b.size(); ++i)
+            {
+                const auto it = at.find(b.id[i]);
+                previous_[i] = it == at.end() ? -1 : it->second;
+            }
+            t.keptTriangulation = pd_.update(b.x, b.r, previous_);
+            t.repairs = pd_.lastRepairs();
+            ids_.assign(b.id.begin(), b.id.end());
         }
         else
         {
@@ -66,6 +83,7 @@ private:
     PowerDiagram pd_;
     bool keep_;
     std::vector<BubbleId> ids_; // the bubbles of the last build, in order
+    std::vector<std::int32_t> previous_; // scratch: each bubble's index in ids_
 };
 
 } // namespace

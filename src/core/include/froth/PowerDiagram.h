@@ -109,6 +109,16 @@ public:
     /// The results equal a fresh build's (round-off in the volumes aside).
     bool update(std::size_t n, const double* x, const double* y, const double* z, const double* r);
     bool update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
+    /// The same, for a set of bubbles that has changed since the last build
+    /// or update: bubble i was that call's bubble previous[i], or is new
+    /// (-1); that call's bubbles no entry names have left.  Those that left
+    /// are removed, the others move as above, and the new ones are inserted
+    /// (or hidden).  Rebuilds instead when more than 2.5 % of the bubbles
+    /// leave or arrive (returns false then, as above).
+    bool update(std::size_t n, const double* x, const double* y, const double* z, const double* r,
+                const std::int32_t* previous);
+    bool update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii,
+                const std::vector<std::int32_t>& previous);
 
     /// Classifies the Delaunay edges into contacts and weak neighbours.
     void computeContacts();
