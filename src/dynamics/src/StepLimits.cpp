@@ -18,7 +18,8 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
             const Vec3 d = b.x[i] - b.x[j];
             const Scalar len = d.norm(), gap = len - b.r[i] - b.r[j];
             const Vec3 n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
-            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap), contact, n});
+            pairs_.push_back({i, j, maxDisplacement * std::min(b.r[i], b.r[j]) + std::max<Scalar>(0, gap),
+                              maxDisplacement * Scalar(0.5) * (b.r[i] + b.r[j]), contact, n});
         }
     };
     addPairs(t.contacts, true);
@@ -46,8 +47,15 @@ bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Sc
     {
         if (!p.contact && prediction) continue;
         const Vec3 rel = vel(p.i) - vel(p.j);
-        const Scalar speed = p.contact ? rel.norm() : std::max<Scalar>(0, -rel.dot(p.n));
-        if (h * speed > target * p.allowance) return false;
+        const Scalar rn = rel.dot(p.n);
+        if (!p.contact)
+        {
+            if (h * std::max<Scalar>(0, -rn) > target * p.allowance) return false;
+            continue;
+        }
+        // Inside the ellipse of the normal and the tangential allowance.
+        const Scalar an = target * p.allowance / h, at = target * p.slip / h;
+        if (rn * rn / (an * an) + std::max<Scalar>(0, rel.squaredNorm() - rn * rn) / (at * at) > 1) return false;
     }
     if (!prediction)
     for (const Normal& q : normals_)

@@ -4,9 +4,16 @@
 // step).  What a step must not do is let two neighbours pass through each
 // other or a contact change go unnoticed, or a centre cross the liquid
 // surface or a wall unseen.  So the limits are on
-//   - the relative motion of every pair of Delaunay neighbours:
-//         h |v_i - v_j| <= maxDisplacement min(r_i, r_j) + gap_ij
-//     for a contact; for neighbours apart, only the speed at which they
+//   - the relative motion of every pair of Delaunay neighbours.  For a
+//     contact, along and across the line of centres n:
+//         (h v_n / a_n)^2 + (h v_t / a_t)^2 <= 1,
+//         a_n = maxDisplacement min(r_i, r_j) + gap_ij,
+//         a_t = maxDisplacement (r_i + r_j) / 2:
+//     the gap changes the films steeply, so its change is limited by the
+//     smaller bubble; a slip turns the line of centres by h v_t / (r_i + r_j),
+//     at most maxDisplacement / 2 (a small bubble sliding over a large one
+//     meets its other neighbours through their own pairs).  Equal bubbles:
+//     h |v_i - v_j| <= maxDisplacement r.  For neighbours apart, only the speed at which they
 //     close in counts (one sliding past another cannot pass through it),
 //     gap_ij = max(0, |x_i - x_j| - r_i - r_j) (two bubbles may close their
 //     gap and overlap by maxDisplacement radii in one step: a raft that
@@ -46,7 +53,7 @@ public:
     bool empty() const { return pairs_.empty() && normals_.empty(); }
 
 private:
-    struct Pair { std::int32_t i, j; Scalar allowance; bool contact; Vec3 n; }; // n: x_i - x_j, unit
+    struct Pair { std::int32_t i, j; Scalar allowance, slip; bool contact; Vec3 n; }; // n: x_i - x_j, unit
     struct Normal { std::int32_t i; Vec3 n; Scalar allowance; };
     std::vector<Pair> pairs_;
     std::vector<Normal> normals_;
