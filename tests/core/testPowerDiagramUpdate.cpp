@@ -258,9 +258,9 @@ void mixedSteps(bool inputOrder)
             EXPECT_TRUE(std::is_sorted(pd.contacts().begin(), pd.contacts().end(),
                                        [](const BubblePair& p, const BubblePair& q) { return p.i < q.i; }));
     }
-    // The large steps rebuild, and so does the step after each (back-off);
-    // the other small ones are repaired in place.
-    EXPECT_EQ(kept, 4);
+    // The large steps rebuild; the small ones, the step after each too,
+    // are repaired in place.
+    EXPECT_EQ(kept, 8);
     EXPECT_GT(repairs, 0u); // and the repairs were exercised
 }
 

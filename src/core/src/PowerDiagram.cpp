@@ -307,7 +307,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     Impl& m = *impl_;
     m.repairs = m.flips = 0;
     bool changed = false;
-    if (previous && m.built && m.rt.dimension() == 3 && m.wait == 0)
+    if (previous && m.built && m.rt.dimension() == 3)
     {
         bool same = n == m.n;
         for (std::size_t i = 0; same && i < n; ++i) same = previous[i] == std::int32_t(i);
@@ -322,12 +322,8 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
             changed = true;
         }
     }
-    // After an update that had to rebuild, the next ones rebuild straight
-    // away for a while (doubling): a foam in fast motion pays no
-    // certificates it will fail.
-    if (!m.built || n != m.n || m.rt.dimension() != 3 || m.wait > 0)
+    if (!m.built || n != m.n || m.rt.dimension() != 3)
     {
-        if (m.wait > 0) --m.wait;
         rebuild(n, x, y, z, r, m.built && n == m.n && !previous);
         return false;
     }
@@ -400,8 +396,6 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     if (moved.size() <= limit && !suspects.empty()) flipped = cgal::flipToRegular(m.rt, suspects, nv);
     if (moved.size() > limit || !flipped.regular)
     {
-        m.backoff = std::min(std::max(1, 2 * m.backoff), 16);
-        m.wait = m.backoff;
         rebuild(n, x, y, z, r, true);
         return false;
     }
@@ -457,7 +451,6 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     }
     if (!kept || inserted || changed) m.remap(n, false);
     m.findDuplicates(x, y, z, r);
-    m.backoff = 0;
     m.repairs = moved.size() + unhidden;
     m.flips = flips;
     return true;

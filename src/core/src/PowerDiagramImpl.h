@@ -49,7 +49,6 @@ struct PowerDiagram::Impl
     bool built = false;
     std::size_t repairs = 0; // vertices the last update() reinserted
     std::size_t flips = 0;   // flips the last update() made
-    int backoff = 0, wait = 0; // updates to rebuild straight away after a failed one
     // update()'s scratch, kept to avoid allocations per step
     std::vector<Weighted_point> oldPoints;
     std::vector<std::uint8_t> sentBack;

@@ -101,7 +101,7 @@ public:
     /// points, and after the flips are removed and reinserted at the new ones
     /// (hidden bubbles that come out are inserted).  Rebuilds instead when the
     /// flips get stuck or more than 2.5 % of the vertices would have to move
-    /// back (then the next 1, 2, 4 .. 16 updates rebuild straight away), or
+    /// back (a failing certificate stops there: each update tries), or
     /// for another n or a dimension below 3.  Returns true if the
     /// triangulation was kept (lastRepairs() says how many vertices were
     /// reinserted), false if it was rebuilt (then in the last build's
