@@ -159,6 +159,8 @@ void Foam::bubbleInjectors::boxFill::inject
     }
 
     // Candidates in batches; keep those in the region until the target.
+    // The list holds the other injectors' bubbles of this step too.
+    const label first = bubbles.size();
     const scalar targetGas =
         (volumeFraction_ > 0) ? volumeFraction_*regionVolume : 0;
     scalar gas = 0;
@@ -169,7 +171,7 @@ void Foam::bubbleInjectors::boxFill::inject
     while (true)
     {
         const bool full =
-            (number_ >= 0) ? (bubbles.size() >= number_) : (gas >= targetGas);
+            (number_ >= 0) ? (bubbles.size() - first >= number_) : (gas >= targetGas);
         if (full)
         {
             break;
@@ -197,7 +199,7 @@ void Foam::bubbleInjectors::boxFill::inject
         {
             const bool full =
                 (number_ >= 0)
-              ? (bubbles.size() >= number_) : (gas >= targetGas);
+              ? (bubbles.size() - first >= number_) : (gas >= targetGas);
             if (in[i] && !full)
             {
                 bubbles.append(newBubble{p[i], velocity_, d[i]});
