@@ -217,7 +217,10 @@ Foam::functionObjects::frothFunctionObject::frothFunctionObject
     dict_(),
     defaultSolids_(true),
     closedPatchesFound_(false),
-    meshChanged_(false)
+    meshChanged_(false),
+    URelative_(),
+    URelativeOld_(),
+    MRFReported_(false)
 {
     // OpenFOAM turns a FatalError while constructing a function object into
     // a warning and runs on without it; bad input to froth must stop the run.
@@ -330,6 +333,11 @@ bool Foam::functionObjects::frothFunctionObject::execute()
         return true;
     }
 
+    // In an MRF zone the mesh stands still in the rotating frame: the
+    // bubbles move with the velocity relative to it, as alpha does.
+    const volVectorField& UAbsolute = *U;
+    U = relativeVelocity(UAbsolute, URelative_);
+
     if (meshChanged_ || mesh_.moving() || mesh_.topoChanging())
     {
         meshChanged_ = false;
@@ -363,7 +371,9 @@ bool Foam::functionObjects::frothFunctionObject::execute()
         previousSampler_->updateFields
         (
             &alpha->oldTime(),
-            needs.liquidVelocity ? &U->oldTime() : nullptr,
+            needs.liquidVelocity
+          ? relativeVelocity(UAbsolute.oldTime(), URelativeOld_)
+          : nullptr,
             bubbles,
             band
         );

@@ -45,6 +45,9 @@ Description
     again, and the walls and searches are rebuilt where the mesh moved.
     Periodic (cyclic) patches stop the run at read time: the foam is not
     periodic.
+    In the solver's MRF zones (constant/MRFProperties) the bubbles move with
+    the velocity relative to the rotating frame, in which the mesh stands
+    still; the frame's forces on them are not modelled.
 
     Parallel: every processor holds and steps the whole foam (the foam is
     small next to the fluid); samples come from the processor that holds a
@@ -309,6 +312,14 @@ private:
         //- The mesh moved or changed topology since the last advance
         bool meshChanged_;
 
+        //- The velocity relative to the MRF zones' rotating frames, now and
+        //- at the old time (relativeVelocity); kept until the next advance
+        autoPtr<volVectorField> URelative_;
+        autoPtr<volVectorField> URelativeOld_;
+
+        //- The MRF zones were reported in the log
+        bool MRFReported_;
+
 
     // Private Member Functions
 
@@ -385,6 +396,15 @@ private:
             //- Patches of type patch that the velocity conditions close
             //- (noSlip, movingWallVelocity, ...): walls to the bubbles
             void addClosedPatches(const volVectorField& U);
+
+            //- U relative to the rotating frames of the solver's active MRF
+            //- zones (constant/MRFProperties), kept in store; U itself
+            //- where there are none
+            const volVectorField* relativeVelocity
+            (
+                const volVectorField& U,
+                autoPtr<volVectorField>& store
+            );
 
             //- Parallel: every processor takes the master's foam after an
             //- advance (bit for bit; hints stay per processor)

@@ -2,7 +2,8 @@
     SPDX-License-Identifier: GPL-3.0-or-later
     Copyright froth authors
 -------------------------------------------------------------------------------
-    froth: the mesh's boundaries and changes (motion, adaptive refinement).
+    froth: the mesh's boundaries and changes (motion, adaptive refinement),
+    and the rotating frames of MRF zones.
 \*---------------------------------------------------------------------------*/
 
 #include "froth.H"
@@ -12,6 +13,7 @@
 #include "volFields.H"
 #include "wallPolyPatch.H"
 #include "mapPolyMesh.H"
+#include "IOMRFZoneList.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -69,6 +71,62 @@ void Foam::functionObjects::frothFunctionObject::addClosedPatches(const volVecto
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::volVectorField*
+Foam::functionObjects::frothFunctionObject::relativeVelocity
+(
+    const volVectorField& U,
+    autoPtr<volVectorField>& store
+)
+{
+    // The solver's MRF zones (interFoam registers them as MRFProperties).
+    // In a zone the mesh is fixed in the rotating frame, the solver's U is
+    // the absolute velocity and alpha moves with the relative flux: the
+    // bubbles, held by the zone's walls where the mesh has them, move with
+    // U - Omega x (x - origin) (zero on the rotating walls). The frame's
+    // forces (centrifugal, Coriolis) on the bubbles are not modelled.
+    const IOMRFZoneList* IOMRF = mesh_.findObject<IOMRFZoneList>("MRFProperties");
+    const MRFZoneList* MRF = IOMRF;
+    if (!MRF || !MRF->active())
+    {
+        store.clear();
+        return &U;
+    }
+    if (!MRFReported_)
+    {
+        MRFReported_ = true;
+        Log << type() << " " << name() << ": MRF zones ("
+            << mesh_.time().constant()/IOMRF->name() << "):";
+        for (const MRFZone& zone : *MRF)
+        {
+            if (zone.active())
+            {
+                Log << " " << zone.name() << " (Omega " << zone.Omega() << ")";
+            }
+        }
+        Log << "; the bubbles in them move with " << U.name()
+            << " relative to the rotating frame (no frame forces)" << nl;
+    }
+    store.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                U.name() + "Relative",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            tmp<volVectorField>(U)
+        )
+    );
+    MRF->makeRelative(store.ref());
+    return store.get();
+}
+
 
 void Foam::functionObjects::frothFunctionObject::updateMesh(const mapPolyMesh&)
 {
