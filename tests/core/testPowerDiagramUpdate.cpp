@@ -335,3 +335,34 @@ TEST(PowerDiagramUpdate, TranslatedLatticeIsKept)
     EXPECT_TRUE(pd.update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data()));
     expectSameAsFreshBuild(pd, b);
 }
+
+// Films in the sweep of the contacts and volumes: the same numbers, bit for
+// bit, as the two sweeps, on a fresh and on a kept triangulation (hull
+// facets, hidden bubbles and a creeping step included).
+TEST(PowerDiagramUpdate, OneSweepGivesTheFilmsOfTwo)
+{
+    Balls b = fromFoam(makeRandomFoam(3000, 17, 10.0));
+    PowerDiagram one, two;
+    for (PowerDiagram* pd : {&one, &two}) pd->build(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    ASSERT_FALSE(one.hidden().empty());
+    std::mt19937_64 rng(18);
+    for (int step = 0; step < 3; ++step)
+    {
+        one.computeContactsVolumesAndFilms();
+        two.computeContactsAndVolumes();
+        two.computeFilmAreas();
+        ASSERT_EQ(pairSet(one.contacts()), pairSet(two.contacts()));
+        EXPECT_TRUE(one.volumes() == two.volumes());
+        ASSERT_EQ(one.filmAreas().size(), two.filmAreas().size());
+        std::size_t differ = 0, films = 0;
+        for (std::size_t k = 0; k < one.filmAreas().size(); ++k)
+        {
+            differ += one.filmAreas()[k] != two.filmAreas()[k];
+            films += one.filmAreas()[k] > 0;
+        }
+        EXPECT_EQ(differ, 0u);
+        EXPECT_GT(films, one.contacts().size() / 2);
+        jitter(b, 1e-3, 1e-4, rng);
+        for (PowerDiagram* pd : {&one, &two}) pd->update(b.size(), b.x.data(), b.y.data(), b.z.data(), b.r.data());
+    }
+}

@@ -54,6 +54,7 @@ struct SweepOut
     std::vector<AngleProduct> halfOmega;        // Σ sign * Ω/2 of the fast cells, by seq
     std::vector<std::int32_t> negA;             // planes behind x_i, by seq
     std::vector<std::pair<Cell_handle, int>> pending; // facets to settle after a threaded sweep
+    std::vector<double> slotFilms;              // film sums by edge slot (films with the contacts)
 };
 
 // One pass over the finite cells (dimension 3).
@@ -170,10 +171,14 @@ FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, c
             {
                 const std::int32_t si = g.seq[kEdge[e][0]], sj = g.seq[kEdge[e][1]];
                 const std::int64_t slot = out.edges->slot(si, sj);
-                const std::int32_t ci = slotContact[slot];
+                // With the contacts in the same sweep, which edges are
+                // contacts is known only after it: every edge whose power
+                // plane cuts its ball is summed by slot.
+                const std::int32_t ci = Contacts ? 0 : slotContact[slot];
                 if (ci < 0) continue;
                 const double a = std::abs(g.a[e][0]);
                 const double r = g.r[kEdge[e][0]];
+                if (Contacts && !(a < r)) continue;
                 const double hh[2] = {g.h[kEdge[e][3]], g.h[kEdge[e][2]]};
                 double sum = 0.0;
                 for (int f = 0; f < 2; ++f)
@@ -185,7 +190,13 @@ FROTH_CPU_CLONES void PowerDiagram::Impl::sweepRange(const Cell_handle* begin, c
                     if (hullFacet[facet])
                         sum += sgn(g.b[e][f]) * orthoscheme<Part::Film>(a, std::abs(g.b[e][f]), inf, r);
                 }
-                films[ci] += sum;
+                if (Contacts)
+                {
+                    if (std::size_t(slot) >= out.slotFilms.size()) out.slotFilms.resize(out.edges->numSlots(), 0.0);
+                    out.slotFilms[slot] += sum;
+                }
+                else
+                    films[ci] += sum;
             }
         }
     }
@@ -197,7 +208,7 @@ template <bool Contacts, bool Volumes, bool Films>
 void PowerDiagram::Impl::sweep3()
 {
     const std::size_t nv = vertexOfSeq.size();
-    if (Films) films.assign(contacts.size(), 0.0);
+    if (Films && !Contacts) films.assign(contacts.size(), 0.0);
     // Cells seen in this sweep carry its parity (see CellInfo).
     if (Contacts) ++sweeps;
     const std::uint32_t parity = sweeps & 1u;
@@ -210,6 +221,7 @@ void PowerDiagram::Impl::sweep3()
     {
         out[t].edges = (t == 0 || !Contacts) ? &edges : &extraTables[t - 1];
         if (Contacts && t > 0) out[t].edges->reset(nv);
+        if (Contacts && Films) out[t].slotFilms.assign(out[t].edges->numSlots(), 0.0);
         if (Volumes)
         {
             out[t].acc.assign(nv, 0.0);
@@ -252,6 +264,15 @@ void PowerDiagram::Impl::sweep3()
             }
     }
     if (Contacts) emitContacts();
+    if (Contacts && Films)
+    {
+        // One slot per contact: the same sums, in the same cell order, as a
+        // sweep of the films alone.
+        films.assign(contacts.size(), 0.0);
+        const std::vector<double>& sf = out[0].slotFilms;
+        for (std::size_t slot = 0; slot < slotContact.size() && slot < sf.size(); ++slot)
+            if (slotContact[slot] >= 0) films[slotContact[slot]] = sf[slot];
+    }
     if (Volumes)
         for (int t = 0; t < nt; ++t)
             for (std::size_t k = 0; k < nv; ++k)
@@ -603,6 +624,21 @@ void PowerDiagram::Impl::sweepLow()
 void PowerDiagram::computeContacts() { impl_->run<true, false, false>(); }
 void PowerDiagram::computeVolumes() { impl_->run<false, true, false>(); }
 void PowerDiagram::computeContactsAndVolumes() { impl_->run<true, true, false>(); }
+void PowerDiagram::computeContactsVolumesAndFilms()
+{
+    Impl& m = *impl_;
+    // A sweep with films runs on one thread: with two, the contacts and
+    // volumes keep theirs.
+    if (m.rt.dimension() != 3 || m.threads > 1)
+    {
+        computeContactsAndVolumes();
+        computeFilmAreas();
+        return;
+    }
+    m.edges.reset(m.vertexOfSeq.size());
+    m.sweep3<true, true, true>();
+    m.haveFilms = true;
+}
 void PowerDiagram::computeFilmAreas()
 {
     if (!impl_->haveContacts) computeContacts();

@@ -50,7 +50,8 @@ public:
             pd_.build(b.x, b.r);
             ids_.assign(b.id.begin(), b.id.end());
         }
-        if (withVolumes) pd_.computeContactsAndVolumes();
+        if (withVolumes && withFilms) pd_.computeContactsVolumesAndFilms();
+        else if (withVolumes) pd_.computeContactsAndVolumes();
         else pd_.computeContacts();
         static_assert(sizeof(BubblePair) == sizeof(std::pair<std::int32_t, std::int32_t>), "pair layout");
         const auto& c = pd_.contacts();
@@ -66,7 +67,6 @@ public:
             t.hasVolumes = true;
             if (withFilms)
             {
-                pd_.computeFilmAreas();
                 t.filmAreas = pd_.filmAreas();
                 t.hasFilms = true;
             }

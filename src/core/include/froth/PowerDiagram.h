@@ -129,6 +129,9 @@ public:
     void computeContactsAndVolumes();
     /// Film area of every contact (runs computeContacts() if needed).
     void computeFilmAreas();
+    /// Contacts, volumes and film areas in one sweep (the same results as
+    /// computeContactsAndVolumes() then computeFilmAreas(), bit for bit).
+    void computeContactsVolumesAndFilms();
     /// Film polygons of the contacts found by the last computeContacts() (or
     /// computeContactsAndVolumes()), arcs tessellated so that the sagitta of
     /// each chord is <= chordTolerance (absolute length).  On request only:
