@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <array>
+#include <cstdint>
+#include <vector>
 
 #include "froth/Forces.h"
 
@@ -35,6 +37,48 @@ Scalar segmentDistance2(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Ve
     }
     return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
 }
+
+// A uniform grid of cells, each the head of a list of the bubbles whose
+// capsules reach into it: one open-addressed table and two flat arrays, no
+// allocation per cell (a hash map of vectors spent most of the search in
+// the allocator).
+class CellLists
+{
+public:
+    explicit CellLists(std::size_t entries)
+    {
+        std::size_t cap = 16;
+        while (cap < 2 * entries) cap <<= 1;
+        keys_.assign(cap, empty);
+        head_.assign(cap, -1);
+        mask_ = cap - 1;
+        next_.reserve(entries);
+        member_.reserve(entries);
+    }
+    void add(std::uint64_t key, std::int32_t i)
+    {
+        std::size_t h = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+        while (keys_[h] != empty && keys_[h] != key) h = (h + 1) & mask_;
+        keys_[h] = key;
+        next_.push_back(head_[h]);
+        member_.push_back(i);
+        head_[h] = std::int32_t(member_.size() - 1);
+    }
+    /// f(i, j) for every two bubbles that share a cell (once per cell).
+    template <class F>
+    void forEachPair(F&& f) const
+    {
+        for (std::size_t h = 0; h < keys_.size(); ++h)
+            for (std::int32_t m = head_[h]; m >= 0; m = next_[m])
+                for (std::int32_t q = next_[m]; q >= 0; q = next_[q]) f(member_[m], member_[q]);
+    }
+
+private:
+    static constexpr std::uint64_t empty = ~std::uint64_t(0); // keys use 63 bits
+    std::vector<std::uint64_t> keys_;
+    std::vector<std::int32_t> head_, next_, member_;
+    std::size_t mask_ = 0;
+};
 
 } // namespace
 
@@ -99,32 +143,36 @@ std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p,
     auto key = [](long i, long j, long k) {
         return (std::uint64_t(i & 0x1FFFFF) << 42) | (std::uint64_t(j & 0x1FFFFF) << 21) | std::uint64_t(k & 0x1FFFFF);
     };
-    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> grid;
-    grid.reserve(2 * n);
+    // Each capsule's cells (a box of them; one that sweeps far is not lone).
     std::vector<Vec3> end(n);
+    std::vector<std::array<long, 6>> box(n);
+    std::vector<std::uint8_t> placed(n, 0);
+    std::size_t entries = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
         end[i] = b.x[i] + (e[i] - frame) * dt;
         const Vec3 lo = b.x[i].cwiseMin(end[i]) - Vec3::Constant(R[i]), hi = b.x[i].cwiseMax(end[i]) + Vec3::Constant(R[i]);
         if (!lo.allFinite() || !hi.allFinite()) continue;
-        const long i0 = idx(lo.x()), i1 = idx(hi.x()), j0 = idx(lo.y()), j1 = idx(hi.y()), k0 = idx(lo.z()), k1 = idx(hi.z());
-        if ((i1 - i0 + 1) * (j1 - j0 + 1) * (k1 - k0 + 1) > 4096) { candidate[i] = 0; continue; } // sweeps far: not lone
-        for (long a = i0; a <= i1; ++a)
-            for (long c = j0; c <= j1; ++c)
-                for (long k = k0; k <= k1; ++k) grid[key(a, c, k)].push_back(std::int32_t(i));
+        box[i] = {idx(lo.x()), idx(hi.x()), idx(lo.y()), idx(hi.y()), idx(lo.z()), idx(hi.z())};
+        const long cells = (box[i][1] - box[i][0] + 1) * (box[i][3] - box[i][2] + 1) * (box[i][5] - box[i][4] + 1);
+        if (cells > 4096) { candidate[i] = 0; continue; } // sweeps far: not lone
+        placed[i] = 1;
+        entries += std::size_t(cells);
     }
+    CellLists grid(entries);
+    for (std::size_t i = 0; i < n; ++i)
+        if (placed[i])
+            for (long a = box[i][0]; a <= box[i][1]; ++a)
+                for (long c = box[i][2]; c <= box[i][3]; ++c)
+                    for (long k = box[i][4]; k <= box[i][5]; ++k) grid.add(key(a, c, k), std::int32_t(i));
     if (maxGroup <= 1)
     {
         for (std::size_t i = 0; i < n; ++i) lone[i] = candidate[i];
-        for (const auto& [k, members] : grid)
-            for (std::size_t m = 0; m < members.size(); ++m)
-                for (std::size_t q = m + 1; q < members.size(); ++q)
-                {
-                    const auto i = members[m], j = members[q];
-                    if (!lone[i] && !lone[j]) continue;
-                    const Scalar reach = R[i] + R[j];
-                    if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) lone[i] = lone[j] = 0;
-                }
+        grid.forEachPair([&](std::int32_t i, std::int32_t j) {
+            if (!lone[i] && !lone[j]) return;
+            const Scalar reach = R[i] + R[j];
+            if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) lone[i] = lone[j] = 0;
+        });
         for (std::size_t i = 0; i < n; ++i)
             if (lone[i]) group[i] = std::int32_t(i);
         return group;
@@ -137,17 +185,13 @@ std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p,
         while (parent[i] != i) i = parent[i] = parent[parent[i]];
         return i;
     };
-    for (const auto& [k, members] : grid)
-        for (std::size_t m = 0; m < members.size(); ++m)
-            for (std::size_t q = m + 1; q < members.size(); ++q)
-            {
-                const auto i = members[m], j = members[q];
-                if (!candidate[i] && !candidate[j]) continue;
-                const auto a = root(i), c = root(j);
-                if (a == c) continue;
-                const Scalar reach = R[i] + R[j];
-                if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) parent[std::max(a, c)] = std::min(a, c);
-            }
+    grid.forEachPair([&](std::int32_t i, std::int32_t j) {
+        if (!candidate[i] && !candidate[j]) return;
+        const auto a = root(i), c = root(j);
+        if (a == c) return;
+        const Scalar reach = R[i] + R[j];
+        if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) parent[std::max(a, c)] = std::min(a, c);
+    });
     // Apart: every member a candidate, and not too many of them.
     std::vector<std::int32_t> size(n, 0);
     std::vector<std::uint8_t> all(n, 1);
