@@ -307,7 +307,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     Impl& m = *impl_;
     m.repairs = m.flips = 0;
     bool changed = false;
-    if (previous && m.built && m.rt.dimension() == 3)
+    if (previous && m.built && m.rt.dimension() == 3 && m.wait == 0)
     {
         bool same = n == m.n;
         for (std::size_t i = 0; same && i < n; ++i) same = previous[i] == std::int32_t(i);
@@ -322,8 +322,13 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
             changed = true;
         }
     }
-    if (!m.built || n != m.n || m.rt.dimension() != 3)
+    // After two failed updates in a row, the next ones rebuild straight away
+    // for a while (1, 2, 4 .. 16): a foam in fast motion pays no
+    // certificates it will fail, one that fails now and then tries again
+    // at the next step.
+    if (!m.built || n != m.n || m.rt.dimension() != 3 || m.wait > 0)
     {
+        if (m.wait > 0) --m.wait;
         rebuild(n, x, y, z, r, m.built && n == m.n && !previous);
         return false;
     }
@@ -396,6 +401,8 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     if (moved.size() <= limit && !suspects.empty()) flipped = cgal::flipToRegular(m.rt, suspects, nv);
     if (moved.size() > limit || !flipped.regular)
     {
+        ++m.failures;
+        m.wait = m.failures >= 3 ? std::min(1 << std::min(m.failures - 3, 4), 16) : 0;
         rebuild(n, x, y, z, r, true);
         return false;
     }
@@ -451,6 +458,7 @@ bool PowerDiagram::update(std::size_t n, const double* x, const double* y, const
     }
     if (!kept || inserted || changed) m.remap(n, false);
     m.findDuplicates(x, y, z, r);
+    m.failures = 0;
     m.repairs = moved.size() + unhidden;
     m.flips = flips;
     return true;
@@ -502,6 +510,7 @@ bool PowerDiagram::update(const std::vector<Eigen::Vector3d>& centres, const std
     return update(radii.size(), c.x.data(), c.y.data(), c.z.data(), radii.data(), previous.data());
 }
 
+void PowerDiagram::forgetFailures() { impl_->failures = impl_->wait = 0; }
 void PowerDiagram::setThreads(int threads) { impl_->threads = std::max(1, std::min(threads, 2)); }
 void PowerDiagram::setInputOrder(bool inputOrder) { impl_->inputOrder = inputOrder; }
 

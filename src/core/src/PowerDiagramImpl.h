@@ -49,6 +49,7 @@ struct PowerDiagram::Impl
     bool built = false;
     std::size_t repairs = 0; // vertices the last update() reinserted
     std::size_t flips = 0;   // flips the last update() made
+    int failures = 0, wait = 0; // failed updates in a row; updates to rebuild straight away
     // update()'s scratch, kept to avoid allocations per step
     std::vector<Weighted_point> oldPoints;
     std::vector<std::uint8_t> sentBack;

@@ -255,6 +255,7 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     // A geometry carried across the last step's volume correction is not
     // part of the state: the interval measures its own (a restart repeats it).
     if (carried_) topoValid_ = carried_ = false;
+    geometry_->startAdvance();
     const bool splitting = p_.loneBubbles && p_.integrator == Integrator::implicitEuler;
     IntervalLone apart;
     if (splitting && b_.size() > 1) splitLoneInterval(liquid, solid, dt, apart, st);

@@ -75,6 +75,8 @@ public:
         if (t.hasFilms) t.filmAreas.resize(t.contacts.size(), 0.0); // hidden bubbles' contacts: no film
     }
 
+    void startAdvance() override { pd_.forgetFailures(); }
+
     // The foam keeps large foams in a spatial order (froth/SpatialOrder.h):
     // the sweeps and the contact list follow it.
     explicit PowerDiagramGeometry(bool keep) : keep_(keep) { pd_.setInputOrder(true); }

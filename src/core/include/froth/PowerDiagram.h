@@ -101,7 +101,8 @@ public:
     /// points, and after the flips are removed and reinserted at the new ones
     /// (hidden bubbles that come out are inserted).  Rebuilds instead when the
     /// flips get stuck or more than 2.5 % of the vertices would have to move
-    /// back (a failing certificate stops there: each update tries), or
+    /// back (after two such updates in a row the next 1, 2, 4 .. 16 rebuild
+    /// straight away), or
     /// for another n or a dimension below 3.  Returns true if the
     /// triangulation was kept (lastRepairs() says how many vertices were
     /// reinserted), false if it was rebuilt (then in the last build's
@@ -109,6 +110,8 @@ public:
     /// The results equal a fresh build's (round-off in the volumes aside).
     bool update(std::size_t n, const double* x, const double* y, const double* z, const double* r);
     bool update(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii);
+    /// Forgets the failed updates so far: the next update tries.
+    void forgetFailures();
     /// The same, for a set of bubbles that has changed since the last build
     /// or update: bubble i was that call's bubble previous[i], or is new
     /// (-1); that call's bubbles no entry names have left.  Those that left

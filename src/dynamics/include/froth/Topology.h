@@ -45,6 +45,10 @@ public:
     /// withVolumes: also the exact volumes; withFilms (with volumes only):
     /// also the film areas.
     virtual void compute(const Bubbles& b, bool withVolumes, bool withFilms, Topology& t) = 0;
+    /// An advance starts: what the geometry learnt of the last one (how
+    /// often keeping its triangulation failed) goes, so that a restart
+    /// from the state between two advances takes the same decisions.
+    virtual void startAdvance() {}
 };
 
 /// The power diagram of the geometry core (froth/PowerDiagram.h).  Hidden
