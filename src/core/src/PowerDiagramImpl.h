@@ -56,6 +56,7 @@ struct PowerDiagram::Impl
     std::vector<std::int32_t> moved;
     std::vector<Cell_handle> work;
     std::vector<Cell_handle> suspects; // cells to flip
+    std::vector<double> slotFilms;     // film sums by edge slot (films in the contacts' sweep)
     std::vector<std::int32_t> insertion; // the last sorted build's insertion order (bubble indices)
     int reuses = 0;                      // builds in that order since
     std::vector<BubblePair> contacts, weak;

@@ -221,7 +221,11 @@ void PowerDiagram::Impl::sweep3()
     {
         out[t].edges = (t == 0 || !Contacts) ? &edges : &extraTables[t - 1];
         if (Contacts && t > 0) out[t].edges->reset(nv);
-        if (Contacts && Films) out[t].slotFilms.assign(out[t].edges->numSlots(), 0.0);
+        if (Contacts && Films)
+        {
+            out[t].slotFilms.swap(slotFilms); // the last sweep's storage, kept
+            out[t].slotFilms.assign(out[t].edges->numSlots(), 0.0);
+        }
         if (Volumes)
         {
             out[t].acc.assign(nv, 0.0);
@@ -272,6 +276,7 @@ void PowerDiagram::Impl::sweep3()
         const std::vector<double>& sf = out[0].slotFilms;
         for (std::size_t slot = 0; slot < slotContact.size() && slot < sf.size(); ++slot)
             if (slotContact[slot] >= 0) films[slotContact[slot]] = sf[slot];
+        slotFilms.swap(out[0].slotFilms);
     }
     if (Volumes)
         for (int t = 0; t < nt; ++t)
