@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "froth/Forces.h"
+#include "CellLists.h"
 
 namespace froth {
 
@@ -37,48 +38,6 @@ Scalar segmentDistance2(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Ve
     }
     return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
 }
-
-// A uniform grid of cells, each the head of a list of the bubbles whose
-// capsules reach into it: one open-addressed table and two flat arrays, no
-// allocation per cell (a hash map of vectors spent most of the search in
-// the allocator).
-class CellLists
-{
-public:
-    explicit CellLists(std::size_t entries)
-    {
-        std::size_t cap = 16;
-        while (cap < 2 * entries) cap <<= 1;
-        keys_.assign(cap, empty);
-        head_.assign(cap, -1);
-        mask_ = cap - 1;
-        next_.reserve(entries);
-        member_.reserve(entries);
-    }
-    void add(std::uint64_t key, std::int32_t i)
-    {
-        std::size_t h = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
-        while (keys_[h] != empty && keys_[h] != key) h = (h + 1) & mask_;
-        keys_[h] = key;
-        next_.push_back(head_[h]);
-        member_.push_back(i);
-        head_[h] = std::int32_t(member_.size() - 1);
-    }
-    /// f(i, j) for every two bubbles that share a cell (once per cell).
-    template <class F>
-    void forEachPair(F&& f) const
-    {
-        for (std::size_t h = 0; h < keys_.size(); ++h)
-            for (std::int32_t m = head_[h]; m >= 0; m = next_[m])
-                for (std::int32_t q = next_[m]; q >= 0; q = next_[q]) f(member_[m], member_[q]);
-    }
-
-private:
-    static constexpr std::uint64_t empty = ~std::uint64_t(0); // keys use 63 bits
-    std::vector<std::uint64_t> keys_;
-    std::vector<std::int32_t> head_, next_, member_;
-    std::size_t mask_ = 0;
-};
 
 } // namespace
 
@@ -138,37 +97,62 @@ std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p,
     // x_i + (e_i - frame) dt, thickened by R_i; two bubbles can meet only if
     // their capsules do.
     if (deepCount) frame /= Scalar(deepCount);
-    const Scalar cell = 2 * rmax;
-    auto idx = [&](Scalar c) { return long(std::floor(c / cell)); };
-    auto key = [](long i, long j, long k) {
-        return (std::uint64_t(i & 0x1FFFFF) << 42) | (std::uint64_t(j & 0x1FFFFF) << 21) | std::uint64_t(k & 0x1FFFFF);
-    };
-    // Each capsule's cells (a box of them; one that sweeps far is not lone).
-    std::vector<Vec3> end(n);
-    std::vector<std::array<long, 6>> box(n);
-    std::vector<std::uint8_t> placed(n, 0);
-    std::size_t entries = 0;
+    // Cells about twice a typical capsule across (no larger than the 2 rMax
+    // of a foam of equal bubbles): with radii spanning a factor of 20, cells
+    // of 2 rMax held tens of small capsules each, and the pairs among them
+    // were most of the search.
+    std::vector<Vec3> end(n), lo(n), hi(n);
+    std::vector<Scalar> extent;
+    extent.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         end[i] = b.x[i] + (e[i] - frame) * dt;
-        const Vec3 lo = b.x[i].cwiseMin(end[i]) - Vec3::Constant(R[i]), hi = b.x[i].cwiseMax(end[i]) + Vec3::Constant(R[i]);
-        if (!lo.allFinite() || !hi.allFinite()) continue;
-        box[i] = {idx(lo.x()), idx(hi.x()), idx(lo.y()), idx(hi.y()), idx(lo.z()), idx(hi.z())};
-        const long cells = (box[i][1] - box[i][0] + 1) * (box[i][3] - box[i][2] + 1) * (box[i][5] - box[i][4] + 1);
-        if (cells > 4096) { candidate[i] = 0; continue; } // sweeps far: not lone
-        placed[i] = 1;
-        entries += std::size_t(cells);
+        lo[i] = b.x[i].cwiseMin(end[i]) - Vec3::Constant(R[i]);
+        hi[i] = b.x[i].cwiseMax(end[i]) + Vec3::Constant(R[i]);
+        if (lo[i].allFinite() && hi[i].allFinite()) extent.push_back((hi[i] - lo[i]).maxCoeff());
     }
-    CellLists grid(entries);
+    if (extent.empty()) return group;
+    std::nth_element(extent.begin(), extent.begin() + extent.size() / 2, extent.end());
+    const Scalar coarse = 2 * rmax, cell = std::min(coarse, 2 * extent[extent.size() / 2]);
+    auto idx = [&](Scalar c) { return long(std::floor(c / cell)); };
+    // Each capsule's cells (a box of them).  One that sweeps far (a box of
+    // more than 16^3 cells of 2 rMax) is not lone, nor is any bubble whose
+    // capsule it meets: it stays out of the grid and is tested against all.
+    std::vector<std::array<long, 6>> box(n);
+    std::vector<std::uint8_t> placed(n, 0);
+    std::vector<std::int32_t> far;
+    std::size_t entries[2] = {0, 0}; // the others', the candidates'
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!lo[i].allFinite() || !hi[i].allFinite()) continue;
+        const Vec3 span = ((hi[i] - lo[i]) / coarse).array().floor() + 2;
+        if (span.prod() > 4096) { candidate[i] = 0; far.push_back(std::int32_t(i)); continue; }
+        box[i] = {idx(lo[i].x()), idx(hi[i].x()), idx(lo[i].y()), idx(hi[i].y()), idx(lo[i].z()), idx(hi[i].z())};
+        placed[i] = std::uint8_t(1 + candidate[i]); // the grid it goes to, as counted
+        entries[candidate[i]] += std::size_t((box[i][1] - box[i][0] + 1) * (box[i][3] - box[i][2] + 1) * (box[i][5] - box[i][4] + 1));
+    }
+    for (const auto f : far)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!candidate[i] || !placed[i]) continue;
+            const Scalar reach = R[i] + R[f];
+            if (segmentDistance2(b.x[i], end[i], b.x[f], end[f]) < reach * reach) candidate[i] = 0;
+        }
+    // The candidates in one grid, the others in another: pairs of two others
+    // (both in the foam proper anyway) are never visited, so the work is
+    // linear, not quadratic, in the fat capsules of bubbles whose motion is
+    // uncertain (a swarm released at rest).
+    CellLists candidates(entries[1]), others(entries[0]);
     for (std::size_t i = 0; i < n; ++i)
         if (placed[i])
             for (long a = box[i][0]; a <= box[i][1]; ++a)
                 for (long c = box[i][2]; c <= box[i][3]; ++c)
-                    for (long k = box[i][4]; k <= box[i][5]; ++k) grid.add(key(a, c, k), std::int32_t(i));
+                    for (long k = box[i][4]; k <= box[i][5]; ++k)
+                        (placed[i] == 2 ? candidates : others).add(CellLists::key(a, c, k), std::int32_t(i));
     if (maxGroup <= 1)
     {
         for (std::size_t i = 0; i < n; ++i) lone[i] = candidate[i];
-        grid.forEachPair([&](std::int32_t i, std::int32_t j) {
+        candidates.forEachPairWith(others, [&](std::int32_t i, std::int32_t j) {
             if (!lone[i] && !lone[j]) return;
             const Scalar reach = R[i] + R[j];
             if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) lone[i] = lone[j] = 0;
@@ -178,19 +162,22 @@ std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p,
         return group;
     }
     // Groups: the connected components of the capsules that meet (a pair
-    // with a candidate in it; two others are in the foam proper anyway).
+    // with a candidate in it).  A candidate that meets another bubble is in
+    // the foam proper's group: it is no candidate from then on.
     std::vector<std::int32_t> parent(n);
     for (std::size_t i = 0; i < n; ++i) parent[i] = std::int32_t(i);
     auto root = [&](std::int32_t i) {
         while (parent[i] != i) i = parent[i] = parent[parent[i]];
         return i;
     };
-    grid.forEachPair([&](std::int32_t i, std::int32_t j) {
+    candidates.forEachPairWith(others, [&](std::int32_t i, std::int32_t j) {
         if (!candidate[i] && !candidate[j]) return;
         const auto a = root(i), c = root(j);
         if (a == c) return;
         const Scalar reach = R[i] + R[j];
-        if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) < reach * reach) parent[std::max(a, c)] = std::min(a, c);
+        if (segmentDistance2(b.x[i], end[i], b.x[j], end[j]) >= reach * reach) return;
+        if (!candidate[i] || !candidate[j]) candidate[i] = candidate[j] = 0;
+        else parent[std::max(a, c)] = std::min(a, c);
     });
     // Apart: every member a candidate, and not too many of them.
     std::vector<std::int32_t> size(n, 0);
