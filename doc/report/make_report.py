@@ -746,9 +746,14 @@ def scene_summary(path):
     return rows[-1] if rows else None
 
 
+def slip(x):
+    """The slip ratio, '–' for a run from before it was measured."""
+    return "–" if x is None or x < 0 else g(x)
+
+
 def scenes(data):
     out = ["| scene | bubbles (alive at the end) | CPU s/frame median (max) | paper s/frame | target | "
-           "sub-steps/frame median, after 1 s, max, first | speed / v_t own size, cluster | restless at the end | "
+           "sub-steps/frame median, after 1 s, max, first | speed / v_t own size, cluster, slip | restless at the end | "
            "volume error p50, p99, max at the end (max in the run) | below half, hidden | layers | kept (rest) |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     metas = {}
@@ -766,7 +771,8 @@ def scenes(data):
             subs = [f["substeps"] for f in frames]
             out.append(f"| {what}, first {len(frames)} frames only | {frames[-1]['alive']} | {g(secs[len(secs) // 2])} "
                        f"({g(secs[-1])}) | {paper} | <= {target}: **missed** | –, –, {max(subs)}, {subs[0]} | "
-                       f"{g(max(f['speed_ratio'] for f in frames))}, {g(max(f.get('speed_ratio_cluster', 0) for f in frames))} | "
+                       f"{g(max(f['speed_ratio'] for f in frames))}, {g(max(f.get('speed_ratio_cluster', 0) for f in frames))}, "
+                       f"{slip(max(f.get('slip_ratio', -1) for f in frames))} | "
                        f"{g(100 * frames[-1]['restless'])} % | – | – | {g(frames[-1]['layers'])} | – |")
             continue
         metas[name] = read_meta(data, "scenes/" + name)
@@ -781,7 +787,7 @@ def scenes(data):
         out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(med)} ({g(top)}) | "
                    f"{paper} | <= {target}: {ok} | {g(r['substeps_median'])}, {g(r['substeps_median_after_1s'])}, "
                    f"{g(r['substeps_max'])}, {g(r['substeps_first'])} | {g(r['speed_ratio_max'])}, "
-                   f"{g(r.get('speed_ratio_cluster_max'))} | {g(100 * r['restless_end'])} % | "
+                   f"{g(r.get('speed_ratio_cluster_max'))}, {slip(r.get('slip_ratio_max', -1))} | {g(100 * r['restless_end'])} % | "
                    f"{g(r['vol_p50_end'])}, {g(r['vol_p99_end'])}, {g(r['vol_max_end'])} ({g(r['vol_max_run'])}) | "
                    f"{r['below_half_end']}, {r['hidden_end']} | {g(r['layers_end'])} | {g(r['kept_rest'])} |")
     s = "\n".join(out)

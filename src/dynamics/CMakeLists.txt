@@ -8,6 +8,7 @@ add_library(frothDynamics STATIC
   src/BubbleFoam.cpp
   src/BubbleFoamLone.cpp
   src/Substep.cpp
+  src/InducedFlow.cpp
   src/LoneBubbles.cpp
   src/LinearSystem.cpp
   src/SymmetricBlockMatrix.cpp

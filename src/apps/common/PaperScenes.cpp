@@ -6,6 +6,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "froth/InducedFlow.h"
 #include "froth/Random.h"
 
 namespace froth {
@@ -151,6 +152,11 @@ FrameCheck PaperSceneRun::check(bool volumes) const
         });
     std::vector<Scalar> vtCluster(n, 0);
     for (std::size_t i = 0; i < n; ++i) vtCluster[find(i)] = std::max(vtCluster[find(i)], vt[i]);
+    // The liquid round the bubbles, still but for the flow they induce.
+    std::vector<Scalar> phi(n);
+    for (std::size_t i = 0; i < n; ++i) phi[i] = b.x[i].z() - sc_.level;
+    std::vector<Vec3> flow;
+    inducedFlow(b, phi, {}, p.dragCoefficient > 0 ? p.inducedFlow : 0, flow);
     std::size_t restless = 0;
     std::vector<Scalar> tops, diam;
     for (std::size_t i = 0; i < n; ++i)
@@ -164,6 +170,7 @@ FrameCheck PaperSceneRun::check(bool volumes) const
             c.fastestClass = b.cls[i];
         }
         c.speedRatioCluster = std::max(c.speedRatioCluster, s / vtCluster[find(i)]);
+        c.slipRatio = std::max(c.slipRatio, (b.v[i] - flow[i]).norm() / vt[i]);
         restless += s > req[i];
         if (b.x[i].z() > sc_.level - b.r[i])
         {

@@ -37,6 +37,9 @@ struct FrameCheck
 {
     Scalar speedRatio = 0;         ///< largest |v| / v_t of the bubble's own size
     Scalar speedRatioCluster = 0;  ///< |v| over the largest v_t of the bubble's cluster (contacts)
+    /// Largest |v - u| / v_t of the bubble's own size, u the liquid's
+    /// velocity at its centre: the flow the others induce (InducedFlow.h).
+    Scalar slipRatio = 0;
     Scalar fastestHeight = 0, fastestRadius = 0; ///< of the bubble with the largest speedRatio
     BubbleClass fastestClass = BubbleClass::liquid;
     Scalar restless = 0;           ///< share faster than 1 radius per second

@@ -25,6 +25,9 @@
 //                       cluster (contacts): a small bubble carried by a
 //                       large one rises at the pair's speed, and with a drag
 //                       on every bubble no cluster outruns its fastest member
+//   slip_ratio          the largest |v - u| / v_t(r), u the liquid's velocity
+//                       at the centre: the flow the others induce
+//                       (froth/InducedFlow.h), which carries small bubbles
 //   lone, lone_steps    lone bubbles (froth/LoneBubbles.h) and their steps
 //   clusters, cluster_bubbles, cluster_steps  clusters apart that took their
 //                       own steps over the frame, their bubbles and sub-steps
@@ -73,7 +76,7 @@ int usage(const std::string& why)
                  "frothBench --scene: %s\n"
                  "usage: frothBench --scene soap4k|coke16k|coke100k [--entry SECONDS] [--rest SECONDS]\n"
                  "       [--bubbles N] [--seed S] [--volumes every|end] [--max-displacement RADII]\n"
-                 "       [--volume-passes N]\n",
+                 "       [--volume-passes N] [--induced-flow SHARE]\n",
                  why.c_str());
     return 2;
 }
@@ -84,7 +87,7 @@ int runSceneBenchmark(int argc, char** argv)
 {
     std::string name, volumes = "every";
     long seed = 1, bubbles = -1;
-    double entry = -1, rest = -1, maxDisp = -1;
+    double entry = -1, rest = -1, maxDisp = -1, flow = -1;
     long passes = -1;
     for (int k = 1; k < argc; ++k)
     {
@@ -100,6 +103,7 @@ int runSceneBenchmark(int argc, char** argv)
         else if (a == "--bubbles") bubbles = std::strtol(v, &end, 10);
         else if (a == "--max-displacement") maxDisp = std::strtod(v, &end);
         else if (a == "--volume-passes") passes = std::strtol(v, &end, 10);
+        else if (a == "--induced-flow") flow = std::strtod(v, &end);
         else return usage("unknown option " + a);
         if (!end || *end) return usage("bad value '" + std::string(v) + "' for " + a);
     }
@@ -112,11 +116,12 @@ int runSceneBenchmark(int argc, char** argv)
     Parameters p = Parameters::preset(sc.preset);
     if (maxDisp > 0) p.maxDisplacement = maxDisp;
     if (passes >= 0) p.volumePasses = int(passes);
+    if (flow >= 0) p.inducedFlow = flow;
     PaperSceneRun run(sc, p, std::uint64_t(seed));
 
     const long frames = run.entryFrames() + long(std::lround(sc.rest * 30));
     std::vector<double> seconds, cpuTimes, substeps, substepsLater, pcg;
-    Scalar worstSpeed = 0, worstSpeedCluster = 0, worstVolume = 0;
+    Scalar worstSpeed = 0, worstSpeedCluster = 0, worstSlip = 0, worstVolume = 0;
     double keptEntry = 0, geomEntry = 0, keptRest = 0, geomRest = 0;
     FrameCheck last;
     for (long f = 0; f < frames; ++f)
@@ -129,6 +134,7 @@ int runSceneBenchmark(int argc, char** argv)
         last = c;
         worstSpeed = std::max(worstSpeed, c.speedRatio);
         worstSpeedCluster = std::max(worstSpeedCluster, c.speedRatioCluster);
+        worstSlip = std::max(worstSlip, c.slipRatio);
         worstVolume = std::max(worstVolume, c.volMax);
         seconds.push_back(st.seconds.total);
         cpuTimes.push_back(cpu);
@@ -140,12 +146,12 @@ int runSceneBenchmark(int argc, char** argv)
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
                     "\"cpu_s\": %.4f, \"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
                     "\"lone\": %zu, \"lone_steps\": %zu, \"clusters\": %zu, \"cluster_bubbles\": %zu, \"cluster_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
-                    "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
+                    "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"slip_ratio\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
                     "\"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, \"below_half\": %zu, "
                     "\"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, cpu, st.seconds.geometry,
                     st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps, st.clusters, st.clusterBubbles, st.clusterSteps,
-                    st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster,
+                    st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster, c.slipRatio,
                     toString(c.fastestClass), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax,
                     c.belowHalf, c.hidden, c.layers, st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
                     st.triangulationRepairs, (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);
@@ -156,13 +162,13 @@ int runSceneBenchmark(int argc, char** argv)
     const BubbleFoam& foam = run.foam();
     std::printf("{\"scene\": \"%s\", \"summary\": true, \"bubbles\": %zu, \"frames\": %ld, \"seconds_median\": %.4f, "
                 "\"seconds_max\": %.4f, \"cpu_median\": %.4f, \"cpu_max\": %.4f, \"substeps_median\": %.1f, \"substeps_median_after_1s\": %.1f, \"substeps_max\": %.0f, "
-                "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_cluster_max\": %.3f, "
+                "\"substeps_first\": %.0f, \"pcg_median\": %.0f, \"speed_ratio_max\": %.3f, \"speed_ratio_cluster_max\": %.3f, \"slip_ratio_max\": %.3f, "
                 "\"restless_end\": %.4f, \"vol_p50_end\": %.4g, \"vol_p99_end\": %.4g, \"vol_max_end\": %.4g, \"vol_max_run\": %.4g, "
                 "\"below_half_end\": %zu, \"hidden_end\": %zu, \"layers_end\": %.2f, \"kept_entry\": %.3f, \"kept_rest\": %.3f, "
                 "\"alive_end\": %zu, \"balanced\": %s}\n",
                 sc.name.c_str(), sc.bubbles, frames, median(seconds), maxSeconds, median(cpuTimes),
                 cpuTimes.empty() ? 0.0 : *std::max_element(cpuTimes.begin(), cpuTimes.end()), median(substeps), median(substepsLater), maxSub,
-                substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, worstSpeedCluster, last.restless, last.volP50,
+                substeps.empty() ? 0.0 : substeps[0], median(pcg), worstSpeed, worstSpeedCluster, worstSlip, last.restless, last.volP50,
                 last.volP99, last.volMax, worstVolume, last.belowHalf, last.hidden, last.layers,
                 geomEntry ? keptEntry / geomEntry : 0.0, geomRest ? keptRest / geomRest : 0.0, foam.bubbles().size(),
                 foam.balanced() ? "true" : "false");

@@ -273,13 +273,15 @@ void volumeSqueezedCluster()
 // The soap scene of the paper (apps/common/PaperScenes.h) at 2,000 bubbles
 // of 2.5-10 mm (a 4x size range): fed in at the floor for 1 s, 2 s for the
 // head to gather, then left alone for 2 s (no feeding, no bursting).
-//   - Speed: with a drag on every bubble and no shielding, no bubble in a
-//     still liquid can outrun the fastest terminal velocity of the sizes
-//     there are (the largest's under quadratic drag, sqrt(rMax / rMin) = 2
-//     times the smallest's): asserted.  The
-//     largest speed over the terminal velocity of the bubble's own size and
-//     over that of the fastest member of its cluster (contacts and closing
-//     films) are reported against 1.5 (doc/speed-vs-error.md, the scenes).
+//   - Speed: no bubble slips through the liquid round it (still but for
+//     the flow the bubbles induce, froth/InducedFlow.h) faster than 1.5
+//     times the terminal velocity of its own size: asserted.  In that flow
+//     a bubble drafting behind or ahead of another moves faster than any
+//     terminal velocity there is, so its speed over the largest one's
+//     (sqrt(rMax / rMin) = 2 times the smallest's under quadratic drag), over
+//     that of its own size and over that of the fastest member of its
+//     cluster (contacts and closing films) are reported
+//     (doc/speed-vs-error.md, the scenes).
 //   - Rest: the share of bubbles faster than 1 radius per second after 2 s
 //     alone, asserted below 2 % and reported against 0.5 %.
 //   - Volumes of the head at rest: 99 % within 2 % of their target, none
@@ -293,7 +295,7 @@ void foamHead()
     sc.entry = 1.0;
     PaperSceneRun run(sc, Parameters::preset(sc.preset), 1);
     const long gather = 60, window = 60;
-    Scalar speed = 0, speedCluster = 0;
+    Scalar speed = 0, speedCluster = 0, slip = 0;
     double kept = 0, geometries = 0;
     std::size_t substeps = 0;
     for (long f = 0; f < run.entryFrames() + gather + window; ++f)
@@ -302,6 +304,7 @@ void foamHead()
         const FrameCheck c = run.check(false);
         speed = std::max(speed, c.speedRatio);
         speedCluster = std::max(speedCluster, c.speedRatioCluster);
+        slip = std::max(slip, c.slipRatio);
         if (f >= run.entryFrames() + gather)
         {
             kept += st.triangulationsKept;
@@ -321,8 +324,9 @@ void foamHead()
         vtMax = std::max(vtMax, vt);
     }
     const Scalar bound = vtMax / vtMin;
-    report("foam_head", "speed_over_terminal_of_largest", speed / bound, "<= 1", speed <= bound,
-           kv("own_size", speed) + ", " + kv("cluster", speedCluster) + ", \"issue_target\": \"<= 1.5 own size\", " + size);
+    report("foam_head", "slip_over_terminal_of_own_size", slip, "<= 1.5", slip <= 1.5,
+           kv("over_largest", speed / bound) + ", " + kv("own_size", speed) + ", " + kv("cluster", speedCluster) +
+           ", \"issue_target\": \"<= 1.5 own size\", " + size);
     report("foam_head", "restless_share_after_2s_alone", end.restless, "<= 0.02", end.restless <= 0.02,
            kv("substeps_per_frame", double(substeps) / window) + ", \"issue_target\": \"<= 0.005\"");
     report("foam_head", "volume_error_p99", end.volP99, "<= 0.02", end.volP99 <= 0.02,

@@ -271,7 +271,7 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         // (froth/LoneBubbles.h); the foam proper sub-steps together.
         if (b_.size() >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
         Bubbles lone;
-        if (splitting && b_.size() > 1) splitLone(liquid, solid, h, lone, foamPlace_, lonePlace_, st);
+        if (splitting && b_.size() > 1) splitLone(liquid, solid, h, lone, foamPlace_, lonePlace_, loneFlow_, st);
         h = substep(liquid, solid, h, st);
         if (!lone.empty()) advanceLone(liquid, solid, h, lone, st);
         foamPlace_.clear();

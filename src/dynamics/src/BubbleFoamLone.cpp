@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "froth/Bursting.h"
+#include "froth/InducedFlow.h"
 #include "froth/Random.h"
 #include "froth/SpatialOrder.h"
 #include "PhaseTimer.h"
@@ -37,8 +38,9 @@ void scatter(const Bubbles& a, std::size_t k, Bubbles& b, std::size_t i)
 } // namespace
 
 void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
-                           std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st,
-                           std::size_t maxGroup, std::vector<std::int32_t>* groups)
+                           std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace,
+                           std::vector<Vec3>& loneFlow, StepStats& st, std::size_t maxGroup,
+                           std::vector<std::int32_t>* groups)
 {
     PhaseTimer timer(st.seconds.lone);
     const std::size_t n = b_.size();
@@ -61,7 +63,14 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
         if (c.solid && n) solid->sampleContainer(n, b_.x.data(), b_.hint.data(), c.wall.data(), c.gradWall.data());
         c.x = b_.x;
     }
-    const std::vector<std::int32_t> group = findApartGroups(b_, p_, c.phi, c.wall, c.u, dt, maxGroup);
+    // The flow the bubbles induce follows their velocities: taken anew at
+    // each split.  The search sees each bubble's liquid with it.
+    inducedFlow(b_, c.phi, c.u, c.u.empty() ? 0 : p_.inducedFlow, c.flow);
+    if (c.u.empty()) c.flow.clear();
+    std::vector<Vec3> liquidVelocity = c.u;
+    for (std::size_t i = 0; i < c.flow.size(); ++i) liquidVelocity[i] += c.flow[i];
+    loneFlow.clear();
+    const std::vector<std::int32_t> group = findApartGroups(b_, p_, c.phi, c.wall, liquidVelocity, dt, maxGroup);
     std::vector<std::uint8_t> isLone(n);
     for (std::size_t i = 0; i < n; ++i) isLone[i] = group[i] >= 0;
     if (groups)
@@ -75,6 +84,8 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
     // bubble back at its place, so that the foam's order (which the cloud
     // writes and a restart reads) does not depend on the split.
     if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t k) { return k; })) return;
+    for (std::size_t i = 0; i < c.flow.size(); ++i)
+        if (isLone[i]) loneFlow.push_back(c.flow[i]);
     {
         std::vector<std::uint8_t> keepSamples(n);
         for (std::size_t i = 0; i < n; ++i) keepSamples[i] = !isLone[i];
@@ -85,7 +96,8 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
                 if (keepSamples[i]) a[m++] = a[i];
             a.resize(m);
         };
-        squeeze(c.x); squeeze(c.phi); squeeze(c.gradPhi); squeeze(c.u); squeeze(c.wall); squeeze(c.gradWall);
+        squeeze(c.x); squeeze(c.phi); squeeze(c.gradPhi); squeeze(c.u); squeeze(c.flow); squeeze(c.wall);
+        squeeze(c.gradWall);
     }
     topoValid_ = false;
     std::vector<std::uint8_t> keep(n);
@@ -114,7 +126,7 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
 void BubbleFoam::advanceLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone, StepStats& st)
 {
     PhaseTimer timer(st.seconds.lone);
-    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt);
+    const LoneReport rep = advanceLoneBubbles(lone, p_, liquid, solid, dt, &loneFlow_);
     st.lone = std::max(st.lone, rep.bubbles);
     st.loneSteps += rep.steps;
     const std::vector<std::uint8_t> keep = burstLone(lone, dt);
@@ -194,8 +206,8 @@ void BubbleFoam::splitLoneInterval(const LiquidField* liquid, const SolidField* 
                                    StepStats& st)
 {
     std::vector<std::int32_t> foamPlace;
-    splitLone(liquid, solid, dt, apart.bubbles, foamPlace, apart.place, st, splitClusters_ ? maxCluster : 1,
-              &apart.group);
+    splitLone(liquid, solid, dt, apart.bubbles, foamPlace, apart.place, apart.flow, st,
+              splitClusters_ ? maxCluster : 1, &apart.group);
     if (apart.bubbles.empty()) return;
     apart.lastStep = lastStep_;
     apart.size = foamPlace.size() + apart.place.size();
@@ -228,7 +240,10 @@ void BubbleFoam::mergeLoneInterval(const LiquidField* liquid, const SolidField* 
     std::vector<std::uint8_t> keep(lone.size(), 1);
     {
         Bubbles one = gather(lone, singles);
-        const LoneReport rep = advanceLoneBubbles(one, p_, liquid, solid, dt);
+        std::vector<Vec3> flow;
+        if (apart.flow.size() == lone.size())
+            for (const auto k : singles) flow.push_back(apart.flow[k]);
+        const LoneReport rep = advanceLoneBubbles(one, p_, liquid, solid, dt, &flow);
         st.lone = std::max(st.lone, rep.bubbles);
         st.loneSteps += rep.steps;
         const std::vector<std::uint8_t> survive = burstLone(one, dt);

@@ -197,7 +197,7 @@ std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p,
 }
 
 LoneReport advanceLoneBubbles(Bubbles& lone, const Parameters& p, const LiquidField* liquid, const SolidField* solid,
-                              Scalar dt)
+                              Scalar dt, const std::vector<Vec3>* flow)
 {
     LoneReport rep;
     const std::size_t n = lone.size();
@@ -232,6 +232,8 @@ LoneReport advanceLoneBubbles(Bubbles& lone, const Parameters& p, const LiquidFi
         s.gradPhi.assign(m, Vec3::Zero());
         s.u.assign(velocity ? m : 0, Vec3::Zero());
         if (liquid) liquid->sample(m, a.x.data(), a.hint.data(), s.phi.data(), s.gradPhi.data(), velocity ? s.u.data() : nullptr);
+        if (velocity && flow && flow->size() == n)
+            for (std::size_t k = 0; k < m; ++k) s.u[k] += (*flow)[active[k]];
         s.psi.assign(m, std::numeric_limits<Scalar>::infinity());
         s.gradPsi.assign(m, Vec3::Zero());
         if (solids) solid->sample(m, a.x.data(), a.hint.data(), s.psi.data(), s.gradPsi.data());

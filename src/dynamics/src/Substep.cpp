@@ -12,6 +12,7 @@
 
 #include "froth/Bursting.h"
 #include "froth/Classification.h"
+#include "froth/InducedFlow.h"
 #include "froth/Random.h"
 #include "froth/VolumeCorrection.h"
 #include "PhaseTimer.h"
@@ -86,10 +87,20 @@ void BubbleFoam::sampleCentres(const LiquidField* liquid, const SolidField* soli
         s_.phi = c.phi;
         s_.gradPhi = c.gradPhi;
         if (s_.hasVelocity) s_.u = c.u;
+        if (s_.hasVelocity && c.flow.size() == n)
+            for (std::size_t i = 0; i < n; ++i) s_.u[i] += c.flow[i];
     }
     else if (liquid && n)
+    {
         liquid->sample(n, b_.x.data(), b_.hint.data(), s_.phi.data(), s_.gradPhi.data(),
                        s_.hasVelocity ? s_.u.data() : nullptr);
+        if (s_.hasVelocity && p_.inducedFlow > 0)
+        {
+            std::vector<Vec3> flow;
+            inducedFlow(b_, s_.phi, s_.u, p_.inducedFlow, flow);
+            for (std::size_t i = 0; i < n; ++i) s_.u[i] += flow[i];
+        }
+    }
     s_.psi.assign(n, inf);
     s_.gradPsi.assign(n, Vec3::Zero());
     s_.wall.assign(n, inf);

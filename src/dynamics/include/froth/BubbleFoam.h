@@ -154,12 +154,14 @@ private:
     /// Advances the clock by h; next: the next step's suggestion.
     void finishSubstep(Scalar h, Scalar next, StepStats& st);
     /// Moves the lone bubbles of dt out of b_ into lone; foamPlace and
-    /// lonePlace: the places in the foam's order of those left and taken.
+    /// lonePlace: the places in the foam's order of those left and taken;
+    /// loneFlow: the flow the others induced at the lone ones, which they
+    /// keep over dt (froth/InducedFlow.h).
     /// maxGroup > 1: also clusters of up to that many that nothing else can
     /// reach (froth/LoneBubbles.h, findApartGroups), their group in groups.
     void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
-                   std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace, StepStats& st,
-                   std::size_t maxGroup = 1, std::vector<std::int32_t>* groups = nullptr);
+                   std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace,
+                   std::vector<Vec3>& loneFlow, StepStats& st, std::size_t maxGroup = 1, std::vector<std::int32_t>* groups = nullptr);
     /// Advances the members of one cluster by dt as a foam of their own.
     void advanceCluster(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& cluster,
                         std::vector<std::uint8_t>& keep, StepStats& st);
@@ -172,6 +174,7 @@ private:
         Bubbles bubbles;
         std::vector<std::int32_t> place;                    ///< of each, in the foam's order
         std::vector<std::int32_t> group;                    ///< of each (findApartGroups)
+        std::vector<Vec3> flow;                             ///< induced at each at the split
         Scalar lastStep = 0;                                ///< the foam's, which their dv belongs to
         std::unordered_map<BubbleId, std::int32_t> foamPlace; ///< of the others, by id
         std::size_t size = 0;                               ///< the foam's before the split
@@ -223,6 +226,7 @@ private:
     struct CentreSamples
     {
         std::vector<Vec3> x, gradPhi, u, gradWall;
+        std::vector<Vec3> flow; ///< the others' induced flow (InducedFlow.h), empty without u
         std::vector<Scalar> phi, wall;
         bool liquid = false, solid = false;
     };
@@ -232,6 +236,7 @@ private:
     // While a sub-step is split: the places in the foam's order of the foam
     // proper's bubbles and of the lone ones (LoneBubbles.h).
     std::vector<std::int32_t> foamPlace_, lonePlace_;
+    std::vector<Vec3> loneFlow_;
 };
 
 } // namespace froth

@@ -56,6 +56,6 @@ struct LoneReport
 /// p.maxStep; along the surface normal at most the distance to the surface
 /// band plus maxDisplacement radii, as in StepLimits).  Ages count out of the liquid.  No bursting here.
 LoneReport advanceLoneBubbles(Bubbles& lone, const Parameters& p, const LiquidField* liquid, const SolidField* solid,
-                              Scalar dt);
+                              Scalar dt, const std::vector<Vec3>* flow = nullptr);
 
 } // namespace froth

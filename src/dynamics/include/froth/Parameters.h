@@ -81,6 +81,9 @@ struct Parameters
     /// C_D [-] of the constant law, c_drag = pi/2 C_D rho_l; 0: no drag
     /// (whatever the law).
     Scalar dragCoefficient = 0.5;
+    /// Share of a sphere's potential flow that a bubble moving through the
+    /// liquid induces at the others (froth/InducedFlow.h); 0: none.
+    Scalar inducedFlow = 1;
     DragLaw dragLaw = DragLaw::constant;
     bool buoyancy = true;
     bool gravity = true;

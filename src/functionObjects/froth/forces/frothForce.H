@@ -41,6 +41,7 @@ Description
         weakInteraction   | alpha     | weak attraction alpha [N]
         drag              | Cd        | drag coefficient C_D of law constant [-]; 0: no drag, whatever the law
         drag              | law       | constant, schillerNaumann (rigid sphere), meiKlausnerLawrence (clean sphere), tomiyamaPure, tomiyamaContaminated (deformed bubbles); C_D of Re = rho_l dU d/mu_l and Eo = drho g d^2/sigma (doc/parameters.md)
+        drag              | flow      | share in [0, 1] of the potential flow round a bubble moving through the liquid that the others' drag sees (1: a sphere's dipole, R^3/(2 d^3) (3 (w.e) e - w), faded out from 3 to 4 R; 0: none)
         liquidAdhesion    | sigma     | liquid adhesion sigma_lad [N/m]
         solidAdhesion     | sigma     | solid adhesion sigma_sad [N/m]
         solidAttraction   | beta      | solid attraction beta [N m]
