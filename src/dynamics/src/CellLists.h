@@ -53,11 +53,16 @@ public:
     void forEachPairWith(const CellLists& with, F&& f) const
     {
         for (std::size_t h = 0; h < keys_.size(); ++h)
+        {
+            if (head_[h] < 0) continue;
+            const std::size_t w = with.slot(keys_[h]);
+            const std::int32_t other = with.keys_[w] == keys_[h] ? with.head_[w] : -1;
             for (std::int32_t m = head_[h]; m >= 0; m = next_[m])
             {
                 for (std::int32_t q = next_[m]; q >= 0; q = next_[q]) f(member_[m], member_[q]);
-                with.forEachIn(keys_[h], [&](std::int32_t j) { f(member_[m], j); });
+                for (std::int32_t q = other; q >= 0; q = with.next_[q]) f(member_[m], with.member_[q]);
             }
+        }
     }
     /// f(i, j) for every two bubbles that share a cell (once per cell).
     template <class F>
