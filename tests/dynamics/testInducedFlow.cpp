@@ -66,7 +66,7 @@ TEST(InducedFlow, IsTheDipoleOfASphere)
     EXPECT_EQ(flow[0], Vec3::Zero()); // the others are at rest
 }
 
-TEST(InducedFlow, ScalesWithStrengthSlipAndSubmergedShare)
+TEST(InducedFlow, ScalesWithStrengthSlipAndDepth)
 {
     const Scalar R = 1e-3;
     Bubbles b;
@@ -79,9 +79,12 @@ TEST(InducedFlow, ScalesWithStrengthSlipAndSubmergedShare)
     // A liquid moving with the bubble: no slip, no dipole.
     inducedFlow(b, {}, {Vec3(0, 0, 0.1), Vec3(0, 0, 0.1)}, 1, moving);
     EXPECT_EQ(moving[1], Vec3::Zero());
-    // Out of the liquid (phi > r): none.
-    inducedFlow(b, {2 * R, 2 * R}, {}, 1, air);
+    // At the surface (phi > -r): none; 1.5 r deep, half.
+    inducedFlow(b, {-0.9 * R, -0.9 * R}, {}, 1, air);
     EXPECT_EQ(air[1], Vec3::Zero());
+    std::vector<Vec3> shallow;
+    inducedFlow(b, {-1.5 * R, -1.5 * R}, {}, 1, shallow);
+    EXPECT_NEAR((shallow[1] - 0.5 * full[1]).norm(), 0, 1e-15);
     inducedFlow(b, {}, {}, 0, air);
     EXPECT_EQ(air[1], Vec3::Zero());
 }

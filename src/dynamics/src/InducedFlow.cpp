@@ -9,7 +9,6 @@
 #include <cmath>
 
 #include "froth/BallGeometry.h" // pi
-#include "froth/Forces.h"       // submergedFraction
 
 namespace froth {
 
@@ -30,8 +29,8 @@ void inducedFlow(const Bubbles& b, const std::vector<Scalar>& phi, const std::ve
     const std::size_t n = b.size();
     flow.assign(n, Vec3::Zero());
     if (!(strength > 0) || n < 2) return;
-    // Each source's radius and dipole moment (strength, submerged share and
-    // relative velocity together).
+    // Each source's radius and dipole moment (strength, depth and relative
+    // velocity together).
     std::vector<Scalar> R(n);
     std::vector<Vec3> m(n);
     Scalar sumR = 0;
@@ -39,7 +38,7 @@ void inducedFlow(const Bubbles& b, const std::vector<Scalar>& phi, const std::ve
     for (std::size_t j = 0; j < n; ++j)
     {
         R[j] = std::cbrt(3 * b.V0[j] / (4 * pi));
-        const Scalar s = phi.empty() ? 1 : submergedFraction(phi[j], b.r[j]);
+        const Scalar s = phi.empty() ? 1 : std::clamp((-phi[j] - b.r[j]) / b.r[j], Scalar(0), Scalar(1));
         m[j] = strength * s * (b.v[j] - (u.empty() ? Vec3::Zero().eval() : u[j]));
         if (!b.x[j].allFinite() || !std::isfinite(R[j]) || !m[j].allFinite()) { m[j].setZero(); continue; }
         sumR += R[j];

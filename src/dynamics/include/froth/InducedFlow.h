@@ -10,7 +10,7 @@
 // velocity at its centre: a rising bubble carries the small ones ahead of it
 // round its sides instead of ploughing them up, and the tiny ones drift back
 // past it.  Wakes are not modelled; nor are walls' and the free surface's
-// images.
+// images (sources near the surface fade out instead).
 #pragma once
 
 #include <vector>
@@ -25,9 +25,14 @@ constexpr Scalar inducedFlowReachStart = 3, inducedFlowReachEnd = 4;
 
 /// flow[i] = strength times the sum of the other bubbles' dipoles at bubble
 /// i's centre.  Each source has R of its target volume V0 and w = v - u
-/// (u: the liquid's velocity at the centres, empty for a still liquid),
-/// scaled by its submerged fraction (phi: the signed distance of the centres
-/// to the liquid surface, negative in the liquid; empty: all submerged).
+/// (u: the liquid's velocity at the centres, empty for a still liquid).
+/// Only a bubble deep in the liquid is a source: one whose centre is within
+/// two radii of the surface has its dipole faded out linearly to none at
+/// one radius below it, where the bubble breaks the surface (phi: the
+/// signed distance of the centres to the liquid surface, negative in the
+/// liquid; empty: all deep).  The unbounded liquid's dipole does not hold
+/// there: the free surface's image changes it, and a floating bubble's
+/// motion is the meniscus's.
 /// Inside a source's sphere the field is the one on its surface.  Where the
 /// dipoles' weights (R/d)^3 (faded) at a centre sum to W > 1 (a crowd, whose
 /// superposed dipoles would outrun every bubble in it) the flow is their sum
