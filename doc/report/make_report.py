@@ -796,6 +796,26 @@ def scenes(data):
     return s
 
 
+def scene_facts(data):
+    """The scenes' numbers that the text quotes: the coke 16K speed ratios,
+    the soap and 100K slips, the 100K scene's first-frame sub-steps, the
+    soap scene's and the verification foam head's restless shares."""
+    def summary_of(name):
+        p = os.path.join(data, "scenes", name + ".jsonl")
+        return scene_summary(p) if os.path.exists(p) else None
+    c16k, soap, k100 = summary_of("coke16k"), summary_of("soap4k"), summary_of("coke100k")
+    def get(r, key):
+        return g(r[key]) if r and r.get(key) is not None else "(not run)"
+    head = [r for r in (read_jsonl(os.path.join(data, "verify.jsonl")) if os.path.exists(os.path.join(data, "verify.jsonl")) else [])
+            if r.get("case") == "foam_head" and r.get("metric") == "restless_share_after_2s_alone"]
+    return {"c16k_own": get(c16k, "speed_ratio_max"), "c16k_cluster": get(c16k, "speed_ratio_cluster_max"),
+            "c16k_slip": get(c16k, "slip_ratio_max"), "soap_slip": get(soap, "slip_ratio_max"),
+            "k100_slip": get(k100, "slip_ratio_max"), "k100_first": get(k100, "substeps_first"),
+            "soap_restless": g(100 * soap["restless_end"]) if soap else "(not run)",
+            "soap_layers": get(soap, "layers_end"),
+            "head_restless": g(100 * head[0]["value"]) if head else "(not run)"}
+
+
 def scene_changes(data, name="soap2k_changes.jsonl"):
     p = os.path.join(data, "scenes", name)
     if not os.path.exists(p):
@@ -1095,6 +1115,7 @@ def main():
     v["stability_table"] = stability(a.data, metas["stability"])
     v["tutorials_table"] = tutorials(a.data, metas["tutorials"])
     v["scenes_table"] = scenes(a.data)
+    v.update(scene_facts(a.data))
     v["scene_changes_table"] = scene_changes(a.data)
     v["coke_changes_table"] = scene_changes(a.data, "coke4k_changes.jsonl")
     v["fuzz_table"] = fuzz(a.data)

@@ -502,3 +502,31 @@ TEST(Forces, BesselK1MatchesTheLibraryWithinItsStatedError)
     EXPECT_LT(far, 1e-20);
     EXPECT_NEAR(besselK1Ratio(0.3, 0.3), 1, 1e-15);
 }
+
+TEST(Forces, FilmYieldHoldsUpToItsStressAndOnlyDissipates)
+{
+    // Two touching 3 mm soap bubbles, one sliding past the other at speeds
+    // from far below the regularisation (a tenth of a radius a second) to
+    // far above it: the friction grows to tau_y A and no further, opposes
+    // the sliding and has no normal part.
+    const Scalar r = 3e-3, sigma = 0.03, Y = 0.148;
+    const Scalar A = pi * (r * r - 0.81 * r * r), Fy = Y * sigma / r * A, vc = 0.1 * r;
+    for (const Scalar vt : {1e-6, 3e-4, 3e-3, 0.3})
+    {
+        Scene sc;
+        sc.p.viscousDamping = 1e-300; // the damping model on, nothing else of it
+        sc.p.filmYield = Y;
+        sc.p.surfaceTension = sigma;
+        sc.add(Vec3(0, 0, 0), r, Vec3(0, vt, 0));
+        sc.add(Vec3(1.8 * r, 0, 0), r);
+        sc.t.contacts = {{0, 1}};
+        sc.fields();
+        sc.run();
+        EXPECT_NEAR(sc.out.f[0].y(), -Fy * vt / std::sqrt(vt * vt + vc * vc), 1e-12 * Fy) << vt;
+        EXPECT_LE(std::abs(sc.out.f[0].y()), Fy);
+        EXPECT_NEAR(sc.out.f[0].x(), 0, 1e-18);
+        EXPECT_EQ(sc.out.f[1].y(), -sc.out.f[0].y());
+    }
+    EXPECT_GT(Parameters::preset("soap").filmYield, 0.14); // Princen and Kiss at 1 % liquid
+    EXPECT_EQ(Parameters::fromPhysics().filmYield, 0);
+}

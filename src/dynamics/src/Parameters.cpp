@@ -189,6 +189,14 @@ Parameters Parameters::preset(const std::string& name)
         // tau, especially close to solid walls").
         p.wallBurstFactor = 1.0 / 3.0;
         p.wallBurstDistance = q.bubbleRadius;
+        // A dry foam holds a shear stress before its films slide: Princen
+        // and Kiss's tau_y = sigma / R32 phi^(1/3) Y(phi), Y = -0.080 -
+        // 0.114 log10(1 - phi), at the gas fraction phi = 1 - liquidFraction
+        // (doc/parameters.md, Film yield).  Without it the pile slumps.
+        {
+            const Scalar phi = 1 - q.liquidFraction;
+            p.filmYield = std::cbrt(phi) * std::max<Scalar>(0, -0.080 - 0.114 * std::log10(1 - phi));
+        }
     }
     else if (name == "pouringWater")
     {

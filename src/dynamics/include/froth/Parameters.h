@@ -108,6 +108,12 @@ struct Parameters
     /// approaches (a bubble, the free surface, a wall) is filmDamping R*^2
     /// h_film / max(g, h_film) (Reynolds), the film's once they touch.
     Scalar filmThickness = 1e-6;
+    /// Yield of the film network (Princen & Kiss): sliding a film of area A
+    /// between bubbles of mean radius R costs up to filmYield sigma / R A,
+    /// a regularised Coulomb friction (addDamping); the soap preset's from
+    /// its gas fraction phi = 1 - liquidFraction,
+    /// filmYield = phi^(1/3) (-0.080 - 0.114 log10(1 - phi)).
+    Scalar filmYield = 0;           ///< [-]
 
     // Mass.
     Scalar addedMass = 0.5;         ///< C_m for submerged volume

@@ -9,7 +9,14 @@
 // every contact f_i = -(c_t (I - n nᵀ) + c_n n nᵀ)(v_i - v_j), squeezing
 // the film costing c_n = filmDamping R*^2 (6 pi mu R*^2 / h), sliding along
 // it c_t = filmDamping h R* (8/15) ln(R* / h) plus, once the film has an
-// area A, its Couette shear filmDamping A / (6 pi).  It dissipates relative
+// area A, its Couette shear filmDamping A / (6 pi), and its yield: a foam
+// holds a shear stress tau_y = filmYield sigma / R (Princen and Kiss; R the
+// pair's mean radius) before its films slide past each other, so a film
+// resists sliding with up to tau_y A, regularised as a friction
+// tau_y A / sqrt(|v_t|^2 + v_c^2) on the tangential velocity v_t with v_c
+// a tenth of a radius per second (a film held below its yield creeps more
+// slowly than what the scenes count as restless; the coefficient is taken
+// at the step's start velocity, implicit in the step's).  It dissipates relative
 // motion only, so a raft that moves as one feels none of it, and it cannot
 // feed energy when a contact forms or ends; implicit, so an overdamped
 // contact costs no stability.  Two bubbles that would touch within the step
@@ -39,6 +46,11 @@
 
 namespace froth {
 
+namespace {
+// The yield's regularisation speed, in radii per second.
+constexpr Scalar yieldCreep = 0.1;
+} // namespace
+
 FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
 {
     const Bubbles& b = in.b;
@@ -50,7 +62,8 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             out.f[i] -= cv * b.v[i];
             out.dfdv[i] -= cv * I;
         }
-    if (cf > 0)
+    const Scalar yield = in.p.filmYield * in.p.surfaceTension;
+    if (cf > 0 || yield > 0)
     {
         // Lubrication of the film between two spheres: squeezing it (normal)
         // costs 6 pi mu R*^2 / h, sliding along it (tangential) only
@@ -83,8 +96,15 @@ FROTH_CPU_CLONES void addDamping(const ForceInput& in, ForceAccumulator& out)
             Scalar cn, ct;
             Vec3 n;
             pairFrame(i, j, cn, ct, n);
-            ct += cf * filmArea(e, i, j) / (6 * pi);
+            const Scalar area = filmArea(e, i, j);
+            ct += cf * area / (6 * pi);
             const Vec3 dv = b.v[i] - b.v[j];
+            if (yield > 0 && area > 0)
+            {
+                const Scalar Rm = 0.5 * (b.r[i] + b.r[j]), vc = yieldCreep * Rm;
+                const Vec3 vt = dv - dv.dot(n) * n;
+                ct += yield / Rm * area / std::sqrt(vt.squaredNorm() + vc * vc);
+            }
             const Vec3 f = -ct * dv - (cn - ct) * dv.dot(n) * n;
             const Mat3 D = ct * I + (cn - ct) * n * n.transpose();
             out.f[i] += f;

@@ -68,7 +68,9 @@ const std::vector<ForceModel> table = {
     {"damping",
      {strength("viscous", "viscousDamping", &Parameters::viscousDamping, "c_vis [kg/s]"),
       strength("laplacian", "laplacianDamping", &Parameters::laplacianDamping, "c_lap [kg/s]"),
-      strength("film", "filmDamping", &Parameters::filmDamping, "film friction [kg/(m^2 s)]")},
+      strength("film", "filmDamping", &Parameters::filmDamping, "film friction [kg/(m^2 s)]"),
+      number("yield", "filmYield", &Parameters::filmYield, 0, inf, false,
+             "yield of a film, over sigma / R times its area [-] (Princen & Kiss)")},
      {}, nullptr, false, false, addDamping, "viscous, graph-Laplacian and film friction (4.8)"},
     // Last: it holds a bubble against the sum of all the others.
     {"pinning",

@@ -49,6 +49,7 @@ Description
         damping           | viscous   | c_vis [kg/s]
         damping           | laplacian | c_lap [kg/s]
         damping           | film      | film friction [kg/(m^2 s)]: b = film R*^2 on the relative velocity of a contact, R* = r_i r_j/(r_i + r_j); R* = r against the free surface and a wall (normal velocity)
+        damping           | yield     | yield of the film network [-]: sliding a film of area A between bubbles of mean radius R costs up to yield sigma/R A (Princen and Kiss's yield stress of a foam; a regularised Coulomb friction); default phi^(1/3) max(0, -0.080 - 0.114 log10(1 - phi)), phi = 1 - liquidFraction
         pinning           | hysteresis | cos(theta_r) - cos(theta_a) in [0, 2] of the contact angles on the solids; F_pin = factor sigma w hysteresis, w the width of a bubble's contact with a solid
         pinning           | factor    | k of F_pin [-] (24/pi^3: a circular contact)
         pinning           | creep     | speed [m/s] under which a bubble sticks; pushed below F_pin it creeps at most at it
