@@ -259,6 +259,9 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     const bool splitting = p_.loneBubbles && p_.integrator == Integrator::implicitEuler;
     IntervalLone apart;
     if (splitting && b_.size() > 1) splitLoneInterval(liquid, solid, dt, apart, st);
+    // The foam proper's pairs at its last sub-step (the merges below may
+    // drop a geometry whose bubbles they renumber).
+    std::size_t contacts = topo_.contacts.size(), weak = topo_.weakNeighbours.size(), hidden = topo_.hidden.size();
     Scalar left = dt;
     while (left > 1e-12 * dt)
     {
@@ -273,6 +276,9 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         Bubbles lone;
         if (splitting && b_.size() > 1) splitLone(liquid, solid, h, lone, foamPlace_, lonePlace_, loneFlow_, st);
         h = substep(liquid, solid, h, st);
+        contacts = topo_.contacts.size();
+        weak = topo_.weakNeighbours.size();
+        hidden = topo_.hidden.size();
         if (!lone.empty()) advanceLone(liquid, solid, h, lone, st);
         foamPlace_.clear();
         lonePlace_.clear();
@@ -299,9 +305,9 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         st.kineticEnergy += 0.5 * inertialMass(p_, b_.V0[i], s) * b_.v[i].squaredNorm();
     }
     // The foam proper's, and the clusters' apart (added as they merged).
-    st.contacts += topo_.contacts.size();
-    st.weakNeighbours += topo_.weakNeighbours.size();
-    st.hidden += topo_.hidden.size();
+    st.contacts += contacts;
+    st.weakNeighbours += weak;
+    st.hidden += hidden;
     st.seconds.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
 }
