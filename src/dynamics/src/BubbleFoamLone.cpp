@@ -65,8 +65,8 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
     }
     // The flow the bubbles induce follows their velocities: taken anew at
     // each split.  The search sees each bubble's liquid with it.
-    inducedFlow(b_, c.phi, c.u, c.u.empty() ? 0 : p_.inducedFlow, c.flow);
     if (c.u.empty()) c.flow.clear();
+    else inducedFlow(b_, c.phi, c.u, p_.inducedFlow, c.flow);
     std::vector<Vec3> liquidVelocity = c.u;
     for (std::size_t i = 0; i < c.flow.size(); ++i) liquidVelocity[i] += c.flow[i];
     loneFlow.clear();

@@ -2,8 +2,8 @@
 // Copyright froth authors
 // A uniform grid of cells, each the head of a list of bubbles: one
 // open-addressed table and flat arrays, no allocation per cell (a hash map
-// of vectors spent most of a neighbour search in the allocator).  Used by
-// the lone search (LoneBubbles.cpp) and the induced flow (InducedFlow.cpp).
+// of vectors spent most of a neighbour search in the allocator): the lone
+// search's (LoneBubbles.cpp).
 #pragma once
 
 #include <cstddef>
@@ -38,14 +38,6 @@ public:
         member_.push_back(i);
         head_[h] = std::int32_t(member_.size() - 1);
     }
-    /// f(i) for every bubble in the cell.
-    template <class F>
-    void forEachIn(std::uint64_t key, F&& f) const
-    {
-        const std::size_t h = slot(key);
-        if (keys_[h] != key) return;
-        for (std::int32_t m = head_[h]; m >= 0; m = next_[m]) f(member_[m]);
-    }
     /// f(i, j) for every two bubbles of this grid that share a cell, and for
     /// every bubble of this grid with every bubble of `with` in its cell
     /// (once per cell).
@@ -63,14 +55,6 @@ public:
                 for (std::int32_t q = other; q >= 0; q = with.next_[q]) f(member_[m], with.member_[q]);
             }
         }
-    }
-    /// f(i, j) for every two bubbles that share a cell (once per cell).
-    template <class F>
-    void forEachPair(F&& f) const
-    {
-        for (std::size_t h = 0; h < keys_.size(); ++h)
-            for (std::int32_t m = head_[h]; m >= 0; m = next_[m])
-                for (std::int32_t q = next_[m]; q >= 0; q = next_[q]) f(member_[m], member_[q]);
     }
 
 private:
