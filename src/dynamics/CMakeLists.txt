@@ -7,12 +7,14 @@ add_library(frothDynamics STATIC
   src/Classification.cpp
   src/BubbleFoam.cpp
   src/BubbleFoamLone.cpp
+  src/BubbleFoamMultirate.cpp
   src/Substep.cpp
   src/InducedFlow.cpp
   src/LoneBubbles.cpp
   src/LinearSystem.cpp
   src/SymmetricBlockMatrix.cpp
   src/Parameters.cpp
+  src/OverlapGeometry.cpp
   src/PowerDiagramGeometry.cpp
   src/StepLimits.cpp
   src/Topology.cpp

@@ -29,6 +29,10 @@
 //                       at the centre: the flow the others induce
 //                       (froth/InducedFlow.h), which carries small bubbles
 //   lone, lone_steps    lone bubbles (froth/LoneBubbles.h) and their steps
+//   fast_regions, fast_bubbles, fast_neighbours, fast_steps  sub-steps with
+//                       a fast region (froth/BubbleFoam.h, multirate), its
+//                       bubbles and the neighbours moved with them, summed
+//                       over those sub-steps, and the region's own steps
 //   clusters, cluster_bubbles, cluster_steps  clusters apart that took their
 //                       own steps over the frame, their bubbles and sub-steps
 //   restless            share of bubbles faster than 1 radius per second
@@ -145,13 +149,14 @@ int runSceneBenchmark(int argc, char** argv)
         (resting ? geomRest : geomEntry) += st.geometries;
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
                     "\"cpu_s\": %.4f, \"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
-                    "\"lone\": %zu, \"lone_steps\": %zu, \"clusters\": %zu, \"cluster_bubbles\": %zu, \"cluster_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
+                    "\"lone\": %zu, \"lone_steps\": %zu, \"clusters\": %zu, \"cluster_bubbles\": %zu, \"cluster_steps\": %zu, "
+                    "\"fast_regions\": %zu, \"fast_bubbles\": %zu, \"fast_neighbours\": %zu, \"fast_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
                     "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"slip_ratio\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
                     "\"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, \"below_half\": %zu, "
                     "\"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, cpu, st.seconds.geometry,
                     st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps, st.clusters, st.clusterBubbles, st.clusterSteps,
-                    st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster, c.slipRatio,
+                    st.fastRegions, st.fastBubbles, st.fastNeighbours, st.fastSteps, st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster, c.slipRatio,
                     toString(c.fastestClass), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax,
                     c.belowHalf, c.hidden, c.layers, st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,
                     st.triangulationRepairs, (unsigned long long)st.delta.burst, (unsigned long long)st.delta.merged);

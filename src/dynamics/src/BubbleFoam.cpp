@@ -314,6 +314,8 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
 
 void BubbleFoam::reorder()
 {
+    if (!pinned_.empty()) return; // a fast region's own foam keeps its order
+
     const std::vector<std::int32_t> order = spatialOrder(b_.x);
     if (isIdentity(order)) return;
     b_.permute(order);

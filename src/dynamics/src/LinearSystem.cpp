@@ -134,7 +134,8 @@ FROTH_CPU_CLONES void LinearSystem::assemble(const Bubbles& bub, const Topology&
     }
 }
 
-void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const std::vector<Scalar>& mass)
+void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const std::vector<Scalar>& mass,
+                             const std::vector<Vec3>* target)
 {
     const std::size_t n = b.size();
     z_.resize(0);
@@ -148,7 +149,7 @@ void LinearSystem::constrain(const Bubbles& b, const std::vector<Mat3>& P, const
             Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{F.S} = Mat3::Identity() - P[i];
             F.m = mass[i];
             A_.filters.push_back(F);
-            z.segment<3>(3 * i) = -(P[i] * b.v[i]);
+            z.segment<3>(3 * i) = target ? Vec3(P[i] * ((*target)[i] - b.v[i])) : Vec3(-(P[i] * b.v[i]));
         }
     if (A_.filters.empty()) return;
     csrValid_ = false;

@@ -7,14 +7,18 @@
 
 namespace froth {
 
-void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement)
+void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement,
+                       const std::vector<std::uint8_t>& pinned)
 {
+    const bool anyPinned = pinned.size() == b.size();
+    auto given = [&](std::size_t i) { return anyPinned && pinned[i]; };
     pairs_.clear();
     normals_.clear();
     if (!std::isfinite(maxDisplacement)) return;
     auto addPairs = [&](const auto& pairs, bool contact) {
         for (const auto& [i, j] : pairs)
         {
+            if (given(std::size_t(i)) && given(std::size_t(j))) continue;
             const Vec3 d = b.x[i] - b.x[j];
             const Scalar len = d.norm(), gap = len - b.r[i] - b.r[j];
             const Vec3 n = len > 0 ? Vec3(d / len) : Vec3::UnitZ().eval();
@@ -30,7 +34,7 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     // (ForceInput::lookahead), so the bubble that arrives is already held.
     auto addNormal = [&](std::size_t i, Scalar dist, const Vec3& g) {
         const Scalar r = b.r[i], gn = g.norm();
-        if (!std::isfinite(dist) || !(gn > 0)) return;
+        if (!std::isfinite(dist) || !(gn > 0) || given(i)) return;
         normals_.push_back({std::int32_t(i), g / gn, maxDisplacement * r + std::max<Scalar>(0, std::abs(dist) - r)});
     };
     for (std::size_t i = 0; i < b.size(); ++i)
@@ -40,9 +44,19 @@ void StepLimits::build(const Bubbles& b, const Topology& t, const BubbleSamples&
     }
 }
 
-bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool prediction) const
+bool StepLimits::breaks(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                        bool prediction, std::vector<std::uint8_t>* mark, std::size_t* count) const
 {
     auto vel = [&](std::int32_t i) -> Vec3 { return v[i] + w * dv.segment<3>(3 * std::size_t(i)); };
+    bool broken = false;
+    // Without marks, the first broken constraint answers.
+    auto broke = [&](std::int32_t i, std::int32_t j) {
+        broken = true;
+        if (!mark) return true;
+        for (const std::int32_t k : {i, j})
+            if (k >= 0 && !(*mark)[k]) { (*mark)[k] = 1; ++*count; }
+        return false;
+    };
     for (const Pair& p : pairs_)
     {
         if (!p.contact && prediction) continue;
@@ -50,17 +64,31 @@ bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Sc
         const Scalar rn = rel.dot(p.n);
         if (!p.contact)
         {
-            if (h * std::max<Scalar>(0, -rn) > target * p.allowance) return false;
+            if (h * std::max<Scalar>(0, -rn) > target * p.allowance && broke(p.i, p.j)) return true;
             continue;
         }
         // Inside the ellipse of the normal and the tangential allowance.
         const Scalar an = target * p.allowance / h, at = target * p.slip / h;
-        if (rn * rn / (an * an) + std::max<Scalar>(0, rel.squaredNorm() - rn * rn) / (at * at) > 1) return false;
+        if (rn * rn / (an * an) + std::max<Scalar>(0, rel.squaredNorm() - rn * rn) / (at * at) > 1 && broke(p.i, p.j))
+            return true;
     }
     if (!prediction)
-    for (const Normal& q : normals_)
-        if (h * std::abs(vel(q.i).dot(q.n)) > target * q.allowance) return false;
-    return true;
+        for (const Normal& q : normals_)
+            if (h * std::abs(vel(q.i).dot(q.n)) > target * q.allowance && broke(q.i, -1)) return true;
+    return broken;
+}
+
+bool StepLimits::fits(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool prediction) const
+{
+    return !breaks(v, dv, w, h, target, prediction, nullptr, nullptr);
+}
+
+std::size_t StepLimits::failing(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                                bool prediction, std::vector<std::uint8_t>& mark) const
+{
+    std::size_t count = 0;
+    breaks(v, dv, w, h, target, prediction, &mark, &count);
+    return count;
 }
 
 Scalar StepLimits::factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
@@ -68,6 +96,19 @@ Scalar StepLimits::factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w
 {
     for (Scalar c : candidates)
         if (fits(v, dv, c * w, c * h, target, prediction)) return c;
+    return *(candidates.end() - 1);
+}
+
+Scalar StepLimits::factorAllowing(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                                  std::initializer_list<Scalar> candidates, bool prediction, std::size_t maxBubbles) const
+{
+    std::vector<std::uint8_t> mark(v.size());
+    for (Scalar c : candidates)
+    {
+        if (fits(v, dv, c * w, c * h, target, prediction)) return c;
+        std::fill(mark.begin(), mark.end(), 0);
+        if (failing(v, dv, c * w, c * h, target, prediction, mark) <= maxBubbles) return c;
+    }
     return *(candidates.end() - 1);
 }
 

@@ -282,12 +282,15 @@ Scalar BubbleFoam::substep(const LiquidField* liquid, const SolidField* solid, S
     Vector dv;
     int retries = 0;
     h = solveVelocities(h, dv, retries, st);
+    std::vector<Vec3> x0, v0;
+    if (!fast_.empty()) { x0 = b_.x; v0 = b_.v; }
     const Scalar grow = moveBubbles(h, dv, retries);
     if (s_.hasSolid && p_.walls)
     {
         PhaseTimer timer(T.walls);
         enforceWalls(*solid, xMoved_, st);
     }
+    if (!fast_.empty()) advanceFast(liquid, solid, h, x0, v0, st);
     for (std::size_t i = 0; i < b_.size(); ++i)
         if (b_.cls[i] != BubbleClass::liquid) b_.age[i] += h;
     topoValid_ = false;
@@ -383,7 +386,7 @@ void BubbleFoam::accumulateForces(Scalar h, StepStats& st)
     for (std::size_t i = 0; i < n; ++i) mass_[i] = inertialMass(p_, b_.V0[i], s_.submerged[i]);
     // How far the step may move the foam (froth/StepLimits.h): relative
     // motion of neighbours, crossings of the surface and the walls.
-    limits_.build(b_, topo_, s_, p_.maxDisplacement);
+    limits_.build(b_, topo_, s_, p_.maxDisplacement, pinned_.size() == n ? pinned_ : std::vector<std::uint8_t>());
 }
 
 void BubbleFoam::constrainWalls()
@@ -395,22 +398,32 @@ void BubbleFoam::constrainWalls()
     // corner has several).
     const std::size_t n = b_.size();
     wallP_.clear();
-    if (!(s_.hasSolid && p_.walls)) return;
-    wallP_.assign(n, Mat3::Zero());
-    wallNormals_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
+    if (s_.hasSolid && p_.walls)
     {
-        if (!(s_.wall[i] <= wallContact * b_.r[i]))
+        wallP_.assign(n, Mat3::Zero());
+        wallNormals_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
         {
-            wallNormals_[i].clear();
-            continue;
+            if (!(s_.wall[i] <= wallContact * b_.r[i]))
+            {
+                wallNormals_[i].clear();
+                continue;
+            }
+            if (s_.gradWall[i].squaredNorm() > 0) wallNormals_[i].add(s_.gradWall[i].normalized());
+            for (int k = 0; k < wallNormals_[i].count; ++k)
+            {
+                const Vec3& nn = wallNormals_[i].n[k];
+                if (forces_.f[i].dot(nn) < 0 || b_.v[i].dot(nn) < 0) wallP_[i] += nn * nn.transpose();
+            }
         }
-        if (s_.gradWall[i].squaredNorm() > 0) wallNormals_[i].add(s_.gradWall[i].normalized());
-        for (int k = 0; k < wallNormals_[i].count; ++k)
-        {
-            const Vec3& nn = wallNormals_[i].n[k];
-            if (forces_.f[i].dot(nn) < 0 || b_.v[i].dot(nn) < 0) wallP_[i] += nn * nn.transpose();
-        }
+    }
+    // Bubbles whose motion is given (a fast region's neighbours) are held to
+    // it in every direction.
+    if (pinned_.size() == n)
+    {
+        if (wallP_.empty()) wallP_.assign(n, Mat3::Zero());
+        for (std::size_t i = 0; i < n; ++i)
+            if (pinned_[i]) wallP_[i] = Mat3::Identity();
     }
 }
 
@@ -429,10 +442,18 @@ Scalar BubbleFoam::solveVelocities(Scalar h, Vector& dv, int& retries, StepStats
     for (std::size_t i = 0; i < n; ++i) guess.segment<3>(3 * i) = b_.dv[i];
     if (lastStep_ > 0) guess *= h / lastStep_;
     const Scalar hFirst = h;
-    auto withinReach = [&](Scalar h) { return limits_.empty() || limits_.fits(b_.v, dv, 1, h, 1); };
-    // Factor of the retry after a step of size h that moved too far.
+    // Within reach: every limit holds, or those it breaks make a fast region
+    // that takes shorter steps of its own (multirate).
+    fast_.clear();
+    auto withinReach = [&](Scalar h) {
+        fast_.clear();
+        return limits_.empty() || limits_.fits(b_.v, dv, 1, h, 1) || fastRegion(h, dv);
+    };
+    // Factor of the retry after a step of size h that moved too far: one
+    // that leaves at most a fast region's share of the bubbles outside.
     auto shrink = [&](Scalar h) {
-        return limits_.factor(b_.v, dv, 1, h, retryMargin, {0.9, 0.8, 0.7, 0.6, 0.5, 0.35, 0.25, 0.1});
+        return limits_.factorAllowing(b_.v, dv, 1, h, retryMargin, {0.9, 0.8, 0.7, 0.6, 0.5, 0.35, 0.25, 0.1}, false,
+                                      maxFastBubbles());
     };
     SolveReport rep;
     if (p_.integrator == Integrator::symplecticEuler)
@@ -475,7 +496,19 @@ Scalar BubbleFoam::solveVelocities(Scalar h, Vector& dv, int& retries, StepStats
             {
                 PhaseTimer timer(T.assembly);
                 system_.assemble(b_, topo_, forces_, mass_, h);
-                if (!wallP_.empty()) system_.constrain(b_, wallP_, mass_);
+                if (!wallP_.empty())
+                {
+                    // The given velocities of a fast region's neighbours; no
+                    // velocity into the walls.
+                    std::vector<Vec3> target;
+                    if (pinned_.size() == n)
+                    {
+                        target.assign(n, Vec3::Zero());
+                        for (std::size_t i = 0; i < n; ++i)
+                            if (pinned_[i]) target[i] = pinnedVelocity_[i];
+                    }
+                    system_.constrain(b_, wallP_, mass_, target.empty() ? nullptr : &target);
+                }
             }
             {
                 PhaseTimer timer(T.solve);
@@ -517,8 +550,8 @@ Scalar BubbleFoam::moveBubbles(Scalar h, Vector& dv, int retries)
     const Scalar base = retries ? h : std::max(h, hNext_);
     Scalar grow = 2;
     if (!limits_.empty())
-        grow = limits_.factor(b_.v, dv, growVelocityChange * base / h, base, growMargin,
-                              {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5}, true);
+        grow = limits_.factorAllowing(b_.v, dv, growVelocityChange * base / h, base, growMargin,
+                                      {2.0, 1.6, 1.3, 1.15, 1.0, 0.9, 0.8, 0.7, 0.6, 0.5}, true, maxFastBubbles());
     if (retries) grow = std::min<Scalar>(grow, 1);
     grow *= base / h;
     return grow;

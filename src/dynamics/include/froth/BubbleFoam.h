@@ -53,6 +53,9 @@ struct StepStats
     /// Clusters that took their own steps over the advance (apart from
     /// everything else, as the lone bubbles), their bubbles and sub-steps.
     std::size_t clusters = 0, clusterBubbles = 0, clusterSteps = 0;
+    /// Fast regions (Parameters::multirate): the sub-steps that had one, their
+    /// fast bubbles and neighbours moved with them summed, and their own steps.
+    std::size_t fastRegions = 0, fastBubbles = 0, fastNeighbours = 0, fastSteps = 0;
     std::size_t alive = 0, liquid = 0, surface = 0, air = 0;
     std::size_t contacts = 0, weakNeighbours = 0, hidden = 0;
     Counters total;           ///< cumulative
@@ -162,6 +165,16 @@ private:
     void splitLone(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& lone,
                    std::vector<std::int32_t>& foamPlace, std::vector<std::int32_t>& lonePlace,
                    std::vector<Vec3>& loneFlow, StepStats& st, std::size_t maxGroup = 1, std::vector<std::int32_t>* groups = nullptr);
+    /// Whether the bubbles whose limits a step of h at v + dv breaks (marked
+    /// in fast_) can take shorter steps of their own over it (multirate).
+    bool fastRegion(Scalar h, const Vector& dv);
+    /// The most bubbles a fast region may have (0: no multirate here).
+    std::size_t maxFastBubbles() const;
+    /// Advances the fast bubbles of the step just taken again, from x0 and
+    /// v0, in steps of their own over h, their neighbours moving as the step
+    /// moved them (BubbleFoamMultirate.cpp).
+    void advanceFast(const LiquidField* liquid, const SolidField* solid, Scalar h, const std::vector<Vec3>& x0,
+                     const std::vector<Vec3>& v0, StepStats& st);
     /// Advances the members of one cluster by dt as a foam of their own.
     void advanceCluster(const LiquidField* liquid, const SolidField* solid, Scalar dt, Bubbles& cluster,
                         std::vector<std::uint8_t>& keep, StepStats& st);
@@ -233,6 +246,12 @@ private:
     CentreSamples centres_;
     // Whether an advance splits off clusters apart (not in a cluster's own foam).
     bool splitClusters_ = true;
+    // Multirate: the bubbles of the sub-step's fast region (1), or empty; in
+    // a fast region's own foam, the neighbours that move as the foam's step
+    // moved them (1) and their velocities.
+    std::vector<std::uint8_t> fast_, pinned_;
+    std::vector<Vec3> pinnedVelocity_;
+    Scalar fastFirst_ = 0; // the fast region's first step: one that fits all its limits
     // While a sub-step is split: the places in the foam's order of the foam
     // proper's bubbles and of the lone ones (LoneBubbles.h).
     std::vector<std::int32_t> foamPlace_, lonePlace_;

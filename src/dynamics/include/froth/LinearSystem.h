@@ -37,8 +37,11 @@ public:
     /// orthogonal projector on the directions in which bubble i may not move
     /// (its walls' normals; zero: free).  The system becomes
     /// (S A S + m (I - S)) y = S (b - A z), Δv = y + z, S = I - P, z = -P v:
-    /// the velocity into the walls stops.  Still SPD.
-    void constrain(const Bubbles& b, const std::vector<Mat3>& P, const std::vector<Scalar>& mass);
+    /// the velocity into the walls stops.  Still SPD.  With a target
+    /// (one per bubble), z = P (target - v): the velocity in those directions
+    /// becomes the target's (P = I: a bubble whose motion is given).
+    void constrain(const Bubbles& b, const std::vector<Mat3>& P, const std::vector<Scalar>& mass,
+                   const std::vector<Vec3>* target = nullptr);
     /// Solves A Δv = b, starting from guess (size 3n) when warm.
     SolveReport solve(const Parameters& p, const Vector& guess, Vector& dv) const;
 

@@ -134,6 +134,11 @@ struct Parameters
     /// steps outside the power diagram and the coupled solve
     /// (froth/LoneBubbles.h).
     bool loneBubbles = true;
+    /// Where the constraints of a few bubbles (the fast region) would cut
+    /// the step of all, those bubbles take their own shorter steps over the
+    /// foam's step, their neighbours moving as that step moved them
+    /// (froth/BubbleFoam.h, multirate).
+    bool multirate = true;
     Preconditioner preconditioner = Preconditioner::blockJacobi;
     /// Relative residual.  The squeezed cluster's volume error is the same
     /// from 1e-10 to 1e-3, and its centres already part from a 1e-11 solve

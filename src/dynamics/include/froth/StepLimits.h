@@ -38,7 +38,10 @@ class StepLimits
 {
 public:
     /// The constraints of the current geometry and samples.
-    void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement);
+    /// pinned (empty, or one per bubble): bubbles whose motion is given;
+    /// nothing limits a pair of two of them or their crossings.
+    void build(const Bubbles& b, const Topology& t, const BubbleSamples& s, Scalar maxDisplacement,
+               const std::vector<std::uint8_t>& pinned = {});
     /// Whether every constraint holds, scaled by target, for a step of h at
     /// the velocities v + w dv (dv: 3n, a velocity change that scales with h).
     /// prediction: the contacts only (the next step's prediction: a longer
@@ -50,9 +53,19 @@ public:
     /// target); the last candidate if none.
     Scalar factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
                   std::initializer_list<Scalar> candidates, bool prediction = false) const;
+    /// The bubbles of the constraints that a step of h at v + w dv breaks
+    /// (scaled by target): marked 1 in mark (one per bubble); their number.
+    std::size_t failing(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                        bool prediction, std::vector<std::uint8_t>& mark) const;
+    /// The largest candidate c (descending) for which a step of c h at
+    /// v + c w dv breaks the constraints of at most maxBubbles bubbles.
+    Scalar factorAllowing(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
+                          std::initializer_list<Scalar> candidates, bool prediction, std::size_t maxBubbles) const;
     bool empty() const { return pairs_.empty() && normals_.empty(); }
 
 private:
+    bool breaks(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target, bool prediction,
+                std::vector<std::uint8_t>* mark, std::size_t* count) const;
     struct Pair { std::int32_t i, j; Scalar allowance, slip; bool contact; Vec3 n; }; // n: x_i - x_j, unit
     struct Normal { std::int32_t i; Vec3 n; Scalar allowance; };
     std::vector<Pair> pairs_;

@@ -58,6 +58,12 @@ public:
 /// step (PowerDiagram::update) instead of rebuilding it; results are the same.
 std::unique_ptr<Geometry> makePowerDiagramGeometry(bool keepTriangulation = true);
 
+/// Contacts from overlapping spheres (|x_i - x_j| < r_i + r_j) and weak
+/// neighbours closer than twice that, with no power diagram, volumes or
+/// films: the geometry of a fast region's own sub-steps, short enough that
+/// the lens of a pair stands for its film (froth/BubbleFoam.h, multirate).
+std::unique_ptr<Geometry> makeOverlapGeometry();
+
 /// Adjacency (CSR) of contacts plus weak neighbours, for classification and
 /// topology changes.
 struct Adjacency
