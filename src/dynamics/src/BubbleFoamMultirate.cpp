@@ -9,7 +9,8 @@
 // step's start).  A region's own steps need the contacts only, not the
 // volumes: they take them from the spheres' overlaps
 // (makeOverlapGeometry), and the foam's volume correction after the step
-// measures the region as it arrived.
+// leaves them to the next measured geometry (they moved beyond the reach
+// of the volumes carried along the step to first order).
 #include "froth/BubbleFoam.h"
 
 #include <algorithm>
@@ -57,15 +58,19 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
                              const std::vector<Vec3>& v0, StepStats& st)
 {
     const std::size_t n = b_.size();
-    // The region: the fast bubbles (1) and every neighbour they may meet
-    // over the step (2): those in contact, and the others whose gap the two
-    // could close at the larger of their speeds before and after it, with
-    // the limits' allowance.
+    // The region: the fast bubbles and those they touch, which answer their
+    // pushes within the region's steps (1), and every neighbour these may
+    // meet over the step (2): those in contact, and the others whose gap the
+    // two could close at the larger of their speeds before and after it,
+    // with the limits' allowance.
     std::vector<std::uint8_t> role(fast_);
+    for (const auto& [i, j] : topo_.contacts)
+        if (fast_[i] != fast_[j]) role[fast_[i] ? j : i] = 1;
+    const std::vector<std::uint8_t> free(role);
     auto reach = [&](std::int32_t i) { return h * std::max(v0[i].norm(), b_.v[i].norm()); };
     auto consider = [&](std::int32_t i, std::int32_t j, bool contact) {
-        if (fast_[i] == fast_[j]) return;
-        const std::int32_t o = fast_[i] ? j : i;
+        if (free[i] == free[j]) return;
+        const std::int32_t o = free[i] ? j : i;
         if (role[o]) return;
         const Scalar gap = (x0[i] - x0[j]).norm() - b_.r[i] - b_.r[j];
         if (!contact && gap > reach(i) + reach(j) + p_.maxDisplacement * std::min(b_.r[i], b_.r[j])) return;
@@ -146,7 +151,6 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
         b_.hint[i] = after.hint[k];
         b_.touchedSolid[i] = after.touchedSolid[k];
     }
-    fast_.clear();
 }
 
 } // namespace froth
