@@ -21,6 +21,7 @@ froth_dynamics_test(testForceTable)
 froth_dynamics_test(testPinning)
 froth_dynamics_test(testVolumeCorrection)
 froth_dynamics_test(testInducedFlow)
+froth_dynamics_test(testMultirate)
 
 # frothVerify --sweep: both integrators on the terminal-velocity case, every
 # configuration ran (no "failed"), and bad options are refused.

@@ -7,10 +7,10 @@
 // moved them, at the velocities that step gave them (a first-order
 // partition: the neighbours felt the fast bubbles as they were at the
 // step's start).  A region's own steps need the contacts only, not the
-// volumes: they take them from the spheres' overlaps
-// (makeOverlapGeometry), and the foam's volume correction after the step
-// leaves them to the next measured geometry (they moved beyond the reach
-// of the volumes carried along the step to first order).
+// volumes: they take them from the spheres' overlaps (makeOverlapGeometry)
+// and the flow the bubbles induce from the whole foam at the step's start;
+// the foam's volume correction after the step corrects the region with the
+// rest.
 #include "froth/BubbleFoam.h"
 
 #include <algorithm>
@@ -86,6 +86,8 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
     std::vector<std::uint8_t> pinned(idx.size());
     std::vector<Vec3> velocity(idx.size(), Vec3::Zero());
     std::vector<WallNormals> normals;
+    std::vector<Vec3> flow;
+    const bool withFlow = flow_.size() == n;
     const bool withNormals = wallNormals_.size() == n;
     BubbleId nextId = 0;
     for (std::size_t k = 0; k < idx.size(); ++k)
@@ -99,6 +101,7 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
         if (pinned[k]) velocity[k] = b_.v[i];
         region.v[k] = pinned[k] ? b_.v[i] : v0[i];
         if (withNormals) normals.push_back(wallNormals_[i]);
+        if (withFlow) flow.push_back(flow_[i]);
         nextId = std::max(nextId, b_.id[i] + 1);
     }
     // A foam of its own over the step: contacts from the overlaps, no
@@ -111,6 +114,9 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
     q.burstRate = 0;
     q.hangingTime = 0;
     q.maxStep = h;
+    // The flow the whole foam induced at the step's start: the region's
+    // bubbles alone would miss the part of those around it.
+    q.inducedFlow = withFlow ? 0 : q.inducedFlow;
     BubbleFoam own(q, makeOverlapGeometry());
     own.splitClusters_ = false;
     State s;
@@ -125,6 +131,7 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
     own.restore(s);
     own.pinned_ = std::move(pinned);
     own.pinnedVelocity_ = std::move(velocity);
+    own.givenFlow_ = std::move(flow);
     const StepStats o = own.advance(liquid, solid, h);
     ++st.fastRegions;
     st.fastSteps += std::size_t(o.substeps);

@@ -87,20 +87,22 @@ void BubbleFoam::sampleCentres(const LiquidField* liquid, const SolidField* soli
         s_.phi = c.phi;
         s_.gradPhi = c.gradPhi;
         if (s_.hasVelocity) s_.u = c.u;
-        if (s_.hasVelocity && c.flow.size() == n)
-            for (std::size_t i = 0; i < n; ++i) s_.u[i] += c.flow[i];
+        flow_.clear();
+        if (s_.hasVelocity && c.flow.size() == n) flow_ = c.flow;
     }
     else if (liquid && n)
     {
         liquid->sample(n, b_.x.data(), b_.hint.data(), s_.phi.data(), s_.gradPhi.data(),
                        s_.hasVelocity ? s_.u.data() : nullptr);
-        if (s_.hasVelocity && p_.inducedFlow > 0)
-        {
-            std::vector<Vec3> flow;
-            inducedFlow(b_, s_.phi, s_.u, p_.inducedFlow, flow);
-            for (std::size_t i = 0; i < n; ++i) s_.u[i] += flow[i];
-        }
+        flow_.clear();
+        if (s_.hasVelocity && p_.inducedFlow > 0) inducedFlow(b_, s_.phi, s_.u, p_.inducedFlow, flow_);
     }
+    else flow_.clear();
+    // A fast region's own foam: the flow that the whole foam induced at the
+    // step's start (its bubbles are a part of those that induce it).
+    if (givenFlow_.size() == n && flow_.empty()) flow_ = givenFlow_;
+    if (s_.hasVelocity && flow_.size() == n)
+        for (std::size_t i = 0; i < n; ++i) s_.u[i] += flow_[i];
     s_.psi.assign(n, inf);
     s_.gradPsi.assign(n, Vec3::Zero());
     s_.wall.assign(n, inf);

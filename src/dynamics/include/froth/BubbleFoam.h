@@ -252,6 +252,9 @@ private:
     std::vector<std::uint8_t> fast_, pinned_;
     std::vector<Vec3> pinnedVelocity_;
     Scalar fastFirst_ = 0; // the fast region's first step: one that fits all its limits
+    // The induced flow at each bubble in the sub-step's samples (empty:
+    // none), and, in a fast region's own foam, the one the whole foam gave.
+    std::vector<Vec3> flow_, givenFlow_;
     // While a sub-step is split: the places in the foam's order of the foam
     // proper's bubbles and of the lone ones (LoneBubbles.h).
     std::vector<std::int32_t> foamPlace_, lonePlace_;
