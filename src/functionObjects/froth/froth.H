@@ -104,7 +104,7 @@ Usage
         walls             | No bubble centre crosses a wall         | no       | true
         solidPatches      | Patches that are solids (wordRes)       | no       | all wall patches
         surfaceBand       | Half-width of the band where phi is exact [m] | no | 4 x largest bubble diameter
-        solver            | preconditioner, tolerance, maxIterations, warmStart, loneBubbles | no | preset
+        solver            | preconditioner, tolerance, maxIterations, warmStart, loneBubbles, multirate | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
         volumeCorrection  | method (newton, relaxation), gamma, passes, solidFactor, measure | no | preset
         bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance, hangingTime | no | preset
@@ -137,6 +137,7 @@ Usage
         solver.maxIterations              | PCG iteration cap            | preset
         solver.warmStart                  | start PCG from the last step | preset
         solver.loneBubbles                | bubbles nothing can reach take their own steps, outside the power diagram | true
+        solver.multirate                  | where the limits of a few bubbles would cut the step of all, those take shorter steps of their own over it | true
         mass.addedMass                    | C_m of the submerged part    | preset (0.5)
         mass.filmMassFraction             | film liquid per gas volume   | preset
         volumeCorrection.method           | newton (one Newton step on all the power weights) or relaxation (the paper's per-bubble relaxation of the radii) | newton

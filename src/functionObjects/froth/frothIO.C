@@ -378,7 +378,11 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         const dictionary& sd = dict.subDict("solver");
         checkKeywords
         (
-            sd, {"preconditioner", "tolerance", "maxIterations", "warmStart", "loneBubbles"},
+            sd,
+            {
+                "preconditioner", "tolerance", "maxIterations", "warmStart",
+                "loneBubbles", "multirate"
+            },
             " solver"
         );
         params_.preconditioner =
@@ -390,6 +394,8 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         params_.warmStart = sd.getOrDefault<bool>("warmStart", params_.warmStart);
         params_.loneBubbles =
             sd.getOrDefault<bool>("loneBubbles", params_.loneBubbles);
+        params_.multirate =
+            sd.getOrDefault<bool>("multirate", params_.multirate);
     }
     if (dict.found("mass"))
     {
