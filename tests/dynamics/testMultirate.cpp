@@ -56,10 +56,12 @@ TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
 
 TEST(Multirate, LimitsMarkTheBubblesOfEveryBrokenConstraint)
 {
-    // A chain of four touching bubbles; the second closes on the first fast.
+    // A chain of four touching bubbles in the liquid; the second closes on
+    // the first fast.
     const Scalar r = 1e-3;
     Bubbles b;
     for (int k = 0; k < 4; ++k) add(b, Vec3(1.9 * r * k, 0, 0), Vec3::Zero(), r);
+    b.cls.assign(4, BubbleClass::liquid);
     b.v[1] = Vec3(-0.1, 0, 0);
     Topology t;
     t.contacts = {{0, 1}, {1, 2}, {2, 3}};
@@ -183,7 +185,7 @@ TEST(Multirate, SmallBubblesMetByARisingClusterStepOnTheirOwn)
     // flow around them are first order over the cluster's step.  The far
     // corner, away from them, is as close as with the global steps.
     const Scalar rise = ref.tinyHeight - own.tinyStart;
-    EXPECT_LT(std::abs(own.tinyHeight - ref.tinyHeight), 0.03 * rise) << own.tinyHeight << " / " << ref.tinyHeight;
+    EXPECT_LT(std::abs(own.tinyHeight - ref.tinyHeight), 0.03 * rise) << own.tinyHeight << " / " << ref.tinyHeight << " (global steps " << one.tinyHeight << ")";
     EXPECT_LT((own.far - ref.far).norm(), 2 * (one.far - ref.far).norm() + 1e-5);
     // No energy from nowhere: nothing outruns the cluster by much.
     EXPECT_LE(own.maxSpeed, 1.2 * own.clusterSpeed);

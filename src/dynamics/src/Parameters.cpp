@@ -155,6 +155,11 @@ Parameters Parameters::preset(const std::string& name)
         // volume error (doc/speed-vs-error.md, the paper's scenes).
         p.maxDisplacement = 1.0;
         p.volumePasses = 2;
+        // Each pass takes at most half of the volume error, at the longest
+        // step: full passes at steps of 1/60 s swing in the coke 16K scene's
+        // raft (squeezed bubbles below half their volume come and go), where
+        // the fast regions let the foam take such steps (doc/speed-vs-error.md).
+        p.volumeCorrection = 0.5 / p.maxStep;
     }
     else if (name == "beer")
     {

@@ -594,12 +594,13 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
             rMeasured = b_.r;
             measured = volumeJacobian(b_.r, topo_, at);
         }
+        const Scalar gh = p_.volumeCorrection * h;
         if (p_.volumeMethod == VolumeMethod::newton)
         {
-            if (last) correctVolumesNewton(b_, topo_, measured, V, factor, p_.volumeCorrection * h);
-            else correctVolumesNewton(b_, topo_, at, V, factor, p_.volumeCorrection * h);
+            if (last) correctVolumesNewton(b_, topo_, measured, V, factor, gh);
+            else correctVolumesNewton(b_, topo_, at, V, factor, gh);
         }
-        else correctVolumes(b_, V, factor, p_.volumeCorrection * h);
+        else correctVolumes(b_, V, factor, gh);
     }
     // Radii changed.  A last pass that measured the moved foam leaves its
     // geometry to the next sub-step, its volumes carried across the pass's

@@ -134,10 +134,10 @@ struct Parameters
     /// steps outside the power diagram and the coupled solve
     /// (froth/LoneBubbles.h).
     bool loneBubbles = true;
-    /// Where the constraints of a few bubbles (the fast region) would cut
-    /// the step of all, those bubbles take their own shorter steps over the
-    /// foam's step, their neighbours moving as that step moved them
-    /// (froth/BubbleFoam.h, multirate).
+    /// Where the limits of a few bubbles (the fast region) would cut the
+    /// step of all, those bubbles take their own shorter steps over
+    /// the foam's step, their neighbours moving as that step moved them
+    /// (method.md §5, BubbleFoamMultirate.cpp).
     bool multirate = true;
     Preconditioner preconditioner = Preconditioner::blockJacobi;
     /// Relative residual.  The squeezed cluster's volume error is the same
