@@ -808,12 +808,27 @@ def scene_facts(data):
         return g(r[key]) if r and r.get(key) is not None else "(not run)"
     head = [r for r in (read_jsonl(os.path.join(data, "verify.jsonl")) if os.path.exists(os.path.join(data, "verify.jsonl")) else [])
             if r.get("case") == "foam_head" and r.get("metric") == "restless_share_after_2s_alone"]
+    def fast(name):
+        """A scene's fast regions: per region, its bubbles, the neighbours
+        moved with them and its own steps; the share of sub-steps with one."""
+        p = os.path.join(data, "scenes", name + ".jsonl")
+        frames = [f for f in read_jsonl(p) if "frame" in f and "fast_regions" in f] if os.path.exists(p) else []
+        regions = sum(f["fast_regions"] for f in frames)
+        if not regions:
+            return {k: "(not run)" for k in ("bubbles", "neighbours", "steps", "share")}
+        per = lambda key: g(sum(f[key] for f in frames) / regions)
+        return {"bubbles": per("fast_bubbles"), "neighbours": per("fast_neighbours"), "steps": per("fast_steps"),
+                "share": g(100 * regions / sum(f["substeps"] for f in frames))}
+    f16, f100 = fast("coke16k"), fast("coke100k")
     return {"c16k_own": get(c16k, "speed_ratio_max"), "c16k_cluster": get(c16k, "speed_ratio_cluster_max"),
             "c16k_slip": get(c16k, "slip_ratio_max"), "soap_slip": get(soap, "slip_ratio_max"),
             "k100_slip": get(k100, "slip_ratio_max"), "k100_first": get(k100, "substeps_first"),
             "soap_restless": g(100 * soap["restless_end"]) if soap else "(not run)",
             "soap_layers": get(soap, "layers_end"),
-            "head_restless": g(100 * head[0]["value"]) if head else "(not run)"}
+            "head_restless": g(100 * head[0]["value"]) if head else "(not run)",
+            "c16k_cpu": get(c16k, "cpu_median"), "k100_cpu": get(k100, "cpu_median"),
+            "k100_substeps": get(k100, "substeps_median"),
+            **{f"c16k_fast_{k}": v for k, v in f16.items()}, **{f"k100_fast_{k}": v for k, v in f100.items()}}
 
 
 def scene_changes(data, name="soap2k_changes.jsonl"):
