@@ -80,7 +80,8 @@ int usage(const std::string& why)
                  "frothBench --scene: %s\n"
                  "usage: frothBench --scene soap4k|coke16k|coke100k [--entry SECONDS] [--rest SECONDS]\n"
                  "       [--bubbles N] [--seed S] [--volumes every|end] [--max-displacement RADII]\n"
-                 "       [--volume-passes N] [--induced-flow SHARE] [--multirate 0|1]\n",
+                 "       [--volume-passes N] [--induced-flow SHARE] [--multirate 0|1]\n"
+                 "       [--max-step SECONDS]\n",
                  why.c_str());
     return 2;
 }
@@ -93,6 +94,7 @@ int runSceneBenchmark(int argc, char** argv)
     long seed = 1, bubbles = -1;
     double entry = -1, rest = -1, maxDisp = -1, flow = -1;
     long multirate = -1;
+    double maxStep = -1;
     long passes = -1;
     for (int k = 1; k < argc; ++k)
     {
@@ -110,6 +112,7 @@ int runSceneBenchmark(int argc, char** argv)
         else if (a == "--volume-passes") passes = std::strtol(v, &end, 10);
         else if (a == "--induced-flow") flow = std::strtod(v, &end);
         else if (a == "--multirate") multirate = std::strtol(v, &end, 10);
+        else if (a == "--max-step") maxStep = std::strtod(v, &end);
         else return usage("unknown option " + a);
         if (!end || *end) return usage("bad value '" + std::string(v) + "' for " + a);
     }
@@ -124,6 +127,7 @@ int runSceneBenchmark(int argc, char** argv)
     if (passes >= 0) p.volumePasses = int(passes);
     if (flow >= 0) p.inducedFlow = flow;
     if (multirate >= 0) p.multirate = multirate != 0;
+    if (maxStep > 0) p.maxStep = maxStep;
     PaperSceneRun run(sc, p, std::uint64_t(seed));
 
     const long frames = run.entryFrames() + long(std::lround(sc.rest * 30));
