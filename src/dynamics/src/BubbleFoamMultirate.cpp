@@ -16,8 +16,6 @@
 #include <algorithm>
 #include <unordered_map>
 
-#include "PhaseTimer.h"
-
 namespace froth {
 
 namespace {
