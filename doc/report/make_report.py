@@ -826,7 +826,7 @@ def scene_facts(data):
             "soap_restless": g(100 * soap["restless_end"]) if soap else "(not run)",
             "soap_layers": get(soap, "layers_end"),
             "head_restless": g(100 * head[0]["value"]) if head else "(not run)",
-            "c16k_cpu": get(c16k, "cpu_median"), "k100_cpu": get(k100, "cpu_median"),
+            "c16k_cpu": get(c16k, "cpu_median"), "k100_cpu": get(k100, "cpu_median"), "c16k_p99": get(c16k, "vol_p99_end"),
             "k100_substeps": get(k100, "substeps_median"),
             **{f"c16k_fast_{k}": v for k, v in f16.items()}, **{f"k100_fast_{k}": v for k, v in f100.items()}}
 

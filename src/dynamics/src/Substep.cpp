@@ -594,7 +594,7 @@ void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar 
             rMeasured = b_.r;
             measured = volumeJacobian(b_.r, topo_, at);
         }
-        const Scalar gh = p_.volumeCorrection * h;
+        const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
         if (p_.volumeMethod == VolumeMethod::newton)
         {
             if (last) correctVolumesNewton(b_, topo_, measured, V, factor, gh);

@@ -410,7 +410,8 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         const dictionary& vd = dict.subDict("volumeCorrection");
         checkKeywords
         (
-            vd, {"method", "gamma", "passes", "solidFactor", "measure"},
+            vd,
+            {"method", "gamma", "passes", "passShare", "solidFactor", "measure"},
             " volumeCorrection"
         );
         params_.volumeMethod =
@@ -418,6 +419,8 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         params_.volumeCorrection =
             vd.getOrDefault<scalar>("gamma", params_.volumeCorrection);
         params_.volumePasses = vd.getOrDefault<label>("passes", params_.volumePasses);
+        params_.volumePassShare =
+            vd.getOrDefault<scalar>("passShare", params_.volumePassShare);
         params_.solidVolumeFactor =
             vd.getOrDefault<scalar>("solidFactor", params_.solidVolumeFactor);
         params_.measureVolumes =
@@ -480,6 +483,7 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
             {"pcgTolerance", "solver.tolerance"},
             {"pcgMaxIterations", "solver.maxIterations"},
             {"volumePasses", "volumeCorrection.passes"},
+            {"volumePassShare", "volumeCorrection.passShare"},
             {"volumeCorrection", "volumeCorrection.gamma"},
             {"solidVolumeFactor", "volumeCorrection.solidFactor"},
             {"burstReferenceStep", "bursting.referenceStep"},

@@ -154,6 +154,9 @@ struct Parameters
     Scalar volumeCorrection = 20.0; ///< gamma [1/s]; gamma h is clamped to 1
     VolumeMethod volumeMethod = VolumeMethod::newton;
     int volumePasses = 1;
+    /// The most of the volume error one pass may take away: gamma h is
+    /// clamped to it (1: a full Newton step at the reference step).
+    Scalar volumePassShare = 1.0;
     Scalar solidVolumeFactor = 1.0; ///< paper: 2 (see doc/parameters.md)
     /// Measure volumes after the move, for the statistics: one more geometry
     /// per step, which the next step reuses.  Off, the error reported is the
