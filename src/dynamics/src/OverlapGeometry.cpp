@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CellLists.h"
+
 namespace froth {
 
 namespace {
@@ -58,10 +60,7 @@ public:
     }
 
 private:
-    static std::uint64_t key(long i, long j, long k)
-    {
-        return (std::uint64_t(i & 0x1FFFFF) << 42) | (std::uint64_t(j & 0x1FFFFF) << 21) | std::uint64_t(k & 0x1FFFFF);
-    }
+    static std::uint64_t key(long i, long j, long k) { return CellLists::key(i, j, k); }
     std::vector<std::pair<std::uint64_t, std::int32_t>> keys_;
 };
 

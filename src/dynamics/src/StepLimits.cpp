@@ -102,11 +102,12 @@ Scalar StepLimits::factor(const std::vector<Vec3>& v, const Vector& dv, Scalar w
 Scalar StepLimits::factorAllowing(const std::vector<Vec3>& v, const Vector& dv, Scalar w, Scalar h, Scalar target,
                                   std::initializer_list<Scalar> candidates, bool prediction, std::size_t maxBubbles) const
 {
-    std::vector<std::uint8_t> mark(v.size());
+    std::vector<std::uint8_t> mark;
     for (Scalar c : candidates)
     {
         if (fits(v, dv, c * w, c * h, target, prediction)) return c;
-        std::fill(mark.begin(), mark.end(), 0);
+        if (maxBubbles == 0) continue;
+        mark.assign(v.size(), 0);
         if (failing(v, dv, c * w, c * h, target, prediction, mark) <= maxBubbles) return c;
     }
     return *(candidates.end() - 1);

@@ -445,7 +445,8 @@ Scalar BubbleFoam::solveVelocities(Scalar h, Vector& dv, int& retries, StepStats
     if (lastStep_ > 0) guess *= h / lastStep_;
     const Scalar hFirst = h;
     // Within reach: every limit holds, or those it breaks make a fast region
-    // that takes shorter steps of its own (multirate).
+    // that takes shorter steps of its own (multirate); none after a solve
+    // that failed at minStep.
     fast_.clear();
     auto withinReach = [&](Scalar h) {
         fast_.clear();
