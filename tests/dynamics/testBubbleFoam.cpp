@@ -420,6 +420,60 @@ void restartReproducesTheRun(int volumePasses)
     EXPECT_THROW(b.restore(bad), InvalidInput);
 }
 
+// With two volume passes and nothing burst, the last pass's geometry is
+// carried into the next advance: the state holds the radii it measured, and
+// a foam restored from it measures that geometry again and takes the same
+// steps.  Without them it measures the state as it is, and drifts off.
+// (A loose cluster: with hidden bubbles nothing is carried.)
+TEST(BubbleFoam, RestartRemeasuresTheCarriedGeometry)
+{
+    Parameters p = Parameters::fromPhysics();
+    p.burstRate = 0;
+    p.volumePasses = 2;
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    BubbleFoam a(p);
+    cluster(a, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
+    for (int s = 0; s < 10; ++s) a.advance(&liquid, nullptr, 0.01);
+    const BubbleFoam::State mid = a.state();
+    ASSERT_EQ(mid.measuredRadii.size(), mid.bubbles.size()) << "no geometry carried";
+    Scalar changed = 0;
+    for (std::size_t i = 0; i < mid.measuredRadii.size(); ++i)
+        changed = std::max(changed, std::abs(mid.measuredRadii[i] - mid.bubbles.r[i]) / mid.bubbles.r[i]);
+    EXPECT_GT(changed, 1e-9) << "the last pass changed no radius: the carry is not exercised";
+    for (int s = 0; s < 10; ++s) a.advance(&liquid, nullptr, 0.01);
+    BubbleFoam b(p), c(p);
+    b.restore(mid);
+    BubbleFoam::State fresh = mid;
+    fresh.measuredRadii.clear();
+    c.restore(fresh);
+    for (int s = 0; s < 10; ++s)
+    {
+        b.advance(&liquid, nullptr, 0.01);
+        c.advance(&liquid, nullptr, 0.01);
+    }
+    ASSERT_EQ(a.bubbles().id, b.bubbles().id);
+    Scalar offB = 0, offC = 0;
+    for (std::size_t i = 0; i < b.bubbles().size(); ++i)
+    {
+        offB = std::max(offB, (a.bubbles().x[i] - b.bubbles().x[i]).norm());
+        offC = std::max(offC, (a.bubbles().x[i] - c.bubbles().x[i]).norm());
+    }
+    // The restored foam builds its triangulation afresh where the first one
+    // kept its own: their volumes differ in round-off, which this loose
+    // cluster amplifies to about 2e-8 m over ten advances with one pass
+    // (nothing carried).  Measuring the state as it is instead of at the
+    // measured radii is a difference of the carry's order, a thousand times
+    // more.
+    EXPECT_LT(offB, 1e-7);
+    EXPECT_GT(offC, 100 * offB) << "the measured radii make no difference";
+    BubbleFoam::State bad = mid;
+    bad.measuredRadii.pop_back();
+    EXPECT_THROW(b.restore(bad), InvalidInput);
+    bad = mid;
+    bad.measuredRadii[0] = -1;
+    EXPECT_THROW(b.restore(bad), InvalidInput);
+}
+
 TEST(BubbleFoam, RestartReproducesTheRun) { restartReproducesTheRun(1); }
 TEST(BubbleFoam, RestartReproducesTheRunWithTwoVolumePasses) { restartReproducesTheRun(2); }
 

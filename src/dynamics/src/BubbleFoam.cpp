@@ -165,6 +165,7 @@ void BubbleFoam::removeIndices(const std::vector<std::uint8_t>& keep)
         topo_.hasVolumes = false;
         topo_.filmAreas.clear();
         topo_.hasFilms = false;
+        carried_ = false;
         std::size_t m = 0;
         for (auto h : topo_.hidden)
             if (to[h] >= 0) topo_.hidden[m++] = to[h];
@@ -194,8 +195,10 @@ void BubbleFoam::removeIndices(const std::vector<std::uint8_t>& keep)
 
 BubbleFoam::State BubbleFoam::state() const
 {
+    const bool carried = topoValid_ && carried_ && measuredRadii_.size() == b_.size();
     return State{b_, counters_, step_, nextId_, time_, hNext_, lastStep_,
-                 wallNormals_.size() == b_.size() ? wallNormals_ : std::vector<WallNormals>()};
+                 wallNormals_.size() == b_.size() ? wallNormals_ : std::vector<WallNormals>(),
+                 carried ? measuredRadii_ : std::vector<Scalar>()};
 }
 
 void BubbleFoam::restore(const State& s)
@@ -212,6 +215,10 @@ void BubbleFoam::restore(const State& s)
     if (!std::isfinite(s.time)) throw InvalidInput("restore: time must be finite");
     if (!s.wallNormals.empty() && s.wallNormals.size() != s.bubbles.size())
         throw InvalidInput("restore: wall normals must be one per bubble, or none");
+    if (!s.measuredRadii.empty() && s.measuredRadii.size() != s.bubbles.size())
+        throw InvalidInput("restore: measured radii must be one per bubble, or none");
+    for (const Scalar r : s.measuredRadii)
+        if (!(r > 0) || !std::isfinite(r)) throw InvalidInput("restore: measured radii must be positive and finite");
     for (const WallNormals& w : s.wallNormals)
     {
         bool unit = w.count >= 0 && w.count <= 3;
@@ -229,6 +236,9 @@ void BubbleFoam::restore(const State& s)
     s_ = BubbleSamples();
     exposed_.clear();
     wallNormals_ = s.wallNormals;
+    carried_ = false;
+    measuredRadii_.clear();
+    if (!s.measuredRadii.empty()) remeasure(s.measuredRadii);
 }
 
 StepStats BubbleFoam::advanceTo(const LiquidField* liquid, const SolidField* solid, Scalar t)
@@ -252,9 +262,7 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
     // Bubbles lone over the whole interval take their own steps over it,
     // outside every sub-step of the rest (froth/LoneBubbles.h); the others
     // are split again at each sub-step.
-    // A geometry carried across the last step's volume correction is not
-    // part of the state: the interval measures its own (a restart repeats it).
-    if (carried_) topoValid_ = carried_ = false;
+    measuredPassesDue_ = false;
     geometry_->startAdvance();
     const bool splitting = p_.loneBubbles && p_.integrator == Integrator::implicitEuler;
     IntervalLone apart;
@@ -275,6 +283,8 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         if (b_.size() >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
         Bubbles lone;
         if (splitting && b_.size() > 1) splitLone(liquid, solid, h, lone, foamPlace_, lonePlace_, loneFlow_, st);
+        intervalLeft_ = left;
+        intervalTolerance_ = 1e-12 * dt;
         h = substep(liquid, solid, h, st);
         contacts = topo_.contacts.size();
         weak = topo_.weakNeighbours.size();
@@ -323,6 +333,7 @@ void BubbleFoam::reorder()
     // The geometry of the last sub-step stays valid under new indices.
     if (topoValid_)
     {
+        if (measuredRadii_.size() == order.size()) applyOrder(measuredRadii_, order);
         std::vector<std::int32_t> to(order.size());
         for (std::size_t k = 0; k < order.size(); ++k) to[order[k]] = std::int32_t(k);
         topo_.renumber(to);

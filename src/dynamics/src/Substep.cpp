@@ -277,6 +277,19 @@ Scalar BubbleFoam::substep(const LiquidField* liquid, const SolidField* solid, S
         sampleCentres(liquid, solid, st);
     }
     measureGeometry(passes > 0 || p_.measureVolumes, st);
+    if (measuredPassesDue_ && passes > 1)
+    {
+        // The last sub-step's passes on the foam it moved, measured now,
+        // after the lone bubbles' split: this step's own geometry serves
+        // them, and then the step, carried across them.
+        // (measureVolumes: the state after them measured instead.)
+        correctMeasuredVolumes(lastStep_, passes - 1, !p_.measureVolumes, st);
+        if (p_.measureVolumes) measureState(st);
+        else if (!topoValid_) measureGeometry(true, st);
+        // The radii changed a little: the submerged shares follow them.
+        for (std::size_t i = 0; i < b_.size(); ++i) s_.submerged[i] = submergedFraction(s_.phi[i], b_.r[i]);
+    }
+    measuredPassesDue_ = false;
     const std::vector<Vec3> xMeasured = passes > 0 ? b_.x : std::vector<Vec3>();
     classifyBubbles(liquid, st);
     accumulateForces(h, st);
@@ -296,19 +309,19 @@ Scalar BubbleFoam::substep(const LiquidField* liquid, const SolidField* solid, S
     for (std::size_t i = 0; i < b_.size(); ++i)
         if (b_.cls[i] != BubbleClass::liquid) b_.age[i] += h;
     topoValid_ = false;
-    if (passes > 0) correctVolumePasses(xMeasured, h, passes, st);
-    if (p_.measureVolumes)
+    // The volume correction (method.md §6): a pass on the moved foam with
+    // the geometry measured before the move, then the passes that measure
+    // the moved foam.  Within the interval those wait for the next sub-step,
+    // whose geometry measures it; the interval's last sub-step takes them
+    // itself, so that the state handed out has had them.
+    const bool last = !(intervalLeft_ - h > intervalTolerance_);
+    if (passes > 0) correctMovedVolumes(xMeasured, h, st);
+    if (passes > 1)
     {
-        // The state handed out, measured; the next step reuses this geometry.
-        {
-            PhaseTimer timer(T.geometry);
-            computeGeometry(true, st);
-            topoValid_ = true;
-        }
-        const VolumeError e = volumeError(b_, topo_, solidFactors());
-        st.maxVolumeError = std::max(st.maxVolumeError, e.max);
-        st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
+        if (last) correctMeasuredVolumes(h, passes - 1, !p_.measureVolumes, st);
+        else measuredPassesDue_ = true;
     }
+    if (p_.measureVolumes && (last || passes <= 1)) measureState(st);
     {
         PhaseTimer timer(T.topology);
         topologyChanges(h, st);
@@ -328,9 +341,8 @@ void BubbleFoam::finishSubstep(Scalar h, Scalar next, StepStats& st)
 void BubbleFoam::measureGeometry(bool withVolumes, StepStats& st)
 {
     // One geometry per step, of the state the last step handed out (so that
-    // a restart or a replica repeats the step), or the one its last volume
-    // pass measured, carried (correctVolumePasses): contacts for the forces,
-    // and volumes and films for the volume correction after the move.
+    // a restart or a replica repeats the step): volumes and films for the
+    // volume correction, contacts for the forces.
     {
         PhaseTimer timer(st.seconds.geometry);
         if (!topoValid_ || (withVolumes && !topo_.hasVolumes)) computeGeometry(withVolumes, st);
@@ -342,6 +354,20 @@ void BubbleFoam::measureGeometry(bool withVolumes, StepStats& st)
         st.maxVolumeError = std::max(st.maxVolumeError, e.max);
         st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
     }
+}
+
+void BubbleFoam::measureState(StepStats& st)
+{
+    // The state after the volume correction's last pass, measured; the step
+    // after reuses this geometry.
+    {
+        PhaseTimer timer(st.seconds.geometry);
+        computeGeometry(true, st);
+        topoValid_ = true;
+    }
+    const VolumeError e = volumeError(b_, topo_, solidFactors());
+    st.maxVolumeError = std::max(st.maxVolumeError, e.max);
+    st.meanVolumeError = std::max(st.meanVolumeError, e.mean);
 }
 
 void BubbleFoam::classifyBubbles(const LiquidField* liquid, StepStats& st)
@@ -569,56 +595,84 @@ std::vector<Scalar> BubbleFoam::solidFactors() const
     return factor;
 }
 
-void BubbleFoam::correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int passes, StepStats& st)
+void BubbleFoam::correctMovedVolumes(const std::vector<Vec3>& xMeasured, Scalar h, StepStats& st)
 {
+    // The moved foam, with the geometry measured before the move, its
+    // volumes carried along the move to first order.
+    PhaseTimer timer(st.seconds.volume);
+    const std::vector<Scalar> factor = solidFactors();
+    const std::vector<Scalar> V = movedVolumes(b_, topo_, xMeasured);
+    st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, volumeError(b_, V, factor).max);
+    const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
+    if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, xMeasured, V, factor, gh);
+    else correctVolumes(b_, V, factor, gh);
+    topoValid_ = carried_ = false;
+    measuredRadii_.clear();
+}
+
+void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepStats& st)
+{
+    // Each pass on a geometry of the foam as it is (the current one if it
+    // is valid).  carry: the last one's geometry serves the sub-step, its
+    // volumes carried across the pass's change of the radii (second order
+    // in a change of a fraction of the volume error), so that a sub-step
+    // with two passes measures one geometry; not with hidden bubbles, whose
+    // cells may open.
     PhaseTimes& T = st.seconds;
     const std::vector<Scalar> factor = solidFactors();
+    const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
     std::vector<Scalar> rMeasured;
-    VolumeJacobian measured; // of the last pass's geometry, for its correction and the carry
+    VolumeJacobian measured;
     for (int k = 0; k < passes; ++k)
     {
-        // The first pass corrects the moved foam with the geometry measured
-        // before the move, its volumes carried along the move to first order;
-        // a further pass measures the moved foam.
-        if (k > 0)
+        if (!topoValid_ || !topo_.hasFilms)
         {
             PhaseTimer timer(T.geometry);
             computeGeometry(true, st);
         }
         PhaseTimer timer(T.volume);
-        const std::vector<Vec3>& at = k == 0 ? xMeasured : b_.x;
-        const std::vector<Scalar> V = k == 0 ? movedVolumes(b_, topo_, at) : topo_.volumes;
-        if (k == 0) st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, volumeError(b_, V, factor).max);
-        const bool last = k == passes - 1 && k > 0 && topo_.hasFilms;
+        const bool last = carry && k == passes - 1 && topo_.hasFilms;
         if (last)
         {
             rMeasured = b_.r;
-            measured = volumeJacobian(b_.r, topo_, at);
+            measured = volumeJacobian(b_.r, topo_, b_.x);
         }
-        const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
         if (p_.volumeMethod == VolumeMethod::newton)
         {
-            if (last) correctVolumesNewton(b_, topo_, measured, V, factor, gh);
-            else correctVolumesNewton(b_, topo_, at, V, factor, gh);
+            if (last) correctVolumesNewton(b_, topo_, measured, topo_.volumes, factor, gh);
+            else correctVolumesNewton(b_, topo_, b_.x, topo_.volumes, factor, gh);
         }
-        else correctVolumes(b_, V, factor, gh);
+        else correctVolumes(b_, topo_.volumes, factor, gh);
+        topoValid_ = false;
     }
-    // Radii changed.  A last pass that measured the moved foam leaves its
-    // geometry to the next sub-step, its volumes carried across the pass's
-    // change of the radii (second order in a change of a fraction of the
-    // volume error): one geometry a sub-step instead of two.  Within the
-    // interval only (advance), so that a restart from the state between two
-    // intervals repeats the run; not with hidden bubbles, whose cells may
-    // open.
-    carried_ = !rMeasured.empty() && topo_.hidden.empty() && topo_.hasFilms && !p_.measureVolumes;
+    carried_ = !rMeasured.empty() && topo_.hidden.empty();
     if (carried_) carryVolumes(b_, rMeasured, measured, topo_);
     topoValid_ = carried_;
+    measuredRadii_ = carried_ ? std::move(rMeasured) : std::vector<Scalar>();
 }
+
+void BubbleFoam::remeasure(const std::vector<Scalar>& measuredRadii)
+{
+    // The geometry a carried state's last pass measured, measured again:
+    // a restored foam takes the same next step as the one that carried it.
+    StepStats st;
+    const std::vector<Scalar> r = b_.r;
+    b_.r = measuredRadii;
+    computeGeometry(true, st);
+    const VolumeJacobian measured = volumeJacobian(b_.r, topo_, b_.x);
+    b_.r = r;
+    carried_ = topo_.hasFilms && topo_.hidden.empty();
+    if (carried_) carryVolumes(b_, measuredRadii, measured, topo_);
+    topoValid_ = carried_;
+    measuredRadii_ = carried_ ? measuredRadii : std::vector<Scalar>();
+}
+
 void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)
 {
     const bool films = withVolumes && p_.volumeCorrection > 0; // the Jacobian and the move's prediction
     geometry_->compute(b_, withVolumes, films, topo_);
     carried_ = false;
+    measuredRadii_.clear();
     ++st.geometries;
     st.triangulationsKept += topo_.keptTriangulation;
     st.triangulationRepairs += topo_.repairs;

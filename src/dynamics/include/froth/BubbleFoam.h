@@ -61,7 +61,9 @@ struct StepStats
     Counters total;           ///< cumulative
     Counters delta;           ///< during this call
     /// Worst over sub-steps of the relative volume error |V_i - V0_i| / V0_i
-    /// of the state handed out (measureVolumes; else before the last pass).
+    /// of the states the sub-steps start from (before their measured volume
+    /// passes); with measureVolumes, of the states after every sub-step's
+    /// last pass.
     Scalar maxVolumeError = 0, meanVolumeError = 0;
     Scalar maxVolumeErrorBeforeCorrection = 0; ///< after the move, before the first pass
     int pcgIterations = 0, pcgMaxIterations = 0;
@@ -139,6 +141,10 @@ public:
         Scalar lastStep = 0; ///< the last sub-step's length, which dv belongs to (0: none)
         /// One per bubble, or empty (none remembered).
         std::vector<WallNormals> wallNormals;
+        /// The radii at which the last volume pass measured the foam, one
+        /// per bubble, or empty (none carried): the next step's geometry is
+        /// that one, its volumes carried to the radii (correctMeasuredVolumes).
+        std::vector<Scalar> measuredRadii;
     };
     State state() const;
     void restore(const State& s);
@@ -148,6 +154,8 @@ private:
     Scalar substep(const LiquidField* liquid, const SolidField* solid, Scalar h, StepStats& st);
     // Its phases, in order.
     void measureGeometry(bool withVolumes, StepStats& st);
+    /// measureVolumes: a geometry of the corrected state, its volume error.
+    void measureState(StepStats& st);
     void classifyBubbles(const LiquidField* liquid, StepStats& st);
     void accumulateForces(Scalar h, StepStats& st);
     void constrainWalls();
@@ -203,8 +211,13 @@ private:
     void enforceWalls(const SolidField& solid, const std::vector<Vec3>& x0, StepStats& st);
     void topologyChanges(Scalar h, StepStats& st);
     void computeGeometry(bool withVolumes, StepStats& st);
-    /// The volume correction's passes on the current geometry (method.md §6).
-    void correctVolumePasses(const std::vector<Vec3>& xMeasured, Scalar h, int passes, StepStats& st);
+    /// restore(): the carried geometry of a state, from its measured radii.
+    void remeasure(const std::vector<Scalar>& measuredRadii);
+    /// The volume correction (method.md §6): the pass on the moved foam with
+    /// the geometry measured before the move (xMeasured), and passes that
+    /// measure the foam.
+    void correctMovedVolumes(const std::vector<Vec3>& xMeasured, Scalar h, StepStats& st);
+    void correctMeasuredVolumes(Scalar h, int passes, bool carry, StepStats& st);
     /// Per-bubble solid volume factor (Parameters::solidVolumeFactor near a solid).
     std::vector<Scalar> solidFactors() const;
     void removeIndices(const std::vector<std::uint8_t>& keep);
@@ -215,7 +228,13 @@ private:
     Bubbles b_;
     Topology topo_;
     bool topoValid_ = false;
-    bool carried_ = false; ///< topo_ measured before the last volume pass, its volumes carried (correctVolumePasses)
+    bool carried_ = false; ///< topo_ measured before the last measured volume pass, its volumes carried
+    std::vector<Scalar> measuredRadii_; ///< the radii it measured (carried_ only)
+    /// The last sub-step's measured volume passes wait for this one's
+    /// geometry (correctMeasuredVolumes); within an interval only.
+    bool measuredPassesDue_ = false;
+    /// The interval left before this sub-step, and the sliver that ends it.
+    Scalar intervalLeft_ = 0, intervalTolerance_ = 0;
     Adjacency adj_;
     BubbleSamples s_;
     std::vector<std::uint8_t> exposed_;
