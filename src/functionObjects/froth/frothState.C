@@ -122,6 +122,10 @@ namespace
             }
         }
         os << walls;
+        // The radii at which the last volume pass measured the foam, when
+        // its geometry was carried: every replica measures it again, and
+        // steps as the serial foam does.
+        os << List<scalar>(m.s.measuredRadii.begin(), m.s.measuredRadii.end());
         return os;
     }
 
@@ -140,8 +144,9 @@ namespace
         labelList ids;
         pointField x;
         List<frothParticle::bubbleData> data;
-        List<scalar> walls;
-        is >> ids >> x >> data >> walls;
+        List<scalar> walls, measured;
+        is >> ids >> x >> data >> walls >> measured;
+        m.s.measuredRadii.assign(measured.begin(), measured.end());
         m.s.wallNormals.assign(walls.size()/10, froth::WallNormals());
         for (froth::WallNormals& w : m.s.wallNormals)
         {
