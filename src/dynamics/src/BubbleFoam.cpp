@@ -283,8 +283,6 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         if (b_.size() >= reorderMinBubbles && step_ % reorderInterval == 0) reorder();
         Bubbles lone;
         if (splitting && b_.size() > 1) splitLone(liquid, solid, h, lone, foamPlace_, lonePlace_, loneFlow_, st);
-        intervalLeft_ = left;
-        intervalTolerance_ = 1e-12 * dt;
         h = substep(liquid, solid, h, st);
         contacts = topo_.contacts.size();
         weak = topo_.weakNeighbours.size();
@@ -294,7 +292,13 @@ StepStats BubbleFoam::advance(const LiquidField* liquid, const SolidField* solid
         lonePlace_.clear();
         left -= h;
     }
+    // Many bubbles apart: the next interval splits them off again, and a
+    // geometry with them would serve nothing; the passes measure the foam
+    // proper.
+    if (Scalar(apart.bubbles.size()) > maxKeptLoneShare * Scalar(b_.size() + apart.bubbles.size()))
+        finishVolumes(solid, false, st);
     if (!apart.bubbles.empty()) mergeLoneInterval(liquid, solid, dt, apart, st);
+    finishVolumes(solid, true, st);
     st.dt = dt;
     st.time = time_;
     st.total = counters_;

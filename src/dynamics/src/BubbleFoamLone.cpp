@@ -84,6 +84,16 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
     // bubble back at its place, so that the foam's order (which the cloud
     // writes and a restart reads) does not depend on the split.
     if (std::none_of(isLone.begin(), isLone.end(), [](std::uint8_t k) { return k; })) return;
+    // A geometry carried from the last interval's volume passes serves the
+    // foam as it is, with its lone bubbles: split few of them off and it
+    // goes.  At most a tenth of the foam (a fast region's share) stays in
+    // its step instead.
+    if (topoValid_ && carried_ &&
+        Scalar(std::count(isLone.begin(), isLone.end(), std::uint8_t(1))) <= maxKeptLoneShare * Scalar(n))
+    {
+        if (groups) groups->clear();
+        return;
+    }
     for (std::size_t i = 0; i < c.flow.size(); ++i)
         if (isLone[i]) loneFlow.push_back(c.flow[i]);
     {

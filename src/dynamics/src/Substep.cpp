@@ -311,17 +311,12 @@ Scalar BubbleFoam::substep(const LiquidField* liquid, const SolidField* solid, S
     topoValid_ = false;
     // The volume correction (method.md §6): a pass on the moved foam with
     // the geometry measured before the move, then the passes that measure
-    // the moved foam.  Within the interval those wait for the next sub-step,
-    // whose geometry measures it; the interval's last sub-step takes them
-    // itself, so that the state handed out has had them.
-    const bool last = !(intervalLeft_ - h > intervalTolerance_);
+    // the moved foam.  Those wait for the next sub-step's geometry, or at
+    // the interval's end for everything else the interval does
+    // (finishVolumes), so that the state handed out has had them.
     if (passes > 0) correctMovedVolumes(xMeasured, h, st);
-    if (passes > 1)
-    {
-        if (last) correctMeasuredVolumes(h, passes - 1, !p_.measureVolumes, st);
-        else measuredPassesDue_ = true;
-    }
-    if (p_.measureVolumes && (last || passes <= 1)) measureState(st);
+    if (passes > 1) measuredPassesDue_ = true;
+    else if (p_.measureVolumes) measureState(st);
     {
         PhaseTimer timer(T.topology);
         topologyChanges(h, st);
@@ -608,6 +603,27 @@ void BubbleFoam::correctMovedVolumes(const std::vector<Vec3>& xMeasured, Scalar 
     else correctVolumes(b_, V, factor, gh);
     topoValid_ = carried_ = false;
     measuredRadii_.clear();
+}
+
+void BubbleFoam::finishVolumes(const SolidField* solid, bool carry, StepStats& st)
+{
+    // The last sub-step's measured passes, once its lone bubbles are back
+    // and its bubbles burst (and the interval's apart ones, when few): their
+    // geometry, carried, serves the next interval's first sub-step.  The
+    // merges dropped the samples; the solid factors need the solids'
+    // distances.
+    if (!measuredPassesDue_) return;
+    measuredPassesDue_ = false;
+    const std::size_t n = b_.size();
+    if (p_.solidVolumeFactor != 1 && solid && needs().solid && s_.psi.size() != n)
+    {
+        s_.hasSolid = true;
+        s_.psi.assign(n, 0);
+        s_.gradPsi.assign(n, Vec3::Zero());
+        if (n) solid->sample(n, b_.x.data(), b_.hint.data(), s_.psi.data(), s_.gradPsi.data());
+    }
+    correctMeasuredVolumes(lastStep_, p_.volumePasses - 1, carry && !p_.measureVolumes, st);
+    if (p_.measureVolumes) measureState(st);
 }
 
 void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepStats& st)

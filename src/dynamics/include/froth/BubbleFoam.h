@@ -218,6 +218,9 @@ private:
     /// measure the foam.
     void correctMovedVolumes(const std::vector<Vec3>& xMeasured, Scalar h, StepStats& st);
     void correctMeasuredVolumes(Scalar h, int passes, bool carry, StepStats& st);
+    /// At the interval's end: the last sub-step's measured passes (carry:
+    /// their geometry serves the next interval).
+    void finishVolumes(const SolidField* solid, bool carry, StepStats& st);
     /// Per-bubble solid volume factor (Parameters::solidVolumeFactor near a solid).
     std::vector<Scalar> solidFactors() const;
     void removeIndices(const std::vector<std::uint8_t>& keep);
@@ -229,12 +232,15 @@ private:
     Topology topo_;
     bool topoValid_ = false;
     bool carried_ = false; ///< topo_ measured before the last measured volume pass, its volumes carried
+    /// Lone bubbles kept in the foam proper while a carried geometry serves
+    /// it (splitLone), and bubbles apart that the interval's last volume
+    /// passes measure with it (finishVolumes): at most this share of it.
+    static constexpr Scalar maxKeptLoneShare = 0.1;
     std::vector<Scalar> measuredRadii_; ///< the radii it measured (carried_ only)
     /// The last sub-step's measured volume passes wait for this one's
     /// geometry (correctMeasuredVolumes); within an interval only.
     bool measuredPassesDue_ = false;
-    /// The interval left before this sub-step, and the sliver that ends it.
-    Scalar intervalLeft_ = 0, intervalTolerance_ = 0;
+
     Adjacency adj_;
     BubbleSamples s_;
     std::vector<std::uint8_t> exposed_;
