@@ -33,8 +33,9 @@ TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
     std::mt19937 rng(7);
     std::uniform_real_distribution<Scalar> u(0, 1);
     Bubbles b;
-    for (int k = 0; k < 400; ++k)
-        add(b, Vec3(u(rng), u(rng), u(rng)) * 0.02, Vec3::Zero(), 2e-4 * std::pow(10.0, u(rng)));
+    // Radii over 20:1, as in the coke 100K scene (the grids of 5 levels).
+    for (int k = 0; k < 800; ++k)
+        add(b, Vec3(u(rng), u(rng), u(rng)) * 0.02, Vec3::Zero(), 1e-4 * std::pow(20.0, u(rng)));
     Topology t;
     makeOverlapGeometry()->compute(b, false, false, t);
     std::set<std::pair<int, int>> contacts, weak;
@@ -51,6 +52,7 @@ TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
     EXPECT_EQ(gotContacts, contacts);
     EXPECT_EQ(gotWeak, weak);
     EXPECT_EQ(gotContacts.size(), t.contacts.size()); // each pair once
+    EXPECT_EQ(gotWeak.size(), t.weakNeighbours.size());
     EXPECT_FALSE(t.hasVolumes);
 }
 
