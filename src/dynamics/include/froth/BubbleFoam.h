@@ -238,9 +238,9 @@ private:
     static constexpr Scalar maxKeptLoneShare = 0.1;
     std::vector<Scalar> measuredRadii_; ///< the radii it measured (carried_ only)
     /// The last sub-step's measured volume passes wait for this one's
-    /// geometry (correctMeasuredVolumes); within an interval only.
+    /// geometry (correctMeasuredVolumes), or for the interval's end
+    /// (finishVolumes).
     bool measuredPassesDue_ = false;
-
     Adjacency adj_;
     BubbleSamples s_;
     std::vector<std::uint8_t> exposed_;
