@@ -474,6 +474,39 @@ TEST(BubbleFoam, RestartRemeasuresTheCarriedGeometry)
     EXPECT_THROW(b.restore(bad), InvalidInput);
 }
 
+// Two volume passes cost one geometry a sub-step: the second pass measures
+// the moved foam with the geometry the next sub-step needs anyway, and the
+// interval's last one's is carried into the next interval.  A settled
+// cluster with nothing lone and nothing bursting; the state handed out has
+// had both passes (its volumes as close as with the old two geometries).
+TEST(BubbleFoam, TwoVolumePassesMeasureOneGeometryASubstep)
+{
+    Parameters p = Parameters::fromPhysics();
+    p.burstRate = 0;
+    p.volumePasses = 2;
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    BubbleFoam a(p);
+    cluster(a, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
+    for (int s = 0; s < 10; ++s) a.advance(&liquid, nullptr, 0.01);
+    int substeps = 0, geometries = 0;
+    for (int s = 0; s < 10; ++s)
+    {
+        const StepStats st = a.advance(&liquid, nullptr, 0.04); // more than one sub-step
+        ASSERT_EQ(st.lone, 0u);
+        substeps += st.substeps;
+        geometries += st.geometries;
+    }
+    ASSERT_GT(substeps, 15);
+    EXPECT_EQ(geometries, substeps);
+    // The state handed out, measured afresh, against one more pass's worth.
+    Topology t;
+    makePowerDiagramGeometry(false)->compute(a.bubbles(), true, false, t);
+    Scalar worst = 0;
+    for (std::size_t i = 0; i < a.bubbles().size(); ++i)
+        worst = std::max(worst, std::abs(t.volumes[i] - a.bubbles().V0[i]) / a.bubbles().V0[i]);
+    EXPECT_LT(worst, 0.02);
+}
+
 TEST(BubbleFoam, RestartReproducesTheRun) { restartReproducesTheRun(1); }
 TEST(BubbleFoam, RestartReproducesTheRunWithTwoVolumePasses) { restartReproducesTheRun(2); }
 
