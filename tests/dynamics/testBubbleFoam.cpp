@@ -507,6 +507,38 @@ TEST(BubbleFoam, TwoVolumePassesMeasureOneGeometryASubstep)
     EXPECT_LT(worst, 0.02);
 }
 
+// The parallel broadcast restores every replica, the master too, from the
+// master's state after each advance (frothState.C, syncReplicas): with the
+// measured radii, a foam restored after every advance steps as the one
+// never restored does.
+TEST(BubbleFoam, ReplicaRestoredEveryAdvanceStepsAsTheSerialFoam)
+{
+    Parameters p = Parameters::fromPhysics();
+    p.burstRate = 0;
+    p.volumePasses = 2;
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    BubbleFoam serial(p), replica(p);
+    cluster(serial, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
+    cluster(replica, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
+    int carried = 0;
+    for (int s = 0; s < 20; ++s)
+    {
+        serial.advance(&liquid, nullptr, 0.01);
+        replica.advance(&liquid, nullptr, 0.01);
+        const BubbleFoam::State st = replica.state();
+        carried += !st.measuredRadii.empty();
+        replica.restore(st);
+    }
+    EXPECT_GT(carried, 10);
+    ASSERT_EQ(serial.bubbles().id, replica.bubbles().id);
+    Scalar off = 0;
+    for (std::size_t i = 0; i < serial.bubbles().size(); ++i)
+        off = std::max(off, (serial.bubbles().x[i] - replica.bubbles().x[i]).norm());
+    // Round-off of rebuilt against kept triangulations, as in
+    // RestartRemeasuresTheCarriedGeometry.
+    EXPECT_LT(off, 1e-7);
+}
+
 TEST(BubbleFoam, RestartReproducesTheRun) { restartReproducesTheRun(1); }
 TEST(BubbleFoam, RestartReproducesTheRunWithTwoVolumePasses) { restartReproducesTheRun(2); }
 

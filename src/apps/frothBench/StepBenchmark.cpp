@@ -63,7 +63,8 @@ int usage(const std::string& why)
     std::fprintf(stderr, "frothBench --phase step: %s\n"
                          "usage: frothBench --phase step --bubbles N [--repeat R] [--seed S] [--warmup W]\n"
                          "       [--preconditioner jacobi|blockJacobi|incompleteCholesky] [--passes P] [--measure 0|1] [--keep 0|1] [--h S]\n"
-                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII] [--level FRACTION] [--frame]\n",
+                         "       [--tolerance PCG_RELATIVE_RESIDUAL] [--max-displacement RADII] [--level FRACTION] [--frame]\n"
+                         "       [--multirate 0|1]\n",
                  why.c_str());
     return 2;
 }
@@ -75,7 +76,7 @@ int runStepBenchmark(int argc, char** argv)
     // The core's defaults, except where an option says otherwise.
     const Parameters defaults = Parameters::fromPhysics();
     long n = 0, repeat = 5, seed = 1, warmup = 2, passes = defaults.volumePasses, measure = defaults.measureVolumes,
-         keep = 1, settle = 0;
+         keep = 1, settle = 0, multirate = defaults.multirate;
     double h = 0.01, tol = defaults.pcgTolerance, maxDisp = defaults.maxDisplacement, level = 0.5;
     std::string pc = "blockJacobi";
     bool frame = false;
@@ -99,6 +100,7 @@ int runStepBenchmark(int argc, char** argv)
         else if (a == "--level") level = std::strtod(v, &end);
         else if (a == "--tolerance") tol = std::strtod(v, &end);
         else if (a == "--max-displacement") maxDisp = std::strtod(v, &end);
+        else if (a == "--multirate") multirate = std::strtol(v, &end, 10);
         else if (a == "--preconditioner") { pc = v; end = const_cast<char*>(v) + pc.size(); }
         else return usage("unknown option " + a);
         if (!end || *end) return usage("bad value '" + std::string(v) + "' for " + a);
@@ -116,6 +118,7 @@ int runStepBenchmark(int argc, char** argv)
     p.measureVolumes = measure != 0;
     p.pcgTolerance = tol;
     p.maxDisplacement = maxDisp;
+    p.multirate = multirate != 0;
     if (!preconditionerNamed(pc, p.preconditioner)) return usage("unknown preconditioner " + pc);
     p.validate();
 
