@@ -420,20 +420,38 @@ void restartReproducesTheRun(int volumePasses)
     EXPECT_THROW(b.restore(bad), InvalidInput);
 }
 
-// With two volume passes and nothing burst, the last pass's geometry is
-// carried into the next advance: the state holds the radii it measured, and
-// a foam restored from it measures that geometry again and takes the same
-// steps.  Without them it measures the state as it is, and drifts off.
-// (A loose cluster: with hidden bubbles nothing is carried.)
-TEST(BubbleFoam, RestartRemeasuresTheCarriedGeometry)
+// Two volume passes and nothing burst: a loose cluster (with hidden bubbles
+// nothing is carried) whose last pass's geometry is carried from advance to
+// advance.
+namespace {
+Parameters twoPasses()
 {
     Parameters p = Parameters::fromPhysics();
     p.burstRate = 0;
     p.volumePasses = 2;
+    return p;
+}
+void looseCluster(BubbleFoam& foam) { cluster(foam, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3)); }
+// The same after ten advances of 0.01 s in still liquid.
+std::unique_ptr<BubbleFoam> settledLooseCluster(const FlatLiquid& liquid)
+{
+    auto foam = std::make_unique<BubbleFoam>(twoPasses());
+    looseCluster(*foam);
+    for (int s = 0; s < 10; ++s) foam->advance(&liquid, nullptr, 0.01);
+    return foam;
+}
+} // namespace
+
+// With two volume passes and nothing burst, the last pass's geometry is
+// carried into the next advance: the state holds the radii it measured, and
+// a foam restored from it measures that geometry again and takes the same
+// steps.  Without them it measures the state as it is, and drifts off.
+TEST(BubbleFoam, RestartRemeasuresTheCarriedGeometry)
+{
+    const Parameters p = twoPasses();
     const FlatLiquid liquid = FlatLiquid::still(0);
-    BubbleFoam a(p);
-    cluster(a, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
-    for (int s = 0; s < 10; ++s) a.advance(&liquid, nullptr, 0.01);
+    const std::unique_ptr<BubbleFoam> foam = settledLooseCluster(liquid);
+    BubbleFoam& a = *foam;
     const BubbleFoam::State mid = a.state();
     ASSERT_EQ(mid.measuredRadii.size(), mid.bubbles.size()) << "no geometry carried";
     Scalar changed = 0;
@@ -481,13 +499,9 @@ TEST(BubbleFoam, RestartRemeasuresTheCarriedGeometry)
 // had both passes (its volumes as close as with the old two geometries).
 TEST(BubbleFoam, TwoVolumePassesMeasureOneGeometryASubstep)
 {
-    Parameters p = Parameters::fromPhysics();
-    p.burstRate = 0;
-    p.volumePasses = 2;
     const FlatLiquid liquid = FlatLiquid::still(0);
-    BubbleFoam a(p);
-    cluster(a, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
-    for (int s = 0; s < 10; ++s) a.advance(&liquid, nullptr, 0.01);
+    const std::unique_ptr<BubbleFoam> foam = settledLooseCluster(liquid);
+    BubbleFoam& a = *foam;
     int substeps = 0, geometries = 0;
     for (int s = 0; s < 10; ++s)
     {
@@ -513,13 +527,11 @@ TEST(BubbleFoam, TwoVolumePassesMeasureOneGeometryASubstep)
 // never restored does.
 TEST(BubbleFoam, ReplicaRestoredEveryAdvanceStepsAsTheSerialFoam)
 {
-    Parameters p = Parameters::fromPhysics();
-    p.burstRate = 0;
-    p.volumePasses = 2;
+    const Parameters p = twoPasses();
     const FlatLiquid liquid = FlatLiquid::still(0);
     BubbleFoam serial(p), replica(p);
-    cluster(serial, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
-    cluster(replica, 150, 9e-3, 5, 1e-3, Vec3(0, 0, -2e-3));
+    looseCluster(serial);
+    looseCluster(replica);
     int carried = 0;
     for (int s = 0; s < 20; ++s)
     {
