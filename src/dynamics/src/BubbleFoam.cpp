@@ -165,7 +165,7 @@ void BubbleFoam::removeIndices(const std::vector<std::uint8_t>& keep)
         topo_.hasVolumes = false;
         topo_.filmAreas.clear();
         topo_.hasFilms = false;
-        carried_ = false;
+        measuredRadii_.clear();
         std::size_t m = 0;
         for (auto h : topo_.hidden)
             if (to[h] >= 0) topo_.hidden[m++] = to[h];
@@ -195,7 +195,7 @@ void BubbleFoam::removeIndices(const std::vector<std::uint8_t>& keep)
 
 BubbleFoam::State BubbleFoam::state() const
 {
-    const bool carried = topoValid_ && carried_ && measuredRadii_.size() == b_.size();
+    const bool carried = topoValid_ && measuredRadii_.size() == b_.size();
     return State{b_, counters_, step_, nextId_, time_, hNext_, lastStep_,
                  wallNormals_.size() == b_.size() ? wallNormals_ : std::vector<WallNormals>(),
                  carried ? measuredRadii_ : std::vector<Scalar>()};
@@ -236,7 +236,6 @@ void BubbleFoam::restore(const State& s)
     s_ = BubbleSamples();
     exposed_.clear();
     wallNormals_ = s.wallNormals;
-    carried_ = false;
     measuredRadii_.clear();
     if (!s.measuredRadii.empty()) remeasure(s.measuredRadii);
 }

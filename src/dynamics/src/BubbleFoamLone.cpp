@@ -88,7 +88,7 @@ void BubbleFoam::splitLone(const LiquidField* liquid, const SolidField* solid, S
     // foam as it is, with its lone bubbles: split few of them off and it
     // goes.  At most a tenth of the foam (a fast region's share) stays in
     // its step instead.
-    if (topoValid_ && carried_ &&
+    if (topoValid_ && !measuredRadii_.empty() &&
         Scalar(std::count(isLone.begin(), isLone.end(), std::uint8_t(1))) <= maxKeptLoneShare * Scalar(n))
     {
         if (groups) groups->clear();

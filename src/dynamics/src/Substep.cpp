@@ -601,7 +601,7 @@ void BubbleFoam::correctMovedVolumes(const std::vector<Vec3>& xMeasured, Scalar 
     const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
     if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, xMeasured, V, factor, gh);
     else correctVolumes(b_, V, factor, gh);
-    topoValid_ = carried_ = false;
+    topoValid_ = false;
     measuredRadii_.clear();
 }
 
@@ -661,10 +661,10 @@ void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepSt
         else correctVolumes(b_, topo_.volumes, factor, gh);
         topoValid_ = false;
     }
-    carried_ = !rMeasured.empty() && topo_.hidden.empty();
-    if (carried_) carryVolumes(b_, rMeasured, measured, topo_);
-    topoValid_ = carried_;
-    measuredRadii_ = carried_ ? std::move(rMeasured) : std::vector<Scalar>();
+    const bool carried = !rMeasured.empty() && topo_.hidden.empty();
+    if (carried) carryVolumes(b_, rMeasured, measured, topo_);
+    topoValid_ = carried;
+    measuredRadii_ = carried ? std::move(rMeasured) : std::vector<Scalar>();
 }
 
 void BubbleFoam::remeasure(const std::vector<Scalar>& measuredRadii)
@@ -677,17 +677,16 @@ void BubbleFoam::remeasure(const std::vector<Scalar>& measuredRadii)
     computeGeometry(true, st);
     const VolumeJacobian measured = volumeJacobian(b_.r, topo_, b_.x);
     b_.r = r;
-    carried_ = topo_.hasFilms && topo_.hidden.empty();
-    if (carried_) carryVolumes(b_, measuredRadii, measured, topo_);
-    topoValid_ = carried_;
-    measuredRadii_ = carried_ ? measuredRadii : std::vector<Scalar>();
+    const bool carried = topo_.hasFilms && topo_.hidden.empty();
+    if (carried) carryVolumes(b_, measuredRadii, measured, topo_);
+    topoValid_ = carried;
+    measuredRadii_ = carried ? measuredRadii : std::vector<Scalar>();
 }
 
 void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)
 {
     const bool films = withVolumes && p_.volumeCorrection > 0; // the Jacobian and the move's prediction
     geometry_->compute(b_, withVolumes, films, topo_);
-    carried_ = false;
     measuredRadii_.clear();
     ++st.geometries;
     st.triangulationsKept += topo_.keptTriangulation;

@@ -231,12 +231,14 @@ private:
     Bubbles b_;
     Topology topo_;
     bool topoValid_ = false;
-    bool carried_ = false; ///< topo_ measured before the last measured volume pass, its volumes carried
     /// Lone bubbles kept in the foam proper while a carried geometry serves
     /// it (splitLone), and bubbles apart that the interval's last volume
     /// passes measure with it (finishVolumes): at most this share of it.
     static constexpr Scalar maxKeptLoneShare = 0.1;
-    std::vector<Scalar> measuredRadii_; ///< the radii it measured (carried_ only)
+    /// topo_ measured at these radii before the last measured volume pass,
+    /// its volumes carried to the current ones; empty: topo_ measured the
+    /// state as it is (or is not valid).
+    std::vector<Scalar> measuredRadii_;
     /// The last sub-step's measured volume passes wait for this one's
     /// geometry (correctMeasuredVolumes), or for the interval's end
     /// (finishVolumes).
