@@ -661,7 +661,15 @@ void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepSt
         else correctVolumes(b_, topo_.volumes, factor, gh);
         topoValid_ = false;
     }
-    const bool carried = !rMeasured.empty() && topo_.hidden.empty();
+    if (!rMeasured.empty()) carryGeometry(std::move(rMeasured), measured);
+}
+
+void BubbleFoam::carryGeometry(std::vector<Scalar> rMeasured, const VolumeJacobian& measured)
+{
+    // topo_ was measured at rMeasured (its Jacobian there: measured): its
+    // volumes follow the radii as they are now.  Not with hidden bubbles,
+    // whose cells may open.
+    const bool carried = topo_.hasFilms && topo_.hidden.empty();
     if (carried) carryVolumes(b_, rMeasured, measured, topo_);
     topoValid_ = carried;
     measuredRadii_ = carried ? std::move(rMeasured) : std::vector<Scalar>();
@@ -677,10 +685,7 @@ void BubbleFoam::remeasure(const std::vector<Scalar>& measuredRadii)
     computeGeometry(true, st);
     const VolumeJacobian measured = volumeJacobian(b_.r, topo_, b_.x);
     b_.r = r;
-    const bool carried = topo_.hasFilms && topo_.hidden.empty();
-    if (carried) carryVolumes(b_, measuredRadii, measured, topo_);
-    topoValid_ = carried;
-    measuredRadii_ = carried ? measuredRadii : std::vector<Scalar>();
+    carryGeometry(measuredRadii, measured);
 }
 
 void BubbleFoam::computeGeometry(bool withVolumes, StepStats& st)

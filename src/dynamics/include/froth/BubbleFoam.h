@@ -27,6 +27,8 @@
 
 namespace froth {
 
+struct VolumeJacobian; // froth/VolumeCorrection.h
+
 /// Cumulative bookkeeping: injected == alive + burst + merged + left + killed.
 struct Counters
 {
@@ -213,6 +215,8 @@ private:
     void computeGeometry(bool withVolumes, StepStats& st);
     /// restore(): the carried geometry of a state, from its measured radii.
     void remeasure(const std::vector<Scalar>& measuredRadii);
+    /// The geometry measured at rMeasured serves the current radii.
+    void carryGeometry(std::vector<Scalar> rMeasured, const VolumeJacobian& measured);
     /// The volume correction (method.md §6): the pass on the moved foam with
     /// the geometry measured before the move (xMeasured), and passes that
     /// measure the foam.
