@@ -33,7 +33,7 @@ TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
     std::mt19937 rng(7);
     std::uniform_real_distribution<Scalar> u(0, 1);
     Bubbles b;
-    // Radii over 20:1, as in the coke 100K scene (the grids of 5 levels).
+    // Radii over 20:1, as in the coke 100K scene.
     for (int k = 0; k < 800; ++k)
         add(b, Vec3(u(rng), u(rng), u(rng)) * 0.02, Vec3::Zero(), 1e-4 * std::pow(20.0, u(rng)));
     Topology t;
@@ -54,6 +54,39 @@ TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
     EXPECT_EQ(gotContacts.size(), t.contacts.size()); // each pair once
     EXPECT_EQ(gotWeak.size(), t.weakNeighbours.size());
     EXPECT_FALSE(t.hasVolumes);
+}
+
+TEST(Multirate, OverlapGeometryKeptAcrossStepsFindsWhatAFreshOneFinds)
+{
+    // One geometry over many short steps (its list of pairs within reach
+    // kept while it holds) against a fresh one at every step: the same
+    // contacts and weak neighbours, in the same order, through moves that
+    // stay within its margin, moves past it, and a radius that changes.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<Scalar> u(0, 1);
+    Bubbles b;
+    for (int k = 0; k < 600; ++k)
+        add(b, Vec3(u(rng), u(rng), u(rng)) * 0.015, Vec3::Zero(), 1e-4 * std::pow(20.0, u(rng)));
+    std::vector<Vec3> drift(b.size());
+    for (auto& d : drift) d = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+    const auto kept = makeOverlapGeometry();
+    std::size_t changed = 0;
+    std::vector<std::pair<std::int32_t, std::int32_t>> first;
+    for (int step = 0; step < 40; ++step)
+    {
+        // Steps of up to 0.4 mm (about a fifth of the largest radius) per
+        // bubble, and one bubble growing at step 20.
+        for (std::size_t i = 0; i < b.size(); ++i) b.x[i] += 4e-4 * drift[i];
+        if (step == 20) b.r[7] *= 1.5;
+        Topology a, f;
+        kept->compute(b, false, false, a);
+        makeOverlapGeometry()->compute(b, false, false, f);
+        ASSERT_EQ(a.contacts, f.contacts) << "step " << step;
+        ASSERT_EQ(a.weakNeighbours, f.weakNeighbours) << "step " << step;
+        if (step == 0) first = f.contacts;
+        else changed += f.contacts != first;
+    }
+    EXPECT_GT(changed, 10u); // the contacts did change over the steps
 }
 
 TEST(Multirate, LimitsMarkTheBubblesOfEveryBrokenConstraint)
