@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
-// A uniform grid of cells, each the head of a list of bubbles: one
-// open-addressed table and flat arrays, no allocation per cell (a hash map
-// of vectors spent most of a neighbour search in the allocator): the lone
-// search's (LoneBubbles.cpp).
+// A uniform grid of cells, each a range of bubbles: one open-addressed
+// table and flat arrays, no allocation per cell (a hash map of vectors spent
+// most of a neighbour search in the allocator): the lone search's
+// (LoneBubbles.cpp).
 #pragma once
 
 #include <cstddef>
@@ -20,9 +20,8 @@ public:
         std::size_t cap = 16;
         while (cap < 2 * entries) cap <<= 1;
         keys_.assign(cap, empty);
-        head_.assign(cap, -1);
         mask_ = cap - 1;
-        next_.reserve(entries);
+        slotOf_.reserve(entries);
         member_.reserve(entries);
     }
     /// The key of cell (i, j, k): 21 bits each.
@@ -34,25 +33,39 @@ public:
     {
         const std::size_t h = slot(key);
         keys_[h] = key;
-        next_.push_back(head_[h]);
+        slotOf_.push_back(std::uint32_t(h));
         member_.push_back(i);
-        head_[h] = std::int32_t(member_.size() - 1);
+    }
+    /// After the last add: each cell's members made contiguous (a counting
+    /// sort by cell), latest added first.  Walking linked lists through
+    /// scattered entries was most of the lone search.
+    void finish()
+    {
+        start_.assign(keys_.size() + 1, 0);
+        for (const auto h : slotOf_) ++start_[h + 1];
+        for (std::size_t h = 0; h < keys_.size(); ++h) start_[h + 1] += start_[h];
+        std::vector<std::int32_t> fill(start_.begin() + 1, start_.end());
+        sorted_.resize(member_.size());
+        for (std::size_t e = 0; e < member_.size(); ++e) sorted_[std::size_t(--fill[slotOf_[e]])] = member_[e];
     }
     /// f(i, j) for every two bubbles of this grid that share a cell, and for
     /// every bubble of this grid with every bubble of `with` in its cell
-    /// (once per cell).
+    /// (once per cell).  Both grids finished.
     template <class F>
     void forEachPairWith(const CellLists& with, F&& f) const
     {
         for (std::size_t h = 0; h < keys_.size(); ++h)
         {
-            if (head_[h] < 0) continue;
+            const std::int32_t b = start_[h], e = start_[h + 1];
+            if (b == e) continue;
             const std::size_t w = with.slot(keys_[h]);
-            const std::int32_t other = with.keys_[w] == keys_[h] ? with.head_[w] : -1;
-            for (std::int32_t m = head_[h]; m >= 0; m = next_[m])
+            const bool shared = with.keys_[w] == keys_[h];
+            const std::int32_t ob = shared ? with.start_[w] : 0, oe = shared ? with.start_[w + 1] : 0;
+            for (std::int32_t m = b; m < e; ++m)
             {
-                for (std::int32_t q = next_[m]; q >= 0; q = next_[q]) f(member_[m], member_[q]);
-                for (std::int32_t q = other; q >= 0; q = with.next_[q]) f(member_[m], with.member_[q]);
+                const std::int32_t i = sorted_[std::size_t(m)];
+                for (std::int32_t q = m + 1; q < e; ++q) f(i, sorted_[std::size_t(q)]);
+                for (std::int32_t q = ob; q < oe; ++q) f(i, with.sorted_[std::size_t(q)]);
             }
         }
     }
@@ -66,7 +79,8 @@ private:
         return h;
     }
     std::vector<std::uint64_t> keys_;
-    std::vector<std::int32_t> head_, next_, member_;
+    std::vector<std::uint32_t> slotOf_;
+    std::vector<std::int32_t> member_, start_, sorted_;
     std::size_t mask_ = 0;
 };
 

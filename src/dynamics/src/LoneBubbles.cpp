@@ -149,6 +149,8 @@ std::vector<std::int32_t> findApartGroups(const Bubbles& b, const Parameters& p,
                 for (long c = box[i][2]; c <= box[i][3]; ++c)
                     for (long k = box[i][4]; k <= box[i][5]; ++k)
                         (placed[i] == 2 ? candidates : others).add(CellLists::key(a, c, k), std::int32_t(i));
+    candidates.finish();
+    others.finish();
     if (maxGroup <= 1)
     {
         for (std::size_t i = 0; i < n; ++i) lone[i] = candidate[i];
