@@ -521,6 +521,49 @@ TEST(BubbleFoam, TwoVolumePassesMeasureOneGeometryASubstep)
     EXPECT_LT(worst, 0.02);
 }
 
+// A hidden bubble does not cost a second geometry a sub-step: the carried
+// geometry calls it hidden until the next one, which sees whether the
+// measured pass's growth opened its cell.  It comes back, to within the
+// cluster's volume errors, rather than lingering or overshooting.
+TEST(BubbleFoam, HiddenBubbleCarriedAndBackWithOneGeometryASubstep)
+{
+    const FlatLiquid liquid = FlatLiquid::still(0);
+    const std::unique_ptr<BubbleFoam> foam = settledLooseCluster(liquid);
+    BubbleFoam& a = *foam;
+    // Nested near the centre of the bubble nearest the cluster's centre:
+    // its neighbours all round cut off the far side of the radical plane,
+    // where its cell would be.
+    const Bubbles& b = a.bubbles();
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& x : b.x) centre += x / Scalar(b.size());
+    std::size_t host = 0;
+    for (std::size_t i = 1; i < b.size(); ++i)
+        if ((b.x[i] - centre).norm() < (b.x[host] - centre).norm()) host = i;
+    const BubbleId id = a.inject(b.x[host] + Vec3(0.5, 0, 0) * b.r[host], Vec3::Zero(), 0.4 * b.r[host]);
+    Topology t;
+    makePowerDiagramGeometry(false)->compute(a.bubbles(), true, false, t);
+    ASSERT_EQ(t.hidden.size(), 1u) << "the nested bubble is not hidden";
+    int substeps = 0, geometries = 0, hiddenAdvances = 0;
+    for (int s = 0; s < 40; ++s)
+    {
+        const StepStats st = a.advance(&liquid, nullptr, 0.005);
+        ASSERT_EQ(st.lone, 0u);
+        substeps += st.substeps;
+        geometries += st.geometries;
+        hiddenAdvances += st.hidden > 0;
+    }
+    ASSERT_GT(hiddenAdvances, 0) << "the bubble showed at once: nothing carried while hidden";
+    ASSERT_GE(substeps, 40);
+    // One more for the injection, which invalidates the carried geometry.
+    EXPECT_EQ(geometries, substeps + 1);
+    makePowerDiagramGeometry(false)->compute(a.bubbles(), true, false, t);
+    EXPECT_TRUE(t.hidden.empty());
+    const auto at = std::find(a.bubbles().id.begin(), a.bubbles().id.end(), id) - a.bubbles().id.begin();
+    ASSERT_LT(std::size_t(at), a.bubbles().size()) << "the nested bubble is gone";
+    const Scalar V0 = a.bubbles().V0[std::size_t(at)];
+    EXPECT_LT(std::abs(t.volumes[std::size_t(at)] - V0) / V0, 0.05);
+}
+
 // The parallel broadcast restores every replica, the master too, from the
 // master's state after each advance (frothState.C, syncReplicas): with the
 // measured radii, a foam restored after every advance steps as the one

@@ -632,8 +632,7 @@ void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepSt
     // is valid).  carry: the last one's geometry serves the sub-step, its
     // volumes carried across the pass's change of the radii (second order
     // in a change of a fraction of the volume error), so that a sub-step
-    // with two passes measures one geometry; not with hidden bubbles, whose
-    // cells may open.
+    // with two passes measures one geometry.
     PhaseTimes& T = st.seconds;
     const std::vector<Scalar> factor = solidFactors();
     const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
@@ -667,9 +666,12 @@ void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepSt
 void BubbleFoam::carryGeometry(std::vector<Scalar> rMeasured, const VolumeJacobian& measured)
 {
     // topo_ was measured at rMeasured (its Jacobian there: measured): its
-    // volumes follow the radii as they are now.  Not with hidden bubbles,
-    // whose cells may open.
-    const bool carried = topo_.hasFilms && topo_.hidden.empty();
+    // volumes follow the radii as they are now.  Its hidden bubbles stay
+    // hidden until the next geometry (no film, no volume to carry): the
+    // pass on the moved foam grows them by its bound again, whether or not
+    // the last one's growth opened their cells, and the next measured pass
+    // corrects what shows.
+    const bool carried = topo_.hasFilms;
     if (carried) carryVolumes(b_, rMeasured, measured, topo_);
     topoValid_ = carried;
     measuredRadii_ = carried ? std::move(rMeasured) : std::vector<Scalar>();
