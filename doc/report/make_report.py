@@ -793,6 +793,20 @@ def scenes(data):
     s = "\n".join(out)
     for name, m in metas.items():
         s += "\n\n" + caption(m, f"Scene {name}.")
+    # How fast the machine was when the scenes ran: its floor then (the
+    # seconds above are one core's of a shared machine whose speed varies
+    # from day to day) against section 2's.
+    p = os.path.join(data, "scenes", "floor.json")
+    if os.path.exists(p):
+        f = json.load(open(p))
+        bench = os.path.join(data, "bench", "geometry-100000.json")
+        then = ""
+        if os.path.exists(bench):
+            b = read_jsonl(bench)
+            if b and b[-1].get("floor_s"):
+                then = f" (in section 2's run: {g(b[-1]['floor_s'])} s)"
+        s += (f"\n\nThe machine's speed when the scenes ran: a bare CGAL triangulation of {f['bubbles']:,} "
+              f"bubbles took {g(f['floor_s'])} s (`{f['command']}`, {f['date']}){then}.")
     return s
 
 
