@@ -26,16 +26,23 @@ void add(Bubbles& b, const Vec3& x, const Vec3& v, Scalar r)
     b.push(BubbleId(b.size()), x, v, r, 4.0 / 3.0 * pi * r * r * r, -1);
 }
 
+// n bubbles at rest in a cube of the given side, radii log-uniform over
+// 20:1 (0.1-2 mm), as in the coke 100K scene.
+Bubbles swarm(unsigned seed, int n, Scalar side)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<Scalar> u(0, 1);
+    Bubbles b;
+    for (int k = 0; k < n; ++k)
+        add(b, Vec3(u(rng), u(rng), u(rng)) * side, Vec3::Zero(), 1e-4 * std::pow(20.0, u(rng)));
+    return b;
+}
+
 } // namespace
 
 TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
 {
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<Scalar> u(0, 1);
-    Bubbles b;
-    // Radii over 20:1, as in the coke 100K scene.
-    for (int k = 0; k < 800; ++k)
-        add(b, Vec3(u(rng), u(rng), u(rng)) * 0.02, Vec3::Zero(), 1e-4 * std::pow(20.0, u(rng)));
+    const Bubbles b = swarm(7, 800, 0.02);
     Topology t;
     makeOverlapGeometry()->compute(b, false, false, t);
     std::set<std::pair<int, int>> contacts, weak;
@@ -62,11 +69,9 @@ TEST(Multirate, OverlapGeometryKeptAcrossStepsFindsWhatAFreshOneFinds)
     // kept while it holds) against a fresh one at every step: the same
     // contacts and weak neighbours, in the same order, through moves that
     // stay within its margin, moves past it, and a radius that changes.
-    std::mt19937 rng(11);
+    Bubbles b = swarm(11, 600, 0.015);
+    std::mt19937 rng(12);
     std::uniform_real_distribution<Scalar> u(0, 1);
-    Bubbles b;
-    for (int k = 0; k < 600; ++k)
-        add(b, Vec3(u(rng), u(rng), u(rng)) * 0.015, Vec3::Zero(), 1e-4 * std::pow(20.0, u(rng)));
     std::vector<Vec3> drift(b.size());
     for (auto& d : drift) d = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
     const auto kept = makeOverlapGeometry();
