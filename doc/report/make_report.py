@@ -804,9 +804,9 @@ def scenes(data):
         if os.path.exists(bench):
             b = read_jsonl(bench)
             if b and b[-1].get("floor_s"):
-                then = f" (in section 2's run: {g(b[-1]['floor_s'])} s)"
+                then = f"; in section 2's run, {g(b[-1]['floor_s'])} s"
         s += (f"\n\nThe machine's speed when the scenes ran: a bare CGAL triangulation of {f['bubbles']:,} "
-              f"bubbles took {g(f['floor_s'])} s (`{f['command']}`, {f['date']}){then}.")
+              f"bubbles took {g(f['floor_s'])} s (`{f['command']}`, {f['date']}{then}).")
     return s
 
 
