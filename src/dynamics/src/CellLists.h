@@ -37,8 +37,9 @@ public:
         member_.push_back(i);
     }
     /// After the last add: each cell's members made contiguous (a counting
-    /// sort by cell), latest added first.  Walking linked lists through
-    /// scattered entries was most of the lone search.
+    /// sort by cell), latest added first, so that a cell's walk reads
+    /// memory in order (lists through scattered entries stall the search
+    /// on their loads).
     void finish()
     {
         start_.assign(keys_.size() + 1, 0);
