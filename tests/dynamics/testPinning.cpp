@@ -59,6 +59,23 @@ WallRun onTheWall(const Parameters& p, Scalar r, Scalar T)
 
 } // namespace
 
+TEST(Pinning, SlidingBubbleTravelsAtItsVelocityWhateverTheStep)
+{
+    // A bubble above the pinning radius slides up the glass just off it: at
+    // steps of 5 ms and of a frame it covers what its velocity says, but
+    // for the first step's lag (implicit Euler starts it at rest).
+    Parameters fine = glass(), coarse = glass();
+    fine.maxStep = 0.005;
+    coarse.maxStep = 1.0 / 30;
+    const Scalar r = 1.5 * pinningRadius(fine), T = 0.5;
+    const WallRun a = onTheWall(fine, r, T), b = onTheWall(coarse, r, T);
+    const Scalar v = a.v.z();
+    EXPECT_NEAR(b.v.z(), v, 0.01 * v);
+    EXPECT_GT(b.x.z() - b.x0.z(), v * (T - 2 * coarse.maxStep)) << b.x.transpose();
+    EXPECT_NEAR(b.x.z(), a.x.z(), 1.5 * v * coarse.maxStep);
+    EXPECT_LT(b.x.x(), 0.5 * r); // along the wall
+}
+
 TEST(Pinning, ForceOfTheContactWidth)
 {
     Parameters p;
@@ -122,7 +139,9 @@ TEST(Pinning, SmallBubbleStaysOnAVerticalWallLargeOneSlides)
     // Above it: it slides, at the speed where drag takes what the pinning
     // leaves of its lift.
     const Scalar large = 1.5 * rc;
-    const WallRun c = onTheWall(p, large, 1.0);
+    // (Half a second: it is still below the surface, 8 cm up.)
+    const Scalar T = 0.5;
+    const WallRun c = onTheWall(p, large, T);
     const Scalar V = 4.0 / 3.0 * pi * large * large * large;
     const Scalar rest = (p.rhoLiquid * V - gravitationalMass(p, V, 1)) * p.g.norm() - pinningForce(p, large, c.psi);
     Scalar lo = 0, hi = 1;
@@ -133,10 +152,8 @@ TEST(Pinning, SmallBubbleStaysOnAVerticalWallLargeOneSlides)
     }
     EXPECT_NEAR(c.v.z(), lo, 0.01 * lo);
     EXPECT_LT(c.v.z(), 0.9 * terminalVelocity(p, large));
-    // (It moves slower than that at first: its film drains before its
-    // centre settles on the wall, and the wall pass moves a centre close
-    // to a wall along it in steps of its distance.)
-    EXPECT_GT(c.x.z() - c.x0.z(), 0.1 * lo);
+    // It gets there within a few steps, and covers nearly that distance.
+    EXPECT_GT(c.x.z() - c.x0.z(), 0.8 * lo * T);
     EXPECT_LT(c.psi, 0.5 * large); // along the wall
     std::printf("pinning radius %.3f mm; r = %.3f mm moved %.2e m in 2 s; r = %.3f mm slides at %.4f m/s "
                 "(expected %.4f, free rise %.4f)\n",

@@ -209,10 +209,21 @@ void BubbleFoam::enforceWalls(const SolidField& solid, const std::vector<Vec3>& 
                 continue;
             }
             p[k] += d * (ps[m] / len);
+            normal[k] = gp[m].normalized();
             next.push_back(k);
         }
         live.swap(next);
     }
+    // A centre moving along a wall just off it (psi above the contact's
+    // threshold) advances by its tiny psi a round: where the rounds run out,
+    // the wall met is the last one sampled, and the rest slides along it (a
+    // bubble sliding up a glass would crawl at a few psi per step).
+    for (const auto k : live)
+        if (normal[k].allFinite() && normal[k].squaredNorm() > 0)
+        {
+            hit[k] = 1;
+            wallNormals_[act[k]].add(normal[k]);
+        }
     // Slide the rest of the displacement along the wall, then project.
     std::vector<std::int32_t> slid;
     std::vector<Vec3> start(p);
