@@ -179,10 +179,11 @@ ShotResult shoot(bool multirate, Scalar maxStep = 0)
     p.burstRate = 0;
     p.hangingTime = 0;
     p.multirate = multirate;
-    // The partition's error alone: full volume passes at any step (the
-    // preset's half passes at the cluster's long steps restore the squeezed
-    // small bubbles more slowly, and they end 5 % of their rise lower).
+    // The partition's error alone: full, undamped volume passes at any step
+    // (half passes at the cluster's long steps restore the squeezed small
+    // bubbles more slowly, and they end 5 % of their rise lower).
     p.volumePassShare = 1;
+    p.volumeDamping = 0;
     BubbleFoam foam(p);
     const Scalar R = 1e-3, r = 1e-4, vt = terminalVelocity(p, R), z0 = -0.05;
     for (int i = 0; i < 7; ++i)

@@ -81,7 +81,7 @@ int usage(const std::string& why)
                  "usage: frothBench --scene soap4k|coke16k|coke100k [--entry SECONDS] [--rest SECONDS]\n"
                  "       [--bubbles N] [--seed S] [--volumes every|end] [--max-displacement RADII]\n"
                  "       [--volume-passes N] [--induced-flow SHARE] [--multirate 0|1]\n"
-                 "       [--max-step SECONDS] [--pass-share SHARE] [--pcg-tolerance TOL]\n",
+                 "       [--max-step SECONDS] [--pass-share SHARE] [--volume-damping MU] [--pcg-tolerance TOL]\n",
                  why.c_str());
     return 2;
 }
@@ -94,7 +94,7 @@ int runSceneBenchmark(int argc, char** argv)
     long seed = 1, bubbles = -1;
     double entry = -1, rest = -1, maxDisp = -1, flow = -1;
     long multirate = -1;
-    double maxStep = -1, passShare = -1, pcgTolerance = -1;
+    double maxStep = -1, passShare = -1, pcgTolerance = -1, damping = -1;
     long passes = -1;
     for (int k = 1; k < argc; ++k)
     {
@@ -114,6 +114,7 @@ int runSceneBenchmark(int argc, char** argv)
         else if (a == "--multirate") multirate = std::strtol(v, &end, 10);
         else if (a == "--max-step") maxStep = std::strtod(v, &end);
         else if (a == "--pass-share") passShare = std::strtod(v, &end);
+        else if (a == "--volume-damping") damping = std::strtod(v, &end);
         else if (a == "--pcg-tolerance") pcgTolerance = std::strtod(v, &end);
         else return usage("unknown option " + a);
         if (!end || *end) return usage("bad value '" + std::string(v) + "' for " + a);
@@ -131,6 +132,7 @@ int runSceneBenchmark(int argc, char** argv)
     if (multirate >= 0) p.multirate = multirate != 0;
     if (maxStep > 0) p.maxStep = maxStep;
     if (passShare > 0) p.volumePassShare = passShare;
+    if (damping >= 0) p.volumeDamping = damping;
     if (pcgTolerance > 0) p.pcgTolerance = pcgTolerance;
     PaperSceneRun run(sc, p, std::uint64_t(seed));
 

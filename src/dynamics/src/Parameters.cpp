@@ -155,11 +155,13 @@ Parameters Parameters::preset(const std::string& name)
         // volume error (doc/speed-vs-error.md, the paper's scenes).
         p.maxDisplacement = 1.0;
         p.volumePasses = 2;
-        // Each pass takes at most half of the volume error: full passes at
-        // steps of 1/60 s swing in the coke 16K scene's raft (squeezed
-        // bubbles below half their volume come and go), where the fast
-        // regions let the foam take such steps (doc/speed-vs-error.md).
-        p.volumePassShare = 0.5;
+        // A calm 30 Hz frame in one sub-step: the limits on relative motion,
+        // crossings and contact changes still cut the steps that need it.
+        p.maxStep = 1.0 / 30;
+        // Full Newton passes, damped: undamped, at steps of a frame, squeezed
+        // bubbles of the coke 16K scene's surface raft swing between the
+        // per-pass bounds (froth/VolumeCorrection.h, doc/speed-vs-error.md).
+        p.volumeDamping = 1;
     }
     else if (name == "beer")
     {
@@ -259,6 +261,7 @@ void Parameters::validate() const
     nonNegative("volumeCorrection", volumeCorrection);
     if (volumePasses < 0 || volumePasses > 100)
         throw InvalidInput("volumePasses", "parameter volumePasses: must lie in [0, 100]");
+    nonNegative("volumeDamping", volumeDamping);
     if (!(volumePassShare > 0 && volumePassShare <= 1))
         throw InvalidInput("volumePassShare", "parameter volumePassShare: must lie in (0, 1]");
     positive("solidVolumeFactor", solidVolumeFactor);

@@ -610,7 +610,7 @@ void BubbleFoam::correctMovedVolumes(const std::vector<Vec3>& xMeasured, Scalar 
     const std::vector<Scalar> V = movedVolumes(b_, topo_, xMeasured);
     st.maxVolumeErrorBeforeCorrection = std::max(st.maxVolumeErrorBeforeCorrection, volumeError(b_, V, factor).max);
     const Scalar gh = std::min(p_.volumeCorrection * h, p_.volumePassShare);
-    if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, xMeasured, V, factor, gh);
+    if (p_.volumeMethod == VolumeMethod::newton) correctVolumesNewton(b_, topo_, xMeasured, V, factor, gh, p_.volumeDamping);
     else correctVolumes(b_, V, factor, gh);
     topoValid_ = false;
     measuredRadii_.clear();
@@ -665,8 +665,8 @@ void BubbleFoam::correctMeasuredVolumes(Scalar h, int passes, bool carry, StepSt
         }
         if (p_.volumeMethod == VolumeMethod::newton)
         {
-            if (last) correctVolumesNewton(b_, topo_, measured, topo_.volumes, factor, gh);
-            else correctVolumesNewton(b_, topo_, b_.x, topo_.volumes, factor, gh);
+            if (last) correctVolumesNewton(b_, topo_, measured, topo_.volumes, factor, gh, p_.volumeDamping);
+            else correctVolumesNewton(b_, topo_, b_.x, topo_.volumes, factor, gh, p_.volumeDamping);
         }
         else correctVolumes(b_, topo_.volumes, factor, gh);
         topoValid_ = false;

@@ -100,14 +100,14 @@ void carryVolumes(const Bubbles& b, const std::vector<Scalar>& rBefore, const Vo
 }
 
 int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& V,
-                         const std::vector<Scalar>& factor, Scalar gammaH)
+                         const std::vector<Scalar>& factor, Scalar gammaH, Scalar damping)
 {
     if (b.empty() || !(gammaH > 0)) return 0;
-    return correctVolumesNewton(b, t, volumeJacobian(b.r, t, x), V, factor, gammaH);
+    return correctVolumesNewton(b, t, volumeJacobian(b.r, t, x), V, factor, gammaH, damping);
 }
 
 int correctVolumesNewton(Bubbles& b, const Topology& t, const VolumeJacobian& jac, const std::vector<Scalar>& V,
-                         const std::vector<Scalar>& factor, Scalar gammaH)
+                         const std::vector<Scalar>& factor, Scalar gammaH, Scalar damping)
 {
     const std::size_t n = b.size();
     const Scalar gh = std::min<Scalar>(1, std::max<Scalar>(0, gammaH));
@@ -127,7 +127,7 @@ int correctVolumesNewton(Bubbles& b, const Topology& t, const VolumeJacobian& ja
     for (std::size_t i = 0; i < n; ++i)
     {
         rhs[i] = hidden[i] ? 0.0 : gh * (b.V0[i] / factor[i] - V[i]);
-        entries.emplace_back(i, i, jac.diag[i]);
+        entries.emplace_back(i, i, (1 + damping) * jac.diag[i]);
     }
     Eigen::SparseMatrix<Scalar> J(n, n);
     J.setFromTriplets(entries.begin(), entries.end());

@@ -96,7 +96,7 @@ Usage
         preset            | coke, beer, soap or pouringWater        | no       | none: physical defaults
         physicalProperties | sigma, rhoLiquid, rhoGas, muGas, muLiquid, g, filmThickness, bubbleRadius, liquidFraction, referenceStep | no | from transportProperties and constant/g, else water and air
         forces            | Force models to evaluate (frothForce.H) | no       | those of the preset
-        maxDeltaT         | Largest foam step [s]                   | no       | preset (0.02)
+        maxDeltaT         | Largest foam step [s]                   | no       | preset (0.02, coke 1/30)
         minDeltaT         | Smallest foam step after retries [s]    | no       | preset (1e-6)
         maxDisplacement   | Largest relative move per step, in radii | no      | preset (0.5, coke 1)
         minInterval       | Least fluid time between foam advances [s] | no    | 0 (every fluid step)
@@ -106,7 +106,7 @@ Usage
         surfaceBand       | Half-width of the band where phi is exact [m] | no | 4 x largest bubble diameter
         solver            | preconditioner, tolerance, maxIterations, warmStart, loneBubbles, multirate | no | preset
         mass              | addedMass, filmMassFraction             | no       | preset
-        volumeCorrection  | method (newton, relaxation), gamma, passes, passShare, solidFactor, measure | no | preset
+        volumeCorrection  | method (newton, relaxation), gamma, passes, passShare, damping, solidFactor, measure | no | preset
         bursting          | law (hazard, paper), rate, referenceStep, coalesce, wallFactor, wallDistance, hangingTime | no | preset
         classification    | samples, sphereSampling (classification of surface bubbles) | no | preset (32), tangentPlane
         seed              | Seed of all random numbers              | no       | 1
@@ -143,7 +143,8 @@ Usage
         volumeCorrection.method           | newton (one Newton step on all the power weights) or relaxation (the paper's per-bubble relaxation of the radii) | newton
         volumeCorrection.gamma            | correction rate [1/s]        | preset
         volumeCorrection.passes           | passes per step              | preset
-        volumeCorrection.passShare        | the most of the volume error one pass takes (gamma h clamped to it) | preset (1, coke 0.5)
+        volumeCorrection.passShare        | the most of the volume error one pass takes (gamma h clamped to it) | preset (1)
+        volumeCorrection.damping          | Marquardt damping of the Newton pass: the Jacobian's diagonal times 1 + damping | preset (0, coke 1)
         volumeCorrection.solidFactor      | volume factor at a solid     | preset (1)
         volumeCorrection.measure          | froth.dat's volume error after the last pass (one more geometry per step) instead of before it | false
         bursting.law                      | hazard or paper              | hazard

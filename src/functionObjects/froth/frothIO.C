@@ -411,7 +411,7 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         checkKeywords
         (
             vd,
-            {"method", "gamma", "passes", "passShare", "solidFactor", "measure"},
+            {"method", "gamma", "passes", "passShare", "damping", "solidFactor", "measure"},
             " volumeCorrection"
         );
         params_.volumeMethod =
@@ -421,6 +421,8 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
         params_.volumePasses = vd.getOrDefault<label>("passes", params_.volumePasses);
         params_.volumePassShare =
             vd.getOrDefault<scalar>("passShare", params_.volumePassShare);
+        params_.volumeDamping =
+            vd.getOrDefault<scalar>("damping", params_.volumeDamping);
         params_.solidVolumeFactor =
             vd.getOrDefault<scalar>("solidFactor", params_.solidVolumeFactor);
         params_.measureVolumes =
@@ -484,6 +486,7 @@ void Foam::functionObjects::frothFunctionObject::readParameters(const dictionary
             {"pcgMaxIterations", "solver.maxIterations"},
             {"volumePasses", "volumeCorrection.passes"},
             {"volumePassShare", "volumeCorrection.passShare"},
+            {"volumeDamping", "volumeCorrection.damping"},
             {"volumeCorrection", "volumeCorrection.gamma"},
             {"solidVolumeFactor", "volumeCorrection.solidFactor"},
             {"burstReferenceStep", "bursting.referenceStep"},

@@ -44,9 +44,19 @@ void correctVolumes(Bubbles& b, const std::vector<Scalar>& volumes, const std::v
 /// SPD, solved by CG.  A bubble grows only by the volume its neighbours give
 /// up or its free surface can take, so a squeezed bubble is not inflated
 /// past what its cell can hold.  Hidden bubbles (no cell) grow by the
-/// per-pass bound until they show.  Returns the CG iterations.
+/// per-pass bound until they show.
+///
+/// damping (Marquardt) scales J's diagonal by 1 + damping.  Where the
+/// volumes follow the weights far from linearly (a ball about to fill its
+/// cell, a film opening or closing, centres moved a long step since they
+/// were measured), the undamped step asks for changes the per-pass bound
+/// clips, and a clipped bubble and its neighbours swing from one bound to
+/// the other at every pass.  The damped step takes 1 / (1 + damping) of a
+/// bubble's own error, and less of the nearly singular modes (weights
+/// raised together across a closed cluster move only its rim).  Returns
+/// the CG iterations.
 int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& volumes,
-                         const std::vector<Scalar>& factor, Scalar gammaH);
+                         const std::vector<Scalar>& factor, Scalar gammaH, Scalar damping = 0);
 
 /// The Jacobian of the cell volumes in the power weights w_i = r_i^2 above,
 /// of the geometry t measured with the centres at x and the radii r: the
@@ -59,7 +69,8 @@ struct VolumeJacobian
 VolumeJacobian volumeJacobian(const std::vector<Scalar>& r, const Topology& t, const std::vector<Vec3>& x);
 /// The Newton pass above with its Jacobian given (measured with b's radii).
 int correctVolumesNewton(Bubbles& b, const Topology& t, const VolumeJacobian& jacobian,
-                         const std::vector<Scalar>& volumes, const std::vector<Scalar>& factor, Scalar gammaH);
+                         const std::vector<Scalar>& volumes, const std::vector<Scalar>& factor, Scalar gammaH,
+                         Scalar damping = 0);
 
 /// The volumes of t carried, to first order, across a change of the radii
 /// from rBefore (those t was measured with, at the current centres) to b's:
