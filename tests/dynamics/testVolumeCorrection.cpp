@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "froth/Topology.h"
@@ -93,4 +94,68 @@ TEST(VolumeCorrection, NewtonPassApproachesTheTargets)
     const VolumeError after = volumeError(b, measure(b), factor);
     EXPECT_LT(after.max, 0.2 * before.max);
     EXPECT_LT(after.mean, 0.2 * before.mean);
+}
+
+// Marquardt damping: a bubble on its own is corrected as without it; in a
+// closed cluster whose inner volumes are all short by the same share (its
+// inner radii 3 % too small), the undamped pass raises the inner weights
+// together, the mode that moves only the rim, the damped one by far less;
+// both bring the volumes closer.
+TEST(VolumeCorrection, DampingLeavesALoneBubbleAndCurbsAClosedClustersCommonMode)
+{
+    const std::vector<Scalar> one(1, 1.0);
+    Bubbles lone;
+    lone.push(0, Vec3::Zero(), Vec3::Zero(), 0.9e-3, 4.0 / 3.0 * pi * 1e-9, -1);
+    Bubbles lone2 = lone;
+    const Topology tl = measure(lone);
+    correctVolumesNewton(lone, tl, lone.x, tl.volumes, one, 0.5);
+    correctVolumesNewton(lone2, tl, lone2.x, tl.volumes, one, 0.5, 1.0);
+    EXPECT_GT(lone.r[0], 0.9e-3);
+    EXPECT_NEAR(lone2.r[0], lone.r[0], 1e-12 * lone.r[0]);
+
+    // A dry cluster: balls larger than the cells' corners (r > sqrt(3)/2 of
+    // the spacing), so that the inner cells have no free surface.
+    const int side = 9;
+    Bubbles b0;
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<Scalar> U(0, 1);
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k)
+            {
+                const Scalar r = 1.7e-3 + 0.05e-3 * U(rng);
+                b0.push(BubbleId(b0.size()), 1.85e-3 * Vec3(i, j, k) + 0.05e-3 * Vec3(U(rng), U(rng), U(rng)), Vec3::Zero(), r,
+                        4.0 / 3.0 * pi * r * r * r, -1);
+            }
+    // The targets of the measured foam, the inner ones 3 % larger.
+    const Topology t0 = measure(b0);
+    ASSERT_TRUE(t0.hidden.empty());
+    std::vector<std::uint8_t> inner(b0.size(), 0);
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k)
+                inner[(i * side + j) * side + k] = std::min({i, j, k, side - 1 - i, side - 1 - j, side - 1 - k}) >= 2;
+    for (std::size_t i = 0; i < b0.size(); ++i) b0.V0[i] = t0.volumes[i] * (inner[i] ? 1.03 : 1.0);
+    const std::vector<Scalar> factor(b0.size(), 1.0);
+    Bubbles plain = b0, damped = b0;
+    correctVolumesNewton(plain, t0, plain.x, t0.volumes, factor, 0.5);
+    correctVolumesNewton(damped, t0, damped.x, t0.volumes, factor, 0.5, 1.0);
+    Scalar plainRaise = 0, dampedRaise = 0, count = 0;
+    for (std::size_t i = 0; i < b0.size(); ++i)
+        if (inner[i])
+        {
+            plainRaise += plain.r[i] / b0.r[i] - 1;
+            dampedRaise += damped.r[i] / b0.r[i] - 1;
+            ++count;
+        }
+    plainRaise /= count;
+    dampedRaise /= count;
+    const Scalar before = volumeError(b0, t0, factor).mean, afterPlain = volumeError(plain, measure(plain), factor).mean,
+                 afterDamped = volumeError(damped, measure(damped), factor).mean;
+    std::printf("inner radii raised by %.3g undamped, %.3g damped; mean volume error %.3g -> %.3g, %.3g\n", plainRaise,
+                dampedRaise, before, afterPlain, afterDamped);
+    EXPECT_GT(plainRaise, 0);
+    EXPECT_LT(dampedRaise, 0.5 * plainRaise);
+    EXPECT_LT(afterPlain, before);
+    EXPECT_LT(afterDamped, before);
 }

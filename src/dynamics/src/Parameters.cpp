@@ -158,10 +158,13 @@ Parameters Parameters::preset(const std::string& name)
         // A calm 30 Hz frame in one sub-step: the limits on relative motion,
         // crossings and contact changes still cut the steps that need it.
         p.maxStep = 1.0 / 30;
-        // Full Newton passes, damped: undamped, at steps of a frame, squeezed
-        // bubbles of the coke 16K scene's surface raft swing between the
-        // per-pass bounds (froth/VolumeCorrection.h, doc/speed-vs-error.md).
-        p.volumeDamping = 1;
+        // Each pass takes at most half of a bubble's own volume error, and
+        // much less of the raft's nearly singular modes: undamped, at steps
+        // of a frame, squeezed bubbles of the coke 16K scene's surface raft
+        // swing between the per-pass bounds (froth/VolumeCorrection.h,
+        // doc/speed-vs-error.md).
+        p.volumePassShare = 0.5;
+        p.volumeDamping = 0.3;
     }
     else if (name == "beer")
     {

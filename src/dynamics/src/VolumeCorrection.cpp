@@ -126,7 +126,7 @@ int correctVolumesNewton(Bubbles& b, const Topology& t, const VolumeJacobian& ja
     for (auto h : t.hidden) hidden[h] = 1;
     for (std::size_t i = 0; i < n; ++i)
     {
-        rhs[i] = hidden[i] ? 0.0 : gh * (b.V0[i] / factor[i] - V[i]);
+        rhs[i] = hidden[i] ? 0.0 : (1 + damping) * gh * (b.V0[i] / factor[i] - V[i]);
         entries.emplace_back(i, i, (1 + damping) * jac.diag[i]);
     }
     Eigen::SparseMatrix<Scalar> J(n, n);

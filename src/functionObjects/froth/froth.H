@@ -143,8 +143,8 @@ Usage
         volumeCorrection.method           | newton (one Newton step on all the power weights) or relaxation (the paper's per-bubble relaxation of the radii) | newton
         volumeCorrection.gamma            | correction rate [1/s]        | preset
         volumeCorrection.passes           | passes per step              | preset
-        volumeCorrection.passShare        | the most of the volume error one pass takes (gamma h clamped to it) | preset (1)
-        volumeCorrection.damping          | Marquardt damping of the Newton pass: the Jacobian's diagonal times 1 + damping | preset (0, coke 1)
+        volumeCorrection.passShare        | the most of the volume error one pass takes (gamma h clamped to it) | preset (1, coke 0.5)
+        volumeCorrection.damping          | Marquardt damping of the Newton pass: the Jacobian's diagonal and the right-hand side times 1 + damping | preset (0, coke 0.3)
         volumeCorrection.solidFactor      | volume factor at a solid     | preset (1)
         volumeCorrection.measure          | froth.dat's volume error after the last pass (one more geometry per step) instead of before it | false
         bursting.law                      | hazard or paper              | hazard

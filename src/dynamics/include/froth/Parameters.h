@@ -157,8 +157,9 @@ struct Parameters
     /// The most of the volume error one pass may take away: gamma h is
     /// clamped to it (1: a full Newton step at the reference step).
     Scalar volumePassShare = 1.0;
-    /// Marquardt damping of the Newton pass: J's diagonal times
-    /// 1 + volumeDamping (froth/VolumeCorrection.h); 0: the plain Newton step.
+    /// Marquardt damping of the Newton pass: J's diagonal and the right-hand
+    /// side times 1 + volumeDamping (froth/VolumeCorrection.h); 0: the plain
+    /// Newton step.
     Scalar volumeDamping = 0;
     Scalar solidVolumeFactor = 1.0; ///< paper: 2 (see doc/parameters.md)
     /// Measure volumes after the move, for the statistics: one more geometry

@@ -46,14 +46,15 @@ void correctVolumes(Bubbles& b, const std::vector<Scalar>& volumes, const std::v
 /// past what its cell can hold.  Hidden bubbles (no cell) grow by the
 /// per-pass bound until they show.
 ///
-/// damping (Marquardt) scales J's diagonal by 1 + damping.  Where the
-/// volumes follow the weights far from linearly (a ball about to fill its
-/// cell, a film opening or closing, centres moved a long step since they
-/// were measured), the undamped step asks for changes the per-pass bound
-/// clips, and a clipped bubble and its neighbours swing from one bound to
-/// the other at every pass.  The damped step takes 1 / (1 + damping) of a
-/// bubble's own error, and less of the nearly singular modes (weights
-/// raised together across a closed cluster move only its rim).  Returns
+/// damping (Marquardt) scales J's diagonal, and the right-hand side with
+/// it, by 1 + damping: a bubble on its own is corrected as before, the
+/// coupled modes less, the nearly singular ones (weights raised together
+/// across a closed cluster move only its rim) much less.  Undamped, those
+/// modes ask for weight changes that grow with the square of the cluster's
+/// width; where the volumes also follow the weights far from linearly (a
+/// ball about to fill its cell, centres moved a long step since they were
+/// measured), the per-pass bound clips them, and a clipped bubble and its
+/// neighbours swing from one bound to the other at every pass.  Returns
 /// the CG iterations.
 int correctVolumesNewton(Bubbles& b, const Topology& t, const std::vector<Vec3>& x, const std::vector<Scalar>& volumes,
                          const std::vector<Scalar>& factor, Scalar gammaH, Scalar damping = 0);
