@@ -841,6 +841,8 @@ def scene_facts(data):
             "soap_layers": get(soap, "layers_end"),
             "head_restless": g(100 * head[0]["value"]) if head else "(not run)",
             "c16k_cpu": get(c16k, "cpu_median"), "k100_cpu": get(k100, "cpu_median"), "c16k_p99": get(c16k, "vol_p99_end"),
+            "c16k_volrun": get(c16k, "vol_max_run"),
+            "c16k_restless": g(100 * c16k["restless_end"]) if c16k else "(not run)",
             "k100_substeps": get(k100, "substeps_median"),
             **{f"c16k_fast_{k}": v for k, v in f16.items()}, **{f"k100_fast_{k}": v for k, v in f100.items()}}
 
