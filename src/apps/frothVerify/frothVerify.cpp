@@ -337,6 +337,52 @@ void foamHead()
     report("foam_head", "bookkeeping_balanced", run.foam().balanced(), "1", run.foam().balanced());
 }
 
+// --- coke_raft --------------------------------------------------------------
+// The coke 16K scene of the paper (apps/common/PaperScenes.h) at the coke
+// preset, whole: 16,000 bubbles of 0.375-1.25 mm released in the liquid,
+// 2 s of entry, then 2 s alone (no bursting).  Its surface raft, one closed
+// cluster of thousands at steps of a frame, is where volume passes that
+// ask too much swing (doc/speed-vs-error.md, Steps of a frame); smaller
+// scenes of the same kind do not show it.
+//   - No bubble below half its volume or hidden at any frame of the rest
+//     (a fresh exact geometry each frame): asserted.
+//   - Volumes at the end: 99 % within 2 % of their target: asserted.
+//   - Sub-steps per frame over the rest: median at most 4, asserted.
+void cokeRaft()
+{
+    const PaperScene sc = paperScene("coke16k");
+    PaperSceneRun run(sc, Parameters::preset(sc.preset), 1);
+    const long frames = run.entryFrames() + std::lround(sc.rest * 30);
+    std::size_t worst = 0, worstBelowHalf = 0, worstHidden = 0;
+    Scalar worstP99 = 0;
+    std::vector<Scalar> substeps;
+    FrameCheck c;
+    for (long f = 0; f < frames; ++f)
+    {
+        const StepStats st = run.frame();
+        if (run.frames() <= run.entryFrames()) continue;
+        c = run.check(true);
+        substeps.push_back(st.substeps);
+        if (c.belowHalf + c.hidden > worst)
+        {
+            worst = c.belowHalf + c.hidden;
+            worstBelowHalf = c.belowHalf;
+            worstHidden = c.hidden;
+        }
+        worstP99 = std::max(worstP99, c.volP99);
+    }
+    std::sort(substeps.begin(), substeps.end());
+    const Scalar medianSubsteps = substeps.empty() ? 0 : substeps[substeps.size() / 2];
+    report("coke_raft", "below_half_or_hidden_at_rest", double(worst), "0", worst == 0,
+           kv("below_half", double(worstBelowHalf)) + ", " + kv("hidden", double(worstHidden)) + ", " +
+               kv("rest_frames", double(substeps.size())) + ", " + kv("bubbles", double(run.foam().bubbles().size())));
+    report("coke_raft", "volume_error_p99", c.volP99, "<= 0.02", c.volP99 <= 0.02,
+           kv("p50", c.volP50) + ", " + kv("max", c.volMax) + ", " + kv("p99_worst_at_rest", worstP99));
+    report("coke_raft", "substeps_per_frame_at_rest", medianSubsteps, "<= 4", medianSubsteps <= 4,
+           kv("max", substeps.empty() ? 0.0 : substeps.back()) + ", " + kv("restless", c.restless));
+    report("coke_raft", "bookkeeping_balanced", run.foam().balanced(), "1", run.foam().balanced());
+}
+
 // --- burst_lifetime_dt ------------------------------------------------------
 // 4000 floating bubbles, apart from each other, at rest on a flat surface:
 // every one is exposed, so every removal is a burst.  Lifetime = age at
@@ -895,6 +941,7 @@ int main(int argc, char** argv)
         {"volume_squeezed_cluster", volumeSqueezedCluster},
         {"burst_lifetime_dt", burstLifetimeDt},
         {"foam_head", foamHead},
+        {"coke_raft", cokeRaft},
         {"drag_laws", dragLaws},
     };
     const std::vector<std::pair<std::string, std::function<void()>>> sweeps = {
