@@ -98,9 +98,11 @@ TEST(VolumeCorrection, NewtonPassApproachesTheTargets)
 
 // Marquardt damping: a bubble on its own is corrected as without it; in a
 // closed cluster whose inner volumes are all short by the same share (its
-// inner radii 3 % too small), the undamped pass raises the inner weights
-// together, the mode that moves only the rim, the damped one by far less;
-// both bring the volumes closer.
+// targets 3 % above their volumes), the undamped pass raises the inner
+// weights together, the mode that moves only the rim, and halves the error
+// (half a pass); the damped one raises them by far less and leaves the
+// error about where it was: that mode is what it holds back, for the
+// passes after it.
 TEST(VolumeCorrection, DampingLeavesALoneBubbleAndCurbsAClosedClustersCommonMode)
 {
     const std::vector<Scalar> one(1, 1.0);
@@ -156,6 +158,6 @@ TEST(VolumeCorrection, DampingLeavesALoneBubbleAndCurbsAClosedClustersCommonMode
                 dampedRaise, before, afterPlain, afterDamped);
     EXPECT_GT(plainRaise, 0);
     EXPECT_LT(dampedRaise, 0.5 * plainRaise);
-    EXPECT_LT(afterPlain, before);
-    EXPECT_LT(afterDamped, before);
+    EXPECT_LT(afterPlain, 0.6 * before);
+    EXPECT_LT(afterDamped, 1.01 * before);
 }
