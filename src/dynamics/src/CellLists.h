@@ -42,12 +42,13 @@ public:
     /// on their loads).
     void finish()
     {
+        // start_[h] counts up to the end of cell h, then back down to its
+        // beginning as its members are placed, the first added last.
         start_.assign(keys_.size() + 1, 0);
-        for (const auto h : slotOf_) ++start_[h + 1];
-        for (std::size_t h = 0; h < keys_.size(); ++h) start_[h + 1] += start_[h];
-        std::vector<std::int32_t> fill(start_.begin() + 1, start_.end());
+        for (const auto h : slotOf_) ++start_[h];
+        for (std::size_t h = 1; h <= keys_.size(); ++h) start_[h] += start_[h - 1];
         sorted_.resize(member_.size());
-        for (std::size_t e = 0; e < member_.size(); ++e) sorted_[std::size_t(--fill[slotOf_[e]])] = member_[e];
+        for (std::size_t e = 0; e < member_.size(); ++e) sorted_[std::size_t(--start_[slotOf_[e]])] = member_[e];
     }
     /// f(i, j) for every two bubbles of this grid that share a cell, and for
     /// every bubble of this grid with every bubble of `with` in its cell
