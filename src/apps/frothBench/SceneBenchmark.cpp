@@ -161,14 +161,14 @@ int runSceneBenchmark(int argc, char** argv)
         (resting ? keptRest : keptEntry) += st.triangulationsKept;
         (resting ? geomRest : geomEntry) += st.geometries;
         std::printf("{\"scene\": \"%s\", \"frame\": %ld, \"t\": %.4f, \"phase\": \"%s\", \"seconds\": %.4f, "
-                    "\"cpu_s\": %.4f, \"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"pcg\": %d, "
+                    "\"cpu_s\": %.4f, \"geometry_s\": %.4f, \"solve_s\": %.4f, \"lone_s\": %.4f, \"fast_s\": %.4f, \"sampling_s\": %.4f, \"classification_s\": %.4f, \"forces_s\": %.4f, \"assembly_s\": %.4f, \"volume_s\": %.4f, \"topology_s\": %.4f, \"substeps\": %d, \"retries\": %d, \"geometries\": %d, \"pcg\": %d, "
                     "\"lone\": %zu, \"lone_steps\": %zu, \"clusters\": %zu, \"cluster_bubbles\": %zu, \"cluster_steps\": %zu, "
                     "\"fast_regions\": %zu, \"fast_bubbles\": %zu, \"fast_neighbours\": %zu, \"fast_steps\": %zu, \"alive\": %zu, \"liquid\": %zu, \"surface\": %zu, \"air\": %zu, "
                     "\"contacts\": %zu, \"speed_ratio\": %.3f, \"speed_ratio_cluster\": %.3f, \"slip_ratio\": %.3f, \"fastest\": [\"%s\", %.4g, %.4g], "
                     "\"restless\": %.4f, \"vol_p50\": %.4g, \"vol_p99\": %.4g, \"vol_max\": %.4g, \"below_half\": %zu, "
                     "\"hidden\": %zu, \"layers\": %.2f, \"kept\": %.3f, \"repairs\": %zu, \"burst\": %llu, \"merged\": %llu}\n",
                     sc.name.c_str(), f, run.foam().time(), resting ? "rest" : "entry", st.seconds.total, cpu, st.seconds.geometry,
-                    st.seconds.solve, st.seconds.lone, st.substeps, st.retries, st.pcgIterations, st.lone, st.loneSteps, st.clusters, st.clusterBubbles, st.clusterSteps,
+                    st.seconds.solve, st.seconds.lone, st.seconds.fast, st.seconds.sampling, st.seconds.classification, st.seconds.forces, st.seconds.assembly, st.seconds.volume, st.seconds.topology, st.substeps, st.retries, st.geometries, st.pcgIterations, st.lone, st.loneSteps, st.clusters, st.clusterBubbles, st.clusterSteps,
                     st.fastRegions, st.fastBubbles, st.fastNeighbours, st.fastSteps, st.alive, st.liquid, st.surface, st.air, st.contacts, c.speedRatio, c.speedRatioCluster, c.slipRatio,
                     toString(c.fastestClass), c.fastestHeight, c.fastestRadius, c.restless, c.volP50, c.volP99, c.volMax,
                     c.belowHalf, c.hidden, c.layers, st.geometries ? double(st.triangulationsKept) / st.geometries : 0.0,

@@ -46,6 +46,7 @@ void PhaseTimes::add(const PhaseTimes& o)
     geometry += o.geometry; sampling += o.sampling; classification += o.classification;
     forces += o.forces; assembly += o.assembly; solve += o.solve; walls += o.walls;
     volume += o.volume; topology += o.topology; lone += o.lone; total += o.total;
+    fast += o.fast;
 }
 
 BubbleFoam::BubbleFoam(const Parameters& p, std::unique_ptr<Geometry> geometry) : p_(p), geometry_(std::move(geometry))

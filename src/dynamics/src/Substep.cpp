@@ -316,7 +316,11 @@ Scalar BubbleFoam::substep(const LiquidField* liquid, const SolidField* solid, S
         PhaseTimer timer(T.walls);
         enforceWalls(*solid, xMoved_, st);
     }
-    if (!fast_.empty()) advanceFast(liquid, solid, h, x0, v0, st);
+    if (!fast_.empty())
+    {
+        PhaseTimer timer(T.fast);
+        advanceFast(liquid, solid, h, x0, v0, st);
+    }
     for (std::size_t i = 0; i < b_.size(); ++i)
         if (b_.cls[i] != BubbleClass::liquid) b_.age[i] += h;
     topoValid_ = false;

@@ -41,6 +41,8 @@ struct PhaseTimes
 {
     double geometry = 0, sampling = 0, classification = 0, forces = 0, assembly = 0, solve = 0,
            walls = 0, volume = 0, topology = 0, lone = 0, total = 0;
+    /// The fast regions' own steps, whose phases the others count too.
+    double fast = 0;
     void add(const PhaseTimes& o);
 };
 
