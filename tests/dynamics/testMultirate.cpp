@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright froth authors
 // Multirate sub-steps (froth/BubbleFoam.h, BubbleFoamMultirate.cpp): the
-// overlap geometry of a fast region against all pairs, the limits' marks,
+// overlap geometry of a fast region against all pairs (kept across steps,
+// along the bubbles' paths), the limits' marks,
 // a given velocity in the solve, and a small bubble shot into a cluster,
 // stepped with and without a fast region of its own.
 #include <gtest/gtest.h>
@@ -92,6 +93,44 @@ TEST(Multirate, OverlapGeometryKeptAcrossStepsFindsWhatAFreshOneFinds)
         else changed += f.contacts != first;
     }
     EXPECT_GT(changed, 10u); // the contacts did change over the steps
+}
+
+TEST(Multirate, OverlapGeometryAlongThePathsFindsWhatAFreshOneFinds)
+{
+    // The pairs searched once along the bubbles' paths over a horizon, then
+    // kept while each bubble stays near its path, against a fresh search at
+    // every step: bubbles that follow their velocities, a fast one whose
+    // path crosses the swarm, one that turns off its path half-way, and one
+    // so fast that its path spans the swarm many times (tested against all).
+    Bubbles b = swarm(13, 600, 0.015);
+    std::mt19937 rng(14);
+    std::uniform_real_distribution<Scalar> u(0, 1);
+    for (auto& v : b.v) v = 0.05 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+    b.v[3] = Vec3(0.6, 0, 0);
+    b.x[9] = Vec3(0.002, 0.004, 0.0075);
+    b.r[9] = 1.5e-3;
+    b.v[9] = Vec3(0, 0.2, 0);
+    b.x[17] = Vec3(0.0075, 0.0075, 0.0075);
+    b.r[17] = 1.5e-3;
+    b.v[17] = Vec3(0, 0, 1000);
+    const Scalar horizon = 0.02;
+    const int steps = 20;
+    const auto kept = makeOverlapGeometry(horizon);
+    std::size_t changed = 0;
+    std::vector<std::pair<std::int32_t, std::int32_t>> first;
+    for (int step = 0; step < steps; ++step)
+    {
+        Topology a, f;
+        kept->compute(b, false, false, a);
+        makeOverlapGeometry()->compute(b, false, false, f);
+        ASSERT_EQ(a.contacts, f.contacts) << "step " << step;
+        ASSERT_EQ(a.weakNeighbours, f.weakNeighbours) << "step " << step;
+        if (step == 0) first = f.contacts;
+        else changed += f.contacts != first;
+        if (step == steps / 2) b.v[9] = Vec3(1.0, 0, 0);
+        for (std::size_t i = 0; i < b.size(); ++i) b.x[i] += (horizon / steps) * b.v[i];
+    }
+    EXPECT_GT(changed, 5u); // the contacts did change over the steps
 }
 
 TEST(Multirate, LimitsMarkTheBubblesOfEveryBrokenConstraint)

@@ -115,7 +115,7 @@ void BubbleFoam::advanceFast(const LiquidField* liquid, const SolidField* solid,
     // The flow the whole foam induced at the step's start: the region's
     // bubbles alone would miss the part of those around it.
     q.inducedFlow = withFlow ? 0 : q.inducedFlow;
-    BubbleFoam own(q, makeOverlapGeometry());
+    BubbleFoam own(q, makeOverlapGeometry(h));
     own.splitClusters_ = false;
     State s;
     s.bubbles = std::move(region);

@@ -3,7 +3,7 @@
 // A uniform grid of cells, each a range of bubbles: one open-addressed
 // table and flat arrays, no allocation per cell (a hash map of vectors spent
 // most of a neighbour search in the allocator): the lone search's
-// (LoneBubbles.cpp).
+// (LoneBubbles.cpp) and the overlaps' (OverlapGeometry.cpp).
 #pragma once
 
 #include <cstddef>
@@ -70,6 +70,17 @@ public:
                 for (std::int32_t q = ob; q < oe; ++q) f(i, with.sorted_[std::size_t(q)]);
             }
         }
+    }
+
+    /// f(key, i, j) for every two bubbles that share a cell, once per cell.
+    /// Finished.
+    template <class F>
+    void forEachPairInCell(F&& f) const
+    {
+        for (std::size_t h = 0; h < keys_.size(); ++h)
+            for (std::int32_t m = start_[h]; m < start_[h + 1]; ++m)
+                for (std::int32_t q = m + 1; q < start_[h + 1]; ++q)
+                    f(keys_[h], sorted_[std::size_t(m)], sorted_[std::size_t(q)]);
     }
 
 private:

@@ -4,17 +4,22 @@
 // a fast region's own sub-steps (froth/Topology.h, makeOverlapGeometry).
 //
 // A region takes many short steps over one of the foam's, and its bubbles
-// move little in each: the pairs within reach are searched once, with a
-// margin (a Verlet list), and each step keeps those of them that are
-// neighbours now.  The list holds while no bubble has moved more than half
-// the margin since it was searched (then no pair outside it can have come
-// within reach) and the bubbles are the same, with the same radii.
+// move little in each, but its fast ones far over all of them: the pairs
+// within reach are searched once along the paths the bubbles take at their
+// velocities over the region's step (the horizon), with a slack of half
+// the largest radius round each path (a Verlet list of swept capsules),
+// and each step keeps those of them that are neighbours now.  The list
+// holds while every bubble is within its slack of its path (then no pair
+// outside it can have come within reach) and the bubbles are the same,
+// with the same radii.
 #include "froth/Topology.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "CellLists.h"
+#include "Segments.h"
 
 namespace froth {
 
@@ -23,6 +28,8 @@ namespace {
 class OverlapGeometry : public Geometry
 {
 public:
+    explicit OverlapGeometry(Scalar horizon) : horizon_(horizon) {}
+
     void compute(const Bubbles& b, bool, bool, Topology& t) override
     {
         t.clear();
@@ -32,83 +39,108 @@ public:
         for (const auto& p : list_)
         {
             const auto i = std::size_t(p.first), j = std::size_t(p.second);
-            const Scalar d = (b.x[i] - b.x[j]).norm(), s = b.r[i] + b.r[j];
-            if (d < s) t.contacts.push_back(p);
-            else if (d < 2 * s) t.weakNeighbours.push_back(p);
+            const Scalar d2 = (b.x[i] - b.x[j]).squaredNorm(), s = b.r[i] + b.r[j];
+            if (d2 < s * s) t.contacts.push_back(p);
+            else if (d2 < 4 * s * s) t.weakNeighbours.push_back(p);
         }
     }
 
 private:
-    static std::uint64_t key(long i, long j, long k) { return CellLists::key(i, j, k); }
-
     bool listHolds(const Bubbles& b) const
     {
         const std::size_t n = b.size();
         if (id_.size() != n || !std::equal(id_.begin(), id_.end(), b.id.begin()) ||
             !std::equal(r_.begin(), r_.end(), b.r.begin()))
             return false;
-        const Scalar most = 0.25 * margin_ * margin_;
+        const Scalar most = slack_ * slack_;
         for (std::size_t i = 0; i < n; ++i)
-            if (!((b.x[i] - x_[i]).squaredNorm() <= most)) return false;
+            if (!(pointSegmentDistance2(b.x[i], from_[i], to_[i]) <= most)) return false;
         return true;
     }
 
-    // Every pair closer than twice the sum of their radii plus the margin
-    // (the largest radius), in order (i < j, by i then j).
+    // Every pair whose paths come closer than twice the sum of their radii
+    // plus twice the slack, in order (i < j, by i then j): the capsules of
+    // radius 2 r + slack round the paths that meet.  Each capsule's box of
+    // cells goes in a grid of cells about a typical box across; a pair is
+    // tested in the one cell where the lower corner of their boxes'
+    // intersection lies.  A capsule spanning more than 16^3 cells of the
+    // largest box size is tested against every bubble instead.
     void search(const Bubbles& b)
     {
         const std::size_t n = b.size();
         Scalar rmax = 0;
-        Vec3 lo = Vec3::Constant(INFINITY);
+        for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, b.r[i]);
+        slack_ = rmax;
+        from_.assign(b.x.begin(), b.x.end());
+        to_.resize(n);
+        std::vector<Scalar> rho(n), extent(n);
+        std::vector<Vec3> lo(n), hi(n);
+        Vec3 origin = Vec3::Constant(INFINITY);
         for (std::size_t i = 0; i < n; ++i)
         {
-            rmax = std::max(rmax, b.r[i]);
-            lo = lo.cwiseMin(b.x[i]);
+            const Vec3 path = horizon_ * b.v[i];
+            to_[i] = path.allFinite() ? Vec3(b.x[i] + path) : b.x[i];
+            rho[i] = 2 * b.r[i] + slack_;
+            lo[i] = from_[i].cwiseMin(to_[i]) - Vec3::Constant(rho[i]);
+            hi[i] = from_[i].cwiseMax(to_[i]) + Vec3::Constant(rho[i]);
+            origin = origin.cwiseMin(lo[i]);
+            extent[i] = (hi[i] - lo[i]).maxCoeff();
         }
-        margin_ = rmax;
-        const Scalar cell = std::max<Scalar>(4 * rmax + margin_, 1e-30);
-        auto coord = [&](Scalar x, Scalar o) { return long(std::floor((x - o) / cell)); };
-        keys_.resize(n);
+        std::nth_element(extent.begin(), extent.begin() + n / 2, extent.end());
+        const Scalar cell = std::max<Scalar>(extent[n / 2], 1e-30), coarse = 2 * (2 * rmax + slack_);
+        auto idx = [&](Scalar c, Scalar o) { return long(std::floor((c - o) / cell)); };
+        std::vector<std::array<long, 6>> box(n);
+        std::vector<std::uint8_t> far(n, 0);
+        std::vector<std::int32_t> farList;
+        std::size_t entries = 0;
         for (std::size_t i = 0; i < n; ++i)
-            keys_[i] = {key(coord(b.x[i].x(), lo.x()), coord(b.x[i].y(), lo.y()), coord(b.x[i].z(), lo.z())),
-                        std::int32_t(i)};
-        std::sort(keys_.begin(), keys_.end());
+        {
+            const Vec3 span = ((hi[i] - lo[i]) / coarse).array().floor() + 2;
+            if (!(span.prod() <= 4096)) { far[i] = 1; farList.push_back(std::int32_t(i)); continue; }
+            box[i] = {idx(lo[i].x(), origin.x()), idx(hi[i].x(), origin.x()), idx(lo[i].y(), origin.y()),
+                      idx(hi[i].y(), origin.y()), idx(lo[i].z(), origin.z()), idx(hi[i].z(), origin.z())};
+            entries += std::size_t((box[i][1] - box[i][0] + 1) * (box[i][3] - box[i][2] + 1) * (box[i][5] - box[i][4] + 1));
+        }
         list_.clear();
+        auto test = [&](std::size_t i, std::size_t j) {
+            const Scalar reach = rho[i] + rho[j];
+            if (segmentDistance2(from_[i], to_[i], from_[j], to_[j]) < reach * reach)
+                list_.push_back({std::int32_t(std::min(i, j)), std::int32_t(std::max(i, j))});
+        };
+        CellLists grid(entries);
         for (std::size_t i = 0; i < n; ++i)
-        {
-            const long cx = coord(b.x[i].x(), lo.x()), cy = coord(b.x[i].y(), lo.y()), cz = coord(b.x[i].z(), lo.z());
-            for (long dx = -1; dx <= 1; ++dx)
-                for (long dy = -1; dy <= 1; ++dy)
-                    for (long dz = -1; dz <= 1; ++dz)
-                    {
-                        const std::uint64_t k = key(cx + dx, cy + dy, cz + dz);
-                        auto it = std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(k, std::int32_t(-1)));
-                        for (; it != keys_.end() && it->first == k; ++it)
-                        {
-                            const auto j = std::size_t(it->second);
-                            if (j <= i) continue;
-                            const Scalar reach = 2 * (b.r[i] + b.r[j]) + margin_;
-                            if ((b.x[i] - b.x[j]).squaredNorm() < reach * reach)
-                                list_.push_back({std::int32_t(i), std::int32_t(j)});
-                        }
-                    }
-        }
+            if (!far[i])
+                for (long x = box[i][0]; x <= box[i][1]; ++x)
+                    for (long y = box[i][2]; y <= box[i][3]; ++y)
+                        for (long z = box[i][4]; z <= box[i][5]; ++z) grid.add(key(x, y, z), std::int32_t(i));
+        grid.finish();
+        grid.forEachPairInCell([&](std::uint64_t k, std::int32_t i, std::int32_t j) {
+            const auto& p = box[std::size_t(i)];
+            const auto& q = box[std::size_t(j)];
+            if (k != key(std::max(p[0], q[0]), std::max(p[2], q[2]), std::max(p[4], q[4]))) return;
+            test(std::size_t(i), std::size_t(j));
+        });
+        for (const auto f : farList)
+            for (std::size_t j = 0; j < n; ++j)
+                if (j != std::size_t(f) && (!far[j] || j > std::size_t(f))) test(std::size_t(f), j);
         std::sort(list_.begin(), list_.end());
+        list_.erase(std::unique(list_.begin(), list_.end()), list_.end()); // cell keys that alias
         id_ = b.id;
         r_ = b.r;
-        x_ = b.x;
     }
 
-    std::vector<std::pair<std::uint64_t, std::int32_t>> keys_;
+    static std::uint64_t key(long i, long j, long k) { return CellLists::key(i, j, k); }
+
+    Scalar horizon_;
     std::vector<std::pair<std::int32_t, std::int32_t>> list_;
     std::vector<BubbleId> id_;
     std::vector<Scalar> r_;
-    std::vector<Vec3> x_;
-    Scalar margin_ = 0;
+    std::vector<Vec3> from_, to_; // each bubble's path over the horizon
+    Scalar slack_ = 0;
 };
 
 } // namespace
 
-std::unique_ptr<Geometry> makeOverlapGeometry() { return std::make_unique<OverlapGeometry>(); }
+std::unique_ptr<Geometry> makeOverlapGeometry(Scalar horizon) { return std::make_unique<OverlapGeometry>(horizon); }
 
 } // namespace froth

@@ -62,7 +62,10 @@ std::unique_ptr<Geometry> makePowerDiagramGeometry(bool keepTriangulation = true
 /// neighbours closer than twice that, with no power diagram, volumes or
 /// films: the geometry of a fast region's own sub-steps, short enough that
 /// the lens of a pair stands for its film (froth/BubbleFoam.h, multirate).
-std::unique_ptr<Geometry> makeOverlapGeometry();
+/// horizon: the time over which the bubbles will be asked for, moving
+/// about at their velocities (the pairs within reach are searched along
+/// those paths once; the results do not depend on it).
+std::unique_ptr<Geometry> makeOverlapGeometry(Scalar horizon = 0);
 
 /// Adjacency (CSR) of contacts plus weak neighbours, for classification and
 /// topology changes.
