@@ -834,6 +834,15 @@ def scene_facts(data):
         return {"bubbles": per("fast_bubbles"), "neighbours": per("fast_neighbours"), "steps": per("fast_steps"),
                 "share": g(100 * regions / sum(f["substeps"] for f in frames))}
     f16, f100 = fast("coke16k"), fast("coke100k")
+    def phase_median(name, phase):
+        """A scene's median CPU seconds a frame over the frames of one phase."""
+        p = os.path.join(data, "scenes", name + ".jsonl")
+        secs = sorted(f.get("cpu_s", f["seconds"]) for f in (read_jsonl(p) if os.path.exists(p) else [])
+                      if "frame" in f and f.get("phase") == phase)
+        if not secs:
+            return "(not run)"
+        n = len(secs)
+        return g(secs[n // 2] if n % 2 else 0.5 * (secs[n // 2 - 1] + secs[n // 2]))
     return {"c16k_own": get(c16k, "speed_ratio_max"), "c16k_cluster": get(c16k, "speed_ratio_cluster_max"),
             "c16k_slip": get(c16k, "slip_ratio_max"), "soap_slip": get(soap, "slip_ratio_max"),
             "k100_slip": get(k100, "slip_ratio_max"), "k100_first": get(k100, "substeps_first"),
@@ -843,7 +852,11 @@ def scene_facts(data):
             "c16k_cpu": get(c16k, "cpu_median"), "k100_cpu": get(k100, "cpu_median"), "c16k_p99": get(c16k, "vol_p99_end"),
             "c16k_volrun": get(c16k, "vol_max_run"),
             "c16k_restless": g(100 * c16k["restless_end"]) if c16k else "(not run)",
-            "k100_substeps": get(k100, "substeps_median"),
+            "k100_substeps": get(k100, "substeps_median"), "k100_substeps_later": get(k100, "substeps_median_after_1s"),
+            "k100_entry_cpu": phase_median("coke100k", "entry"), "k100_rest_cpu": phase_median("coke100k", "rest"),
+            "k100_below": get(k100, "below_half_end"), "k100_hidden": get(k100, "hidden_end"),
+            "k100_p99": get(k100, "vol_p99_end"), "k100_p50": get(k100, "vol_p50_end"),
+            "k100_alive": get(k100, "alive_end"), "k100_kept": get(k100, "kept_rest"),
             **{f"c16k_fast_{k}": v for k, v in f16.items()}, **{f"k100_fast_{k}": v for k, v in f100.items()}}
 
 
