@@ -8,7 +8,8 @@
 // within reach are searched once along the paths the bubbles take at their
 // velocities over the region's step (the horizon), with a slack of the
 // largest radius round each path (a Verlet list of swept capsules: with
-// half of that, the fast bubbles' swerves made most steps search again),
+// half of that, the fast bubbles' swerves made every other step search
+// again),
 // and each step keeps those of them that are neighbours now.  The list
 // holds while every bubble is within its slack of its path (then no pair
 // outside it can have come within reach) and the bubbles are the same,
