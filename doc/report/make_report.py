@@ -752,10 +752,14 @@ def slip(x):
 
 
 def scenes(data):
-    out = ["| scene | bubbles (alive at the end) | CPU s/frame median (max) | paper s/frame | target | "
+    # The machine's floor when a scene ran (its meta's, else the scenes'):
+    # seconds a frame over it compare runs of days whose speed differs.
+    fp = os.path.join(data, "scenes", "floor.json")
+    floor0 = json.load(open(fp))["floor_s"] if os.path.exists(fp) else None
+    out = ["| scene | bubbles (alive at the end) | CPU s/frame median (max) | floors a frame | paper s/frame | target | "
            "sub-steps/frame median, after 1 s, max, first | speed / v_t own size, cluster, slip | restless at the end | "
            "volume error p50, p99, max at the end (max in the run) | below half, hidden | layers | kept (rest) |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     metas = {}
     for name, what, paper, target in PAPER_SCENES:
         p = os.path.join(data, "scenes", name + ".jsonl")
@@ -763,14 +767,14 @@ def scenes(data):
         if r is None:
             frames = [f for f in read_jsonl(p) if "frame" in f] if os.path.exists(p) else []
             if not frames:
-                out.append(f"| {what} | not run | | {paper} | <= {target} | | | | | | | |")
+                out.append(f"| {what} | not run | | | {paper} | <= {target} | | | | | | | |")
                 continue
             # A run stopped early: its frames so far (the entry phase only).
             metas[name] = read_meta(data, "scenes/" + name)
             secs = sorted(f.get("cpu_s", f["seconds"]) for f in frames)
             subs = [f["substeps"] for f in frames]
             out.append(f"| {what}, first {len(frames)} frames only | {frames[-1]['alive']} | {g(secs[len(secs) // 2])} "
-                       f"({g(secs[-1])}) | {paper} | <= {target}: **missed** | –, –, {max(subs)}, {subs[0]} | "
+                       f"({g(secs[-1])}) | – | {paper} | <= {target}: **missed** | –, –, {max(subs)}, {subs[0]} | "
                        f"{g(max(f['speed_ratio'] for f in frames))}, {g(max(f.get('speed_ratio_cluster', 0) for f in frames))}, "
                        f"{slip(max(f.get('slip_ratio', -1) for f in frames))} | "
                        f"{g(100 * frames[-1]['restless'])} % | – | – | {g(frames[-1]['layers'])} | – |")
@@ -784,7 +788,8 @@ def scenes(data):
         if r["frames"] < 120:
             what = f"{what}, first {r['frames']} frames only"
             r = dict(r, substeps_median_after_1s=None)
-        out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(med)} ({g(top)}) | "
+        floor = metas[name].get("floor_s", floor0) if metas[name] else floor0
+        out.append(f"| {what} | {r['bubbles']} ({r['alive_end']}) | {g(med)} ({g(top)}) | {g(med / floor) if floor else '–'} | "
                    f"{paper} | <= {target}: {ok} | {g(r['substeps_median'])}, {g(r['substeps_median_after_1s'])}, "
                    f"{g(r['substeps_max'])}, {g(r['substeps_first'])} | {g(r['speed_ratio_max'])}, "
                    f"{g(r.get('speed_ratio_cluster_max'))}, {slip(r.get('slip_ratio_max', -1))} | {g(100 * r['restless_end'])} % | "
@@ -793,6 +798,9 @@ def scenes(data):
     s = "\n".join(out)
     for name, m in metas.items():
         s += "\n\n" + caption(m, f"Scene {name}.")
+        if m and m.get("floor_s"):
+            s += (f" *A bare CGAL triangulation of 100,000 bubbles took {g(m['floor_s'])} s on the machine that day "
+                  f"(`frothBench --phase geometry --bubbles 100000 --repeat 3`): the floors column divides by it.*")
     # How fast the machine was when the scenes ran: its floor then (the
     # seconds above are one core's of a shared machine whose speed varies
     # from day to day) against section 2's.
@@ -806,7 +814,8 @@ def scenes(data):
             if b and b[-1].get("floor_s"):
                 then = f"; in section 2's run, {g(b[-1]['floor_s'])} s"
         s += (f"\n\nThe machine's speed when the scenes ran: a bare CGAL triangulation of {f['bubbles']:,} "
-              f"bubbles took {g(f['floor_s'])} s (`{f['command']}`, {f['date']}{then}).")
+              f"bubbles took {g(f['floor_s'])} s (`{f['command']}`, {f['date']}{then}); the floors column divides "
+              f"by it, or by a scene's own where its caption gives one.")
     return s
 
 
