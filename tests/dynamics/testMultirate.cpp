@@ -39,6 +39,22 @@ Bubbles swarm(unsigned seed, int n, Scalar side)
     return b;
 }
 
+using Pairs = std::vector<std::pair<std::int32_t, std::int32_t>>;
+
+// Does a geometry kept across steps find the pairs a fresh one finds now?
+// Counts the steps whose contacts differ from the first step's.
+::testing::AssertionResult asFresh(Geometry& kept, const Bubbles& b, int step, Pairs& first, std::size_t& changed)
+{
+    Topology a, f;
+    kept.compute(b, false, false, a);
+    makeOverlapGeometry()->compute(b, false, false, f);
+    if (a.contacts != f.contacts || a.weakNeighbours != f.weakNeighbours)
+        return ::testing::AssertionFailure() << "step " << step << ": other pairs than a fresh search's";
+    if (step == 0) first = f.contacts;
+    else changed += f.contacts != first;
+    return ::testing::AssertionSuccess();
+}
+
 } // namespace
 
 TEST(Multirate, OverlapGeometryFindsEveryPairAsAllPairsDo)
@@ -77,20 +93,14 @@ TEST(Multirate, OverlapGeometryKeptAcrossStepsFindsWhatAFreshOneFinds)
     for (auto& d : drift) d = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
     const auto kept = makeOverlapGeometry();
     std::size_t changed = 0;
-    std::vector<std::pair<std::int32_t, std::int32_t>> first;
+    Pairs first;
     for (int step = 0; step < 40; ++step)
     {
         // Steps of up to 0.4 mm (about a fifth of the largest radius) per
         // bubble, and one bubble growing at step 20.
         for (std::size_t i = 0; i < b.size(); ++i) b.x[i] += 4e-4 * drift[i];
         if (step == 20) b.r[7] *= 1.5;
-        Topology a, f;
-        kept->compute(b, false, false, a);
-        makeOverlapGeometry()->compute(b, false, false, f);
-        ASSERT_EQ(a.contacts, f.contacts) << "step " << step;
-        ASSERT_EQ(a.weakNeighbours, f.weakNeighbours) << "step " << step;
-        if (step == 0) first = f.contacts;
-        else changed += f.contacts != first;
+        ASSERT_TRUE(asFresh(*kept, b, step, first, changed));
     }
     EXPECT_GT(changed, 10u); // the contacts did change over the steps
 }
@@ -117,16 +127,10 @@ TEST(Multirate, OverlapGeometryAlongThePathsFindsWhatAFreshOneFinds)
     const int steps = 20;
     const auto kept = makeOverlapGeometry(horizon);
     std::size_t changed = 0;
-    std::vector<std::pair<std::int32_t, std::int32_t>> first;
+    Pairs first;
     for (int step = 0; step < steps; ++step)
     {
-        Topology a, f;
-        kept->compute(b, false, false, a);
-        makeOverlapGeometry()->compute(b, false, false, f);
-        ASSERT_EQ(a.contacts, f.contacts) << "step " << step;
-        ASSERT_EQ(a.weakNeighbours, f.weakNeighbours) << "step " << step;
-        if (step == 0) first = f.contacts;
-        else changed += f.contacts != first;
+        ASSERT_TRUE(asFresh(*kept, b, step, first, changed));
         if (step == steps / 2) b.v[9] = Vec3(1.0, 0, 0);
         for (std::size_t i = 0; i < b.size(); ++i) b.x[i] += (horizon / steps) * b.v[i];
     }
