@@ -18,6 +18,11 @@
 //                       thread: on a loaded machine, the time the frame
 //                       costs, where seconds counts the waits too)
 //   substeps, pcg       sub-steps and PCG iterations of the frame
+//   geometry_s .. topology_s, lone_s  the advance's time by phase
+//                       (froth::PhaseTimes); fast_s the fast regions' own
+//                       steps, whose phases the others count too
+//   retries, geometries the steps retried shorter, and the geometries
+//                       computed (the fast regions' and clusters' own too)
 //   speed_ratio         the largest |v| / v_t(r) over the bubbles, v_t the
 //                       terminal rise velocity of that size under the drag
 //                       law in use (froth::terminalVelocity)
