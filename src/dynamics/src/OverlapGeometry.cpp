@@ -75,9 +75,11 @@ private:
         slack_ = rmax;
         from_.assign(b.x.begin(), b.x.end());
         to_.resize(n);
-        std::vector<Scalar> rho(n), extent(n);
+        id_ = b.id;
+        r_ = b.r;
+        list_.clear();
+        std::vector<Scalar> rho(n);
         std::vector<Vec3> lo(n), hi(n);
-        Vec3 origin = Vec3::Constant(INFINITY);
         for (std::size_t i = 0; i < n; ++i)
         {
             const Vec3 path = horizon_ * b.v[i];
@@ -85,25 +87,39 @@ private:
             rho[i] = 2 * b.r[i] + slack_;
             lo[i] = from_[i].cwiseMin(to_[i]) - Vec3::Constant(rho[i]);
             hi[i] = from_[i].cwiseMax(to_[i]) + Vec3::Constant(rho[i]);
-            origin = origin.cwiseMin(lo[i]);
-            extent[i] = (hi[i] - lo[i]).maxCoeff();
         }
-        std::nth_element(extent.begin(), extent.begin() + n / 2, extent.end());
-        const Scalar cell = std::max<Scalar>(extent[n / 2], 1e-30), coarse = 2 * (2 * rmax + slack_);
-        auto idx = [&](Scalar c, Scalar o) { return long(std::floor((c - o) / cell)); };
-        std::vector<std::array<long, 6>> box(n);
+        if (!(rmax > 0)) return; // no ball reaches another
+        // The far capsules first (and any that is not finite): the grid is
+        // laid over the others.
+        const Scalar coarse = 2 * (2 * rmax + slack_);
         std::vector<std::uint8_t> far(n, 0);
         std::vector<std::int32_t> farList;
-        std::size_t entries = 0;
+        std::vector<Scalar> extent;
+        extent.reserve(n);
+        Vec3 origin = Vec3::Constant(INFINITY);
         for (std::size_t i = 0; i < n; ++i)
         {
             const Vec3 span = ((hi[i] - lo[i]) / coarse).array().floor() + 2;
             if (!(span.prod() <= 4096)) { far[i] = 1; farList.push_back(std::int32_t(i)); continue; }
+            origin = origin.cwiseMin(lo[i]);
+            extent.push_back((hi[i] - lo[i]).maxCoeff());
+        }
+        Scalar cell = coarse;
+        if (!extent.empty())
+        {
+            std::nth_element(extent.begin(), extent.begin() + extent.size() / 2, extent.end());
+            cell = extent[extent.size() / 2];
+        }
+        auto idx = [&](Scalar c, Scalar o) { return long(std::floor((c - o) / cell)); };
+        std::vector<std::array<long, 6>> box(n);
+        std::size_t entries = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (far[i]) continue;
             box[i] = {idx(lo[i].x(), origin.x()), idx(hi[i].x(), origin.x()), idx(lo[i].y(), origin.y()),
                       idx(hi[i].y(), origin.y()), idx(lo[i].z(), origin.z()), idx(hi[i].z(), origin.z())};
             entries += std::size_t((box[i][1] - box[i][0] + 1) * (box[i][3] - box[i][2] + 1) * (box[i][5] - box[i][4] + 1));
         }
-        list_.clear();
         auto test = [&](std::size_t i, std::size_t j) {
             const Scalar reach = rho[i] + rho[j];
             if (segmentDistance2(from_[i], to_[i], from_[j], to_[j]) < reach * reach)
@@ -127,8 +143,6 @@ private:
                 if (j != std::size_t(f) && (!far[j] || j > std::size_t(f))) test(std::size_t(f), j);
         std::sort(list_.begin(), list_.end());
         list_.erase(std::unique(list_.begin(), list_.end()), list_.end()); // cell keys that alias
-        id_ = b.id;
-        r_ = b.r;
     }
 
     static std::uint64_t key(long i, long j, long k) { return CellLists::key(i, j, k); }
